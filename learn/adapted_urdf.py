@@ -1,0 +1,115 @@
+"""The object's URDF with an adaptation link on a fixed joint (yourdfpy), as in the paper.
+
+One writer for both sides: the environments call it for every new design, the fabrication stage
+for the exported part. Collision geometry is the adaptation's convex parts (exact boxes and
+cylinders, OBJ hulls otherwise); the visual is a mesh file. Mesh paths are written relative to the
+URDF so a folder can be moved. Lengths in metres.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import trimesh
+import yourdfpy
+
+from learn.geometry import ConvexPart
+from learn.objects import ObjectSpec
+
+ADAPTATION_LINK = "adaptation"
+ADAPTATION_JOINT = "adaptation_mount"
+PLA_DENSITY_KG_M3 = 1240.0
+ADAPTATION_RGBA = (0.95, 0.75, 0.1, 1.0)
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """What the URDF needs of an adaptation: its visual mesh, its convex parts and its mass properties."""
+
+    visual: trimesh.Trimesh  # attachment frame, metres
+    parts: tuple[ConvexPart, ...]
+    infill_fraction: float = 1.0  # solid in simulation; an export may pass the print's infill
+
+    def mass_kg(self) -> float:
+        return max(float(self.visual.volume), 1e-9) * PLA_DENSITY_KG_M3 * self.infill_fraction
+
+    def inertia(self) -> tuple[np.ndarray, np.ndarray]:
+        """Centre of mass (3,) and inertia tensor (3, 3) about it, for a uniform solid."""
+        mesh = self.visual.copy()
+        mesh.density = PLA_DENSITY_KG_M3 * self.infill_fraction
+        return np.asarray(mesh.center_mass), np.asarray(mesh.moment_inertia)
+
+
+def _pose(xyz, rpy) -> np.ndarray:
+    transform = trimesh.transformations.euler_matrix(*rpy)
+    transform[:3, 3] = xyz
+    return transform
+
+
+def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
+    """Write an OBJ named by its content hash (PyBullet caches meshes by file name)."""
+    data = trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_texture=False)
+    digest = hashlib.sha1(data.encode()).hexdigest()[:16]
+    path = folder / f"{stem}_{digest}.obj"
+    if not path.exists():
+        tmp = path.with_suffix(f".tmp{os.getpid()}")
+        tmp.write_text(data)
+        tmp.replace(path)
+    return path
+
+
+def _collision(part: ConvexPart, index: int, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Collision:
+    if part.kind == "box":
+        geometry = yourdfpy.Geometry(box=yourdfpy.Box(size=np.asarray(part.size_m)))
+        origin = _pose(part.xyz_m, part.rpy_rad)
+    elif part.kind == "cylinder":
+        geometry = yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(radius=part.size_m[0], length=part.size_m[1]))
+        origin = _pose(part.xyz_m, part.rpy_rad)
+    else:
+        hull = trimesh.Trimesh(vertices=part.vertices_m).convex_hull
+        path = _write_mesh(hull, mesh_dir, f"hull{index}")
+        geometry = yourdfpy.Geometry(mesh=yourdfpy.Mesh(filename=os.path.relpath(path, urdf_dir)))
+        origin = np.eye(4)
+    return yourdfpy.Collision(name=f"adaptation_part{index}", origin=origin, geometry=geometry)
+
+
+def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path: Path,
+                       mesh_dir: Path | None = None) -> Path:
+    """Write `spec`'s URDF plus the adaptation link to `out_path` (atomically) and return the path.
+
+    With `adaptation=None` the object's own URDF is copied with absolute-free relative paths.
+    """
+    out_path = Path(out_path)
+    urdf_dir = out_path.parent
+    mesh_dir = Path(mesh_dir) if mesh_dir is not None else urdf_dir
+    mesh_dir.mkdir(parents=True, exist_ok=True)
+    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
+    robot = model.robot
+    if adaptation is not None:
+        com, inertia = adaptation.inertia()
+        visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
+        link = yourdfpy.Link(
+            name=ADAPTATION_LINK,
+            inertial=yourdfpy.Inertial(origin=_pose(com, (0, 0, 0)), mass=adaptation.mass_kg(), inertia=inertia),
+            visuals=[yourdfpy.Visual(
+                name="adaptation_visual",
+                geometry=yourdfpy.Geometry(mesh=yourdfpy.Mesh(filename=os.path.relpath(visual_path, urdf_dir))),
+                material=yourdfpy.Material(name="adaptation_pla", color=yourdfpy.Color(rgba=np.array(ADAPTATION_RGBA))),
+            )],
+            collisions=[_collision(p, i, mesh_dir, urdf_dir) for i, p in enumerate(adaptation.parts)],
+        )
+        robot.links.append(link)
+        robot.joints.append(yourdfpy.Joint(
+            name=ADAPTATION_JOINT, type="fixed", parent=spec.attach_link, child=ADAPTATION_LINK,
+            origin=spec.attach_transform(),
+        ))
+    text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
+                        mesh_dir=str(urdf_dir)).write_xml_string()
+    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
+    tmp.write_bytes(text if isinstance(text, bytes) else text.encode())
+    tmp.replace(out_path)
+    return out_path

@@ -1,0 +1,297 @@
+"""Design spaces: the one bridge from a normalised design action to physical parameters.
+
+A design action is a vector in [-1, 1]^d (d per space). `decode` maps it linearly onto the
+parameter ranges below and returns a frozen parameter dataclass in metres; `encode` is its inverse.
+The same dataclasses drive the simulation geometry (`learn.geometry`) and the CAD stage (`fab.cad`),
+and serialise to JSON (`params_to_json` / `params_from_json`).
+
+Frame convention (the *attachment frame* of an object's site, see `learn.objects`):
+- face sites (drawer front, box lid): origin on the face, +z the outward normal, the part grows into
+  z >= 0;
+- rod sites (bucket bail): origin on the rod axis, +x along the rod, +z the direction in which a
+  handle bulges away from the object; sleeves are centred on the rod.
+
+Ranges are chosen for an FDM printer: no solid thinner than 4 mm (cross-section widths, tube
+diameters and the thinnest possible hull are all at least 8 mm) and nothing larger than 0.2 m.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+
+class DesignError(ValueError):
+    """A design action or parameter set that cannot be turned into an adaptation."""
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """A closed interval of one physical parameter, in the unit its name carries."""
+
+    low: float
+    high: float
+
+    def decode(self, x: float) -> float:
+        return float(self.low + (x + 1.0) * 0.5 * (self.high - self.low))
+
+    def encode(self, value: float) -> float:
+        return float(2.0 * (value - self.low) / (self.high - self.low) - 1.0)
+
+    def contains(self, value: float, rel_tol: float = 1e-9) -> bool:
+        tol = rel_tol * max(abs(self.low), abs(self.high), 1.0)
+        return self.low - tol <= value <= self.high + tol
+
+
+@dataclass(frozen=True)
+class NoneParams:
+    """No adaptation: the robot has to use the bare object."""
+
+    space: ClassVar[str] = "none"
+
+    def validate(self) -> None:
+        return None
+
+
+@dataclass(frozen=True)
+class PrimitiveParams:
+    """A cylinder or a square-based cuboid.
+
+    On a face site it stands on the face along +z (a knob); on a rod site it is a sleeve centred on
+    the rod, its length along the rod (+x).
+    """
+
+    space: ClassVar[str] = "primitive"
+    SHAPES: ClassVar[tuple[str, ...]] = ("cylinder", "cuboid")
+    WIDTH_M: ClassVar[Bounds] = Bounds(0.016, 0.060)  # cylinder diameter or cuboid side
+    LENGTH_M: ClassVar[Bounds] = Bounds(0.020, 0.120)
+
+    shape: str
+    width_m: float
+    length_m: float
+
+    def validate(self) -> None:
+        if self.shape not in self.SHAPES:
+            raise DesignError(f"primitive shape must be one of {self.SHAPES}, got {self.shape!r}")
+        _check_in(self, "width_m", self.WIDTH_M)
+        _check_in(self, "length_m", self.LENGTH_M)
+
+
+@dataclass(frozen=True)
+class HandleParams:
+    """A half-torus: tube radius `r_minor_m` swept along a half circle of radius `r_major_m`.
+
+    Its two ends sit on the site at x = -r_major_m and x = +r_major_m; the arc bulges along +z.
+    """
+
+    space: ClassVar[str] = "handle"
+    R_MAJOR_M: ClassVar[Bounds] = Bounds(0.025, 0.080)
+    R_MINOR_M: ClassVar[Bounds] = Bounds(0.004, 0.012)
+
+    r_major_m: float
+    r_minor_m: float
+
+    def validate(self) -> None:
+        _check_in(self, "r_major_m", self.R_MAJOR_M)
+        _check_in(self, "r_minor_m", self.R_MINOR_M)
+
+
+@dataclass(frozen=True)
+class MeshParams:
+    """The convex hull of a deformed level-0 icosphere: V' = scale_m * (V + deltas).
+
+    `deltas` holds 12 x 3 offsets of the unit icosphere's vertices (dimensionless, each in
+    DELTA bounds). On a face site the hull is lifted so that its lowest point touches the face; on a
+    rod site it is centred on the rod.
+    """
+
+    space: ClassVar[str] = "mesh"
+    DELTA: ClassVar[Bounds] = Bounds(-0.3, 0.3)
+    SCALE_M: ClassVar[Bounds] = Bounds(0.015, 0.060)
+    N_VERTICES: ClassVar[int] = 12
+
+    deltas: tuple[tuple[float, float, float], ...]
+    scale_m: float
+
+    def validate(self) -> None:
+        deltas = np.asarray(self.deltas, dtype=float)
+        if deltas.shape != (self.N_VERTICES, 3):
+            raise DesignError(f"mesh deltas must be {self.N_VERTICES} x 3, got shape {deltas.shape}")
+        if not np.all(np.isfinite(deltas)):
+            raise DesignError("mesh deltas contain NaN or infinite values")
+        if deltas.min() < self.DELTA.low - 1e-9 or deltas.max() > self.DELTA.high + 1e-9:
+            raise DesignError(
+                f"mesh deltas must lie in [{self.DELTA.low}, {self.DELTA.high}], "
+                f"got [{deltas.min():.4g}, {deltas.max():.4g}]"
+            )
+        _check_in(self, "scale_m", self.SCALE_M)
+
+
+Params = NoneParams | PrimitiveParams | HandleParams | MeshParams
+
+
+def _check_in(params: object, field: str, bounds: Bounds) -> None:
+    value = getattr(params, field)
+    if not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise DesignError(f"{field} must be a finite number, got {value!r}")
+    if not bounds.contains(value):
+        raise DesignError(f"{field} = {value:.6g} is outside [{bounds.low}, {bounds.high}]")
+
+
+@dataclass(frozen=True)
+class DecodeResult:
+    """What `decode` made of an action: the parameters and which entries had to be clipped."""
+
+    params: Params
+    action: np.ndarray  # (d,) the clipped action actually used
+    clipped_indices: tuple[int, ...]
+
+
+class DesignSpace:
+    """A named design space of dimension `dim`; subclasses map actions to their parameters."""
+
+    name: ClassVar[str]
+    dim: ClassVar[int]
+
+    def decode(self, action) -> DecodeResult:
+        """Map a normalised action to parameters. NaN is refused; values outside [-1, 1] are clipped."""
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != (self.dim,):
+            raise DesignError(f"the {self.name} design space takes {self.dim} values, got {a.size}")
+        if not np.all(np.isfinite(a)):
+            raise DesignError(f"design action contains NaN or infinite values: {a.tolist()}")
+        clipped = tuple(int(i) for i in np.flatnonzero(np.abs(a) > 1.0))
+        a = np.clip(a, -1.0, 1.0)
+        params = self._decode(a)
+        params.validate()
+        return DecodeResult(params=params, action=a, clipped_indices=clipped)
+
+    def encode(self, params: Params) -> np.ndarray:
+        """The action in [-1, 1]^d that decodes to `params` (after validating them)."""
+        if params.space != self.name:
+            raise DesignError(f"{type(params).__name__} does not belong to the {self.name} design space")
+        params.validate()
+        return np.asarray(self._encode(params), dtype=float)
+
+    def default(self) -> Params:
+        return self.decode(np.zeros(self.dim)).params
+
+    def _decode(self, a: np.ndarray) -> Params:
+        raise NotImplementedError
+
+    def _encode(self, params) -> list[float]:
+        raise NotImplementedError
+
+
+class NoneSpace(DesignSpace):
+    name = "none"
+    dim = 0
+
+    def _decode(self, a):
+        return NoneParams()
+
+    def _encode(self, params):
+        return []
+
+
+class PrimitiveSpace(DesignSpace):
+    """a[0] < 0 picks the cylinder, a[0] >= 0 the cuboid; a[1] the width, a[2] the length."""
+
+    name = "primitive"
+    dim = 3
+
+    def _decode(self, a):
+        shape = "cylinder" if a[0] < 0 else "cuboid"
+        return PrimitiveParams(
+            shape=shape,
+            width_m=PrimitiveParams.WIDTH_M.decode(a[1]),
+            length_m=PrimitiveParams.LENGTH_M.decode(a[2]),
+        )
+
+    def _encode(self, params):
+        return [
+            -0.5 if params.shape == "cylinder" else 0.5,
+            PrimitiveParams.WIDTH_M.encode(params.width_m),
+            PrimitiveParams.LENGTH_M.encode(params.length_m),
+        ]
+
+
+class HandleSpace(DesignSpace):
+    name = "handle"
+    dim = 2
+
+    def _decode(self, a):
+        return HandleParams(
+            r_major_m=HandleParams.R_MAJOR_M.decode(a[0]),
+            r_minor_m=HandleParams.R_MINOR_M.decode(a[1]),
+        )
+
+    def _encode(self, params):
+        return [HandleParams.R_MAJOR_M.encode(params.r_major_m), HandleParams.R_MINOR_M.encode(params.r_minor_m)]
+
+
+class MeshSpace(DesignSpace):
+    """a[0:36] are the 12 x 3 vertex deltas (row-major), a[36] the scale."""
+
+    name = "mesh"
+    dim = 37
+
+    def _decode(self, a):
+        deltas = np.array([MeshParams.DELTA.decode(x) for x in a[:36]]).reshape(12, 3)
+        return MeshParams(
+            deltas=tuple(tuple(float(v) for v in row) for row in deltas),
+            scale_m=MeshParams.SCALE_M.decode(a[36]),
+        )
+
+    def _encode(self, params):
+        deltas = np.asarray(params.deltas, dtype=float).reshape(-1)
+        return [MeshParams.DELTA.encode(x) for x in deltas] + [MeshParams.SCALE_M.encode(params.scale_m)]
+
+
+DESIGN_SPACES: dict[str, DesignSpace] = {s.name: s for s in (NoneSpace(), PrimitiveSpace(), HandleSpace(), MeshSpace())}
+PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams)}
+
+
+def get_design_space(name: str) -> DesignSpace:
+    try:
+        return DESIGN_SPACES[name]
+    except KeyError:
+        raise DesignError(f"unknown design space {name!r}; choose one of {sorted(DESIGN_SPACES)}") from None
+
+
+def params_to_json(params: Params) -> dict:
+    """A JSON-ready dict: {"space": name, <field>: value, ...}; lengths in metres."""
+    body = dataclasses.asdict(params)
+    if "deltas" in body:
+        body["deltas"] = [list(row) for row in body["deltas"]]
+    return {"space": params.space, **body}
+
+
+def params_from_json(data: dict) -> Params:
+    """Rebuild and validate parameters from `params_to_json` output; unknown keys are refused."""
+    if not isinstance(data, dict) or "space" not in data:
+        raise DesignError("design parameters must be an object with a 'space' key")
+    space = data["space"]
+    if space not in PARAMS_TYPES:
+        raise DesignError(f"unknown design space {space!r}; choose one of {sorted(PARAMS_TYPES)}")
+    cls = PARAMS_TYPES[space]
+    fields = {f.name for f in dataclasses.fields(cls)}
+    given = set(data) - {"space"}
+    if given != fields:
+        raise DesignError(
+            f"{space} parameters take exactly {sorted(fields)}; "
+            f"missing {sorted(fields - given)}, unknown {sorted(given - fields)}"
+        )
+    values = {k: data[k] for k in fields}
+    if "deltas" in values:
+        try:
+            values["deltas"] = tuple(tuple(float(v) for v in row) for row in values["deltas"])
+        except (TypeError, ValueError) as exc:
+            raise DesignError(f"mesh deltas must be a 12 x 3 list of numbers: {exc}") from None
+    params = cls(**values)
+    params.validate()
+    return params

@@ -1,0 +1,162 @@
+"""Simulation geometry of an adaptation: parameters in, watertight mesh and convex parts out.
+
+All functions are pure. Lengths are metres, in the attachment frame described in
+`learn.design_spaces` (face sites: part in z >= 0; rod sites: rod along x through the origin).
+
+PyBullet treats a moving mesh as its convex hull, so `collision_parts` returns exact boxes and
+cylinders where the part is one, the swept segments of a half-torus (each the hull of two rings,
+hence convex) for handles, and the hull itself for mesh designs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
+
+SITE_KINDS = ("face", "rod")
+HANDLE_ARC_SEGMENTS = 24  # visual/CAD smoothness of the half-torus
+HANDLE_COLLISION_SEGMENTS = 8
+TUBE_SEGMENTS = 20
+
+
+@dataclass(frozen=True)
+class ConvexPart:
+    """One convex collision piece in the attachment frame.
+
+    kind "box": `size_m` = full extents (3,); "cylinder": `size_m` = (radius, length), axis along the
+    part's local z; "mesh": `vertices_m` (n, 3) whose hull is the piece. `xyz_m` and `rpy_rad` place
+    the piece's local frame (ignored for meshes, whose vertices are already in the attachment frame).
+    """
+
+    kind: str
+    size_m: tuple[float, ...] = ()
+    xyz_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy_rad: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    vertices_m: np.ndarray | None = None
+
+
+def icosphere_vertices() -> np.ndarray:
+    """(12, 3) unit vertices of the level-0 icosphere, in trimesh's order."""
+    return np.asarray(trimesh.creation.icosphere(subdivisions=0, radius=1.0).vertices, dtype=float)
+
+
+def build_mesh(params: Params, site_kind: str) -> trimesh.Trimesh | None:
+    """The adaptation as a watertight triangle mesh (metres), or None for no adaptation."""
+    _check_site(site_kind)
+    if isinstance(params, NoneParams):
+        return None
+    if isinstance(params, PrimitiveParams):
+        return _primitive_mesh(params, site_kind)
+    if isinstance(params, HandleParams):
+        return half_torus_mesh(params.r_major_m, params.r_minor_m)
+    if isinstance(params, MeshParams):
+        return trimesh.Trimesh(vertices=mesh_hull_points(params, site_kind)).convex_hull
+    raise TypeError(f"unknown parameter type {type(params).__name__}")
+
+
+def collision_parts(params: Params, site_kind: str) -> list[ConvexPart]:
+    """Convex pieces whose union is the adaptation (empty for no adaptation)."""
+    _check_site(site_kind)
+    if isinstance(params, NoneParams):
+        return []
+    if isinstance(params, PrimitiveParams):
+        return [_primitive_part(params, site_kind)]
+    if isinstance(params, HandleParams):
+        return half_torus_parts(params.r_major_m, params.r_minor_m)
+    if isinstance(params, MeshParams):
+        return [ConvexPart(kind="mesh", vertices_m=mesh_hull_points(params, site_kind))]
+    raise TypeError(f"unknown parameter type {type(params).__name__}")
+
+
+def mesh_hull_points(params: MeshParams, site_kind: str) -> np.ndarray:
+    """(12, 3) deformed, scaled icosphere vertices placed on the site (metres)."""
+    points = params.scale_m * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
+    if site_kind == "face":
+        points[:, 2] -= points[:, 2].min()
+    return points
+
+
+def half_torus_centreline(r_major_m: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """n + 1 points (and unit tangents) of the half circle from (-R, 0, 0) over (0, 0, R) to (R, 0, 0)."""
+    phi = np.linspace(np.pi, 0.0, n + 1)
+    points = np.stack([r_major_m * np.cos(phi), np.zeros_like(phi), r_major_m * np.sin(phi)], axis=1)
+    tangents = np.stack([np.sin(phi), np.zeros_like(phi), -np.cos(phi)], axis=1)
+    return points, tangents
+
+
+def _tube_rings(r_major_m: float, r_minor_m: float, n_arc: int, n_tube: int) -> np.ndarray:
+    """(n_arc + 1, n_tube, 3) circles of the tube, each in the plane normal to the centreline."""
+    centres, tangents = half_torus_centreline(r_major_m, n_arc)
+    y_axis = np.array([0.0, 1.0, 0.0])
+    theta = np.linspace(0.0, 2.0 * np.pi, n_tube, endpoint=False)
+    rings = []
+    for c, t in zip(centres, tangents):
+        u = np.cross(y_axis, t)  # in the arc's plane, perpendicular to the tangent
+        rings.append(c + r_minor_m * (np.outer(np.cos(theta), u) + np.outer(np.sin(theta), y_axis)))
+    return np.asarray(rings)
+
+
+def half_torus_mesh(r_major_m: float, r_minor_m: float) -> trimesh.Trimesh:
+    """A closed half-torus: the tube swept over the half circle, its two ends capped flat on z = 0."""
+    rings = _tube_rings(r_major_m, r_minor_m, HANDLE_ARC_SEGMENTS, TUBE_SEGMENTS)
+    n_rings, n_tube, _ = rings.shape
+    vertices = rings.reshape(-1, 3)
+    faces = []
+    for i in range(n_rings - 1):
+        for j in range(n_tube):
+            a, b = i * n_tube + j, i * n_tube + (j + 1) % n_tube
+            c, d = a + n_tube, b + n_tube
+            faces += [[a, c, b], [b, c, d]]
+    # Caps: a fan around each end's centre.
+    start_centre, end_centre = len(vertices), len(vertices) + 1
+    centres, _ = half_torus_centreline(r_major_m, HANDLE_ARC_SEGMENTS)
+    vertices = np.vstack([vertices, centres[0], centres[-1]])
+    last = (n_rings - 1) * n_tube
+    for j in range(n_tube):
+        k = (j + 1) % n_tube
+        faces.append([start_centre, j, k])
+        faces.append([end_centre, last + k, last + j])
+    mesh = trimesh.Trimesh(vertices=vertices, faces=np.asarray(faces), process=False)
+    if mesh.volume < 0:
+        mesh.invert()
+    return mesh
+
+
+def half_torus_parts(r_major_m: float, r_minor_m: float) -> list[ConvexPart]:
+    rings = _tube_rings(r_major_m, r_minor_m, HANDLE_COLLISION_SEGMENTS, 12)
+    return [
+        ConvexPart(kind="mesh", vertices_m=np.vstack([rings[i], rings[i + 1]]))
+        for i in range(len(rings) - 1)
+    ]
+
+
+def _primitive_mesh(params: PrimitiveParams, site_kind: str) -> trimesh.Trimesh:
+    part = _primitive_part(params, site_kind)
+    transform = trimesh.transformations.euler_matrix(*part.rpy_rad)
+    transform[:3, 3] = part.xyz_m
+    if part.kind == "box":
+        return trimesh.creation.box(extents=part.size_m, transform=transform)
+    radius, length = part.size_m
+    return trimesh.creation.cylinder(radius=radius, height=length, sections=48, transform=transform)
+
+
+def _primitive_part(params: PrimitiveParams, site_kind: str) -> ConvexPart:
+    w, length = params.width_m, params.length_m
+    if site_kind == "face":
+        xyz, rpy = (0.0, 0.0, length / 2), (0.0, 0.0, 0.0)
+        box_size = (w, w, length)
+    else:  # a sleeve along the rod (x)
+        xyz, rpy = (0.0, 0.0, 0.0), (0.0, np.pi / 2, 0.0)
+        box_size = (length, w, w)
+    if params.shape == "cuboid":
+        return ConvexPart(kind="box", size_m=box_size, xyz_m=(0.0, 0.0, xyz[2]))
+    return ConvexPart(kind="cylinder", size_m=(w / 2, length), xyz_m=xyz, rpy_rad=rpy)
+
+
+def _check_site(site_kind: str) -> None:
+    if site_kind not in SITE_KINDS:
+        raise ValueError(f"site kind must be one of {SITE_KINDS}, got {site_kind!r}")

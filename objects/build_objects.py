@@ -1,0 +1,346 @@
+"""Procedural articulated objects: the bucket, the drawer cabinet and the box, as URDF files.
+
+PartNet-Mobility cannot be fetched here, so each object is built from a few real-world dimensions
+(metres, kilograms) kept in the dataclasses below. Every collision part is an exact box or cylinder,
+so moving links are unions of convex pieces, as PyBullet needs. Next to each URDF an `object.json`
+names the link the adaptation attaches to, the attachment frame on it, the site geometry and the
+task's target state; `learn.objects` reads it.
+
+Regenerate with `python -m objects.build_objects` (a test checks the committed files are current).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+OBJECTS_DIR = Path(__file__).resolve().parent
+
+
+@dataclass
+class Part:
+    """A collision and visual primitive: a box (size = full extents) or a cylinder (radius, length, axis z)."""
+
+    kind: str
+    size: tuple[float, ...]
+    xyz: tuple[float, float, float]
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    collide: bool = True
+
+    def volume(self) -> float:
+        if self.kind == "box":
+            return float(np.prod(self.size))
+        r, length = self.size
+        return math.pi * r * r * length
+
+    def inertia_about_centre(self, mass: float) -> np.ndarray:
+        if self.kind == "box":
+            x, y, z = self.size
+            local = mass / 12.0 * np.diag([y * y + z * z, x * x + z * z, x * x + y * y])
+        else:
+            r, h = self.size
+            i_xy = mass * (3 * r * r + h * h) / 12.0
+            local = np.diag([i_xy, i_xy, mass * r * r / 2.0])
+        rot = Rotation.from_euler("xyz", self.rpy).as_matrix()
+        return rot @ local @ rot.T
+
+
+@dataclass
+class Link:
+    name: str
+    mass_kg: float
+    parts: list[Part]
+    rgba: tuple[float, float, float, float]
+
+
+@dataclass
+class Joint:
+    name: str
+    kind: str  # revolute | prismatic | fixed
+    parent: str
+    child: str
+    xyz: tuple[float, float, float]
+    axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    limits: tuple[float, float] = (0.0, 0.0)
+    damping: float = 0.0
+    friction: float = 0.0
+
+
+def link_inertial(link: Link) -> tuple[np.ndarray, np.ndarray]:
+    """Centre of mass and inertia tensor of the link's colliding parts, mass spread by volume."""
+    solid = [p for p in link.parts if p.collide] or link.parts
+    volumes = np.array([p.volume() for p in solid])
+    masses = link.mass_kg * volumes / volumes.sum()
+    centres = np.array([p.xyz for p in solid])
+    com = (masses[:, None] * centres).sum(axis=0) / link.mass_kg
+    inertia = np.zeros((3, 3))
+    for part, m, c in zip(solid, masses, centres):
+        d = c - com
+        inertia += part.inertia_about_centre(m) + m * (d @ d * np.eye(3) - np.outer(d, d))
+    return com, inertia
+
+
+def _fmt(values) -> str:
+    return " ".join(f"{v:.6g}" for v in values)
+
+
+def _geometry(parent: ET.Element, part: Part) -> None:
+    geometry = ET.SubElement(parent, "geometry")
+    if part.kind == "box":
+        ET.SubElement(geometry, "box", size=_fmt(part.size))
+    else:
+        ET.SubElement(geometry, "cylinder", radius=f"{part.size[0]:.6g}", length=f"{part.size[1]:.6g}")
+
+
+def urdf_tree(name: str, links: list[Link], joints: list[Joint]) -> ET.ElementTree:
+    robot = ET.Element("robot", name=name)
+    for link in links:
+        el = ET.SubElement(robot, "link", name=link.name)
+        com, inertia = link_inertial(link)
+        inertial = ET.SubElement(el, "inertial")
+        ET.SubElement(inertial, "origin", xyz=_fmt(com), rpy="0 0 0")
+        ET.SubElement(inertial, "mass", value=f"{link.mass_kg:.6g}")
+        ET.SubElement(
+            inertial, "inertia",
+            ixx=f"{inertia[0, 0]:.6g}", ixy=f"{inertia[0, 1]:.6g}", ixz=f"{inertia[0, 2]:.6g}",
+            iyy=f"{inertia[1, 1]:.6g}", iyz=f"{inertia[1, 2]:.6g}", izz=f"{inertia[2, 2]:.6g}",
+        )
+        for part in link.parts:
+            visual = ET.SubElement(el, "visual")
+            ET.SubElement(visual, "origin", xyz=_fmt(part.xyz), rpy=_fmt(part.rpy))
+            _geometry(visual, part)
+            material = ET.SubElement(visual, "material", name=f"{link.name}_colour")
+            ET.SubElement(material, "color", rgba=_fmt(link.rgba))
+            if part.collide:
+                collision = ET.SubElement(el, "collision")
+                ET.SubElement(collision, "origin", xyz=_fmt(part.xyz), rpy=_fmt(part.rpy))
+                _geometry(collision, part)
+    for joint in joints:
+        el = ET.SubElement(robot, "joint", name=joint.name, type=joint.kind)
+        ET.SubElement(el, "parent", link=joint.parent)
+        ET.SubElement(el, "child", link=joint.child)
+        ET.SubElement(el, "origin", xyz=_fmt(joint.xyz), rpy="0 0 0")
+        if joint.kind != "fixed":
+            ET.SubElement(el, "axis", xyz=_fmt(joint.axis))
+            ET.SubElement(
+                el, "limit", lower=f"{joint.limits[0]:.6g}", upper=f"{joint.limits[1]:.6g}",
+                effort="100", velocity="3",
+            )
+            ET.SubElement(el, "dynamics", damping=f"{joint.damping:.6g}", friction=f"{joint.friction:.6g}")
+    ET.indent(robot)
+    return ET.ElementTree(robot)
+
+
+def frame_rpy(x_axis, z_axis) -> list[float]:
+    """Roll-pitch-yaw (rad, URDF convention) of the frame whose x and z axes are given."""
+    x, z = np.asarray(x_axis, float), np.asarray(z_axis, float)
+    y = np.cross(z, x)
+    return [float(v) for v in Rotation.from_matrix(np.column_stack([x, y, z])).as_euler("xyz")]
+
+
+# --------------------------------------------------------------------------------------------
+# Bucket: 0.25 m across and tall, a 4 mm wire bail on two side pivots.
+
+
+@dataclass
+class BucketDims:
+    radius_m: float = 0.125
+    height_m: float = 0.25
+    wall_m: float = 0.006
+    bottom_m: float = 0.008
+    wall_segments: int = 20
+    mass_kg: float = 0.6
+    pivot_height_m: float = 0.235
+    bail_radius_m: float = 0.131  # pivot lugs stand 6 mm off the wall
+    wire_radius_m: float = 0.002
+    bail_segments: int = 14
+    bail_mass_kg: float = 0.05
+    lift_m: float = 0.10  # success: bail apex this far above its upright height
+
+
+def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
+    parts = [Part("cylinder", (d.radius_m, d.bottom_m), (0, 0, d.bottom_m / 2))]
+    seg_width = 2 * math.pi * d.radius_m / d.wall_segments * 1.08
+    r_mid = d.radius_m - d.wall_m / 2
+    for k in range(d.wall_segments):
+        a = 2 * math.pi * k / d.wall_segments
+        parts.append(Part(
+            "box", (d.wall_m, seg_width, d.height_m),
+            (r_mid * math.cos(a), r_mid * math.sin(a), d.height_m / 2), (0, 0, a),
+        ))
+    for side in (-1, 1):  # pivot lugs, visual only so the bail's ends never rub on them
+        parts.append(Part("box", (0.02, 0.006, 0.02), (0, side * (d.radius_m + 0.003), d.pivot_height_m),
+                          collide=False))
+    body = Link("bucket", d.mass_kg, parts, (0.25, 0.45, 0.8, 1.0))
+
+    # The bail in its upright position lies in the link's y-z plane, pivots at y = +-R_b.
+    bail_parts = []
+    seg_angle = math.pi / d.bail_segments
+    seg_len = 2 * d.bail_radius_m * math.sin(seg_angle / 2) + 2 * d.wire_radius_m
+    for k in range(d.bail_segments):
+        phi = (k + 0.5) * seg_angle
+        centre = d.bail_radius_m * math.cos(seg_angle / 2)
+        bail_parts.append(Part(
+            "cylinder", (d.wire_radius_m, seg_len),
+            (0.0, centre * math.cos(phi), centre * math.sin(phi)), (phi, 0.0, 0.0),
+        ))
+    bail = Link("bail", d.bail_mass_kg, bail_parts, (0.6, 0.6, 0.6, 1.0))
+    joint = Joint("bail_pivot", "revolute", "bucket", "bail", (0, 0, d.pivot_height_m), (0, 1, 0),
+                  (-1.92, 1.92), damping=0.01)
+    meta = {
+        "name": "bucket",
+        "fixed_base": False,
+        "self_collision": True,
+        "attach_link": "bail",
+        "attach_frame": {"xyz_m": [0.0, 0.0, d.bail_radius_m], "rpy_rad": frame_rpy((0, 1, 0), (0, 0, 1))},
+        "site": {"kind": "rod", "rod_radius_m": d.wire_radius_m, "rod_axis": "x"},
+        "state": {
+            "kind": "point_height", "link": "bail", "point_m": [0.0, 0.0, d.bail_radius_m],
+            "target": d.pivot_height_m + d.bail_radius_m + d.lift_m, "tolerance": 0.01,
+            "unit": "m",
+        },
+        # The bail starts dropped toward the robot (-x), resting on the bucket wall.
+        "rest_joint": {"name": "bail_pivot", "from_rad": -1.92, "to_rad": 0.0},
+        "dims": vars(d),
+    }
+    return [body, bail], [joint], meta
+
+
+# --------------------------------------------------------------------------------------------
+# Drawer: a cabinet with a flush, handle-less drawer front and 2.5 mm gaps.
+
+
+@dataclass
+class DrawerDims:
+    width_m: float = 0.45  # along y
+    depth_m: float = 0.40  # along x; the front faces -x
+    height_m: float = 0.36
+    panel_m: float = 0.015
+    opening_bottom_m: float = 0.215
+    opening_top_m: float = 0.345
+    gap_m: float = 0.0025
+    front_thickness_m: float = 0.02
+    tray_depth_m: float = 0.34
+    drawer_mass_kg: float = 1.0
+    open_m: float = 0.15
+    travel_m: float = 0.30
+
+
+def build_drawer(d: DrawerDims) -> tuple[list[Link], list[Joint], dict]:
+    hx, hy, p = d.depth_m / 2, d.width_m / 2, d.panel_m
+    inner_w = d.width_m - 2 * p
+    cab = [
+        Part("box", (d.depth_m, p, d.height_m), (0, -hy + p / 2, d.height_m / 2)),
+        Part("box", (d.depth_m, p, d.height_m), (0, hy - p / 2, d.height_m / 2)),
+        Part("box", (p, inner_w, d.height_m), (hx - p / 2, 0, d.height_m / 2)),  # back
+        Part("box", (d.depth_m, inner_w, d.height_m - d.opening_top_m), (0, 0, (d.height_m + d.opening_top_m) / 2)),
+        Part("box", (d.depth_m, inner_w, d.opening_bottom_m), (0, 0, d.opening_bottom_m / 2)),
+    ]
+    cabinet = Link("cabinet", 20.0, cab, (0.75, 0.65, 0.5, 1.0))
+
+    front_h = d.opening_top_m - d.opening_bottom_m - 2 * d.gap_m
+    front_w = inner_w - 2 * d.gap_m
+    t, depth = d.front_thickness_m, d.tray_depth_m
+    tray_h = front_h - 0.02
+    wall = 0.008
+    z_low = -front_h / 2 + 0.005  # tray floor just above the front's lower edge
+    tray = [
+        Part("box", (t, front_w, front_h), (0, 0, 0)),
+        Part("box", (depth, front_w - 0.01, wall), (t / 2 + depth / 2, 0, z_low + wall / 2)),
+        Part("box", (depth, wall, tray_h), (t / 2 + depth / 2, -(front_w - 0.01) / 2 + wall / 2, z_low + tray_h / 2)),
+        Part("box", (depth, wall, tray_h), (t / 2 + depth / 2, (front_w - 0.01) / 2 - wall / 2, z_low + tray_h / 2)),
+        Part("box", (wall, front_w - 0.01, tray_h), (t / 2 + depth - wall / 2, 0, z_low + tray_h / 2)),
+    ]
+    drawer = Link("drawer", d.drawer_mass_kg, tray, (0.85, 0.8, 0.7, 1.0))
+    front_centre = (-hx + t / 2, 0.0, (d.opening_bottom_m + d.opening_top_m) / 2)
+    joint = Joint("drawer_slide", "prismatic", "cabinet", "drawer", front_centre, (-1, 0, 0),
+                  (0.0, d.travel_m), damping=5.0, friction=0.5)
+    meta = {
+        "name": "drawer",
+        "fixed_base": True,
+        "self_collision": False,
+        "attach_link": "drawer",
+        "attach_frame": {"xyz_m": [-t / 2, 0.0, 0.0], "rpy_rad": frame_rpy((0, -1, 0), (-1, 0, 0))},
+        "site": {"kind": "face", "face_size_m": [front_w, front_h]},
+        "state": {"kind": "joint", "joint": "drawer_slide", "target": d.open_m, "tolerance": 0.01, "unit": "m"},
+        "dims": vars(d),
+    }
+    return [cabinet, drawer], [joint], meta
+
+
+# --------------------------------------------------------------------------------------------
+# Box: 0.20 x 0.15 x 0.10 m on a stand, a flush lid hinged at the back edge, no knob.
+
+
+@dataclass
+class BoxDims:
+    width_m: float = 0.20  # along y, parallel to the hinge
+    depth_m: float = 0.15  # along x; the front faces -x
+    height_m: float = 0.10  # including the lid
+    wall_m: float = 0.006
+    lid_m: float = 0.01
+    stand_m: float = 0.10
+    lid_mass_kg: float = 0.15
+    site_from_front_m: float = 0.035
+    open_rad: float = math.pi / 2
+
+
+def build_box(d: BoxDims) -> tuple[list[Link], list[Joint], dict]:
+    hx, hy, w = d.depth_m / 2, d.width_m / 2, d.wall_m
+    z0, wall_h = d.stand_m, d.height_m - d.lid_m
+    zc = z0 + wall_h / 2
+    body = [
+        Part("box", (d.depth_m + 0.02, d.width_m + 0.02, d.stand_m), (0, 0, d.stand_m / 2)),
+        Part("box", (w, d.width_m, wall_h), (-hx + w / 2, 0, zc)),
+        Part("box", (w, d.width_m, wall_h), (hx - w / 2, 0, zc)),
+        Part("box", (d.depth_m - 2 * w, w, wall_h), (0, -hy + w / 2, zc)),
+        Part("box", (d.depth_m - 2 * w, w, wall_h), (0, hy - w / 2, zc)),
+    ]
+    box = Link("box", 5.0, body, (0.55, 0.4, 0.3, 1.0))
+    lid = Link("lid", d.lid_mass_kg, [Part("box", (d.depth_m, d.width_m, d.lid_m), (-hx, 0, d.lid_m / 2))],
+               (0.7, 0.55, 0.4, 1.0))
+    hinge = Joint("lid_hinge", "revolute", "box", "lid", (hx, 0, z0 + wall_h), (0, 1, 0), (0.0, 1.9),
+                  damping=0.05)
+    meta = {
+        "name": "box",
+        "fixed_base": True,
+        "self_collision": False,
+        "attach_link": "lid",
+        "attach_frame": {
+            "xyz_m": [-d.depth_m + d.site_from_front_m, 0.0, d.lid_m],
+            "rpy_rad": frame_rpy((0, 1, 0), (0, 0, 1)),
+        },
+        "site": {"kind": "face", "face_size_m": [d.width_m, 2 * d.site_from_front_m]},
+        "state": {"kind": "joint", "joint": "lid_hinge", "target": d.open_rad, "tolerance": 0.05, "unit": "rad"},
+        "dims": vars(d),
+    }
+    return [box, lid], [hinge], meta
+
+
+BUILDERS = {"bucket": (build_bucket, BucketDims), "drawer": (build_drawer, DrawerDims), "box": (build_box, BoxDims)}
+
+
+def write_object(name: str, out_dir: Path = OBJECTS_DIR) -> Path:
+    build, dims_cls = BUILDERS[name]
+    links, joints, meta = build(dims_cls())
+    folder = out_dir / name
+    folder.mkdir(parents=True, exist_ok=True)
+    urdf_path = folder / f"{name}.urdf"
+    urdf_tree(name, links, joints).write(urdf_path, encoding="unicode", xml_declaration=True)
+    (folder / "object.json").write_text(json.dumps(meta, indent=2) + "\n")
+    return urdf_path
+
+
+def main() -> None:
+    for name in BUILDERS:
+        print(write_object(name))
+
+
+if __name__ == "__main__":
+    main()

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -110,6 +111,23 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         mesh_dir=str(urdf_dir)).write_xml_string()
     tmp = out_path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_bytes(text if isinstance(text, bytes) else text.encode())
+    tmp.write_bytes(_origins_first(text))
     tmp.replace(out_path)
     return out_path
+
+
+def _origins_first(xml_text: str | bytes) -> bytes:
+    """Move each <origin> to the front of its element.
+
+    yourdfpy writes <origin> after <geometry>; PyBullet's URDF parser then places some collision
+    shapes wrongly (a bucket loaded this way was thrown off the floor), so keep the usual order.
+    """
+    root = ET.fromstring(xml_text)
+    for tag in ("visual", "collision", "inertial"):
+        for element in root.iter(tag):
+            origin = element.find("origin")
+            if origin is not None:
+                element.remove(origin)
+                element.insert(0, origin)
+    ET.indent(root)
+    return ET.tostring(root, encoding="utf-8", xml_declaration=True)

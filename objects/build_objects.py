@@ -70,6 +70,8 @@ class Joint:
     limits: tuple[float, float] = (0.0, 0.0)
     damping: float = 0.0
     friction: float = 0.0
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    effort: float = 100.0
 
 
 def link_inertial(link: Link) -> tuple[np.ndarray, np.ndarray]:
@@ -125,12 +127,12 @@ def urdf_tree(name: str, links: list[Link], joints: list[Joint]) -> ET.ElementTr
         el = ET.SubElement(robot, "joint", name=joint.name, type=joint.kind)
         ET.SubElement(el, "parent", link=joint.parent)
         ET.SubElement(el, "child", link=joint.child)
-        ET.SubElement(el, "origin", xyz=_fmt(joint.xyz), rpy="0 0 0")
+        ET.SubElement(el, "origin", xyz=_fmt(joint.xyz), rpy=_fmt(joint.rpy))
         if joint.kind != "fixed":
             ET.SubElement(el, "axis", xyz=_fmt(joint.axis))
             ET.SubElement(
                 el, "limit", lower=f"{joint.limits[0]:.6g}", upper=f"{joint.limits[1]:.6g}",
-                effort="100", velocity="3",
+                effort=f"{joint.effort:.6g}", velocity="3",
             )
             ET.SubElement(el, "dynamics", damping=f"{joint.damping:.6g}", friction=f"{joint.friction:.6g}")
     ET.indent(robot)

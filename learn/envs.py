@@ -1,0 +1,404 @@
+"""The dual-MDP environment: one design step, then 40 control steps over 5 s (paper III-A, III-B).
+
+`AdaptationEnv(EnvConfig(task, hand, design_space))` covers the six environments of the paper
+(bucket | drawer | box) x (panda | barrett), for every design space (none | primitive | handle | mesh).
+
+Episode
+    reset() -> observation with phase = 1 (design phase); nothing is simulated yet.
+    step({"design": a_D, ...})  builds the adaptation from a_D in [-1, 1]^d, attaches it to the
+        object's link with a fixed joint (a new URDF, as in the paper), places object and robot in
+        their initial state and returns reward 0. The "control" entry is ignored.
+    step({"control": a_C, ...}) x 40: a_C = [dx, dy, dz, drx, dry, drz, grip] in [-1, 1]^7; the
+        desired end-effector pose is the current one moved by (dx, dy, dz) * MAX_DP_M (world frame)
+        and turned by the rotation vector (drx, dry, drz) * MAX_DROT_RAD; grip > 0 closes the
+        gripper. A PD (position) controller tracks that pose for 0.125 s. The "design" entry is
+        ignored.
+
+Action space: Dict(design=Box(-1, 1, (max(d, 1),)), control=Box(-1, 1, (7,))); the "none" space
+takes a one-element dummy design vector. Out-of-range values are clipped (reported in
+info["clipped"]); NaN is refused with a DesignError / ValueError.
+
+Observation (flat float32 vector):
+    phase (1: design step pending, 0: control), time fraction t / 5 s, end-effector position (3, m),
+    orientation (4, xyzw), gripper command (1 closed), finger contact flags (n_fingers),
+    object base position (3, m) and orientation (4), object joint positions (n_j) and velocities
+    (n_j), the design action used (d, normalised).
+
+Reward (control steps; paper III-B), terms also in info:
+    r_obj     = -min_{p in link and adaptation} ||p_end - p||      every step
+    r_holding = 10   the first time every finger touches the link or its adaptation; the episode
+                     then switches from the approaching to the manipulation phase
+    r_target  = 100 * (d_prev - d)   in the manipulation phase, d = distance of the task state to
+                     its target. The paper prints 100 * (d - d_prev), which would punish progress;
+                     we reward progress, as its text says.
+    r_success = 100  when d <= tolerance; the episode terminates.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import trimesh
+import yourdfpy
+from scipy.spatial.transform import Rotation
+
+from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, write_adapted_urdf
+from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
+from learn.geometry import build_mesh, collision_parts
+from learn.hands import HANDS, HandError, make_hand
+from learn.objects import ObjectSpec, load_object
+from learn.sim import PhysicsConfig, Sim
+
+MAX_DP_M = 0.04
+MAX_DROT_RAD = 0.15
+HOLDING_REWARD = 10.0
+PROGRESS_WEIGHT = 100.0
+SUCCESS_REWARD = 100.0
+WORKSPACE_M = np.array([[0.10, -0.45, 0.03], [0.90, 0.45, 0.85]])
+LINK_POINTS = 400
+ADAPTATION_POINTS = 300
+
+# Robot start poses: horizontal approach toward +x with the fingers closing vertically for the
+# drawer and the bucket, from above with the fingers closing along x for the box.
+_TOWARD_X = Rotation.from_matrix(np.column_stack([(0, 1, 0), (0, 0, 1), (1, 0, 0)])).as_quat()
+_DOWN = Rotation.from_matrix(np.column_stack([(0, 1, 0), (1, 0, 0), (0, 0, -1)])).as_quat()
+
+
+@dataclass(frozen=True)
+class TaskLayout:
+    object_xyz_m: tuple[float, float, float]
+    ee_start_m: tuple[float, float, float]
+    ee_start_xyzw: tuple[float, float, float, float]
+
+
+LAYOUTS = {
+    "bucket": TaskLayout((0.60, 0.0, 0.0), (0.28, 0.0, 0.25), tuple(_TOWARD_X)),
+    "drawer": TaskLayout((0.65, 0.0, 0.0), (0.25, 0.0, 0.29), tuple(_TOWARD_X)),
+    "box": TaskLayout((0.55, 0.0, 0.0), (0.40, 0.0, 0.42), tuple(_DOWN)),
+}
+# The Barrett fingers stand 0.09 m further out than the Panda's when open: start further back.
+START_BACKOFF_M = {"panda": 0.0, "barrett": 0.09}
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything that defines an environment; serialisable to JSON for run folders."""
+
+    task: str = "box"
+    """bucket | drawer | box"""
+    hand: str = "panda"
+    """panda | barrett"""
+    design_space: str = "handle"
+    """none | primitive | handle | mesh"""
+    friction: float = 1.0
+    """Coulomb friction between adaptation and fingers (the paper's low-friction setting: 0.3)."""
+    init_noise_m: float = 0.02
+    """Uniform noise of the robot start position (per axis) and half of it on the object's x, y."""
+    control_steps: int = 40
+    episode_s: float = 5.0
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+
+    def validate(self) -> None:
+        load_object(self.task)
+        get_design_space(self.design_space)
+        if self.hand not in HANDS:
+            raise HandError(f"unknown hand {self.hand!r}; choose one of {list(HANDS)}")
+        if not (0.0 <= self.friction <= 5.0):
+            raise ValueError(f"friction must be in [0, 5], got {self.friction}")
+        if self.init_noise_m < 0:
+            raise ValueError("init_noise_m must be >= 0")
+
+    @property
+    def substeps(self) -> int:
+        return max(1, round(self.episode_s / self.control_steps / self.physics.dt_s))
+
+
+def link_surface_points(spec: ObjectSpec, link_name: str, n: int, seed: int = 0) -> np.ndarray:
+    """(n, 3) points on the collision surface of a URDF link, in the link frame (metres)."""
+    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
+    link = model.link_map[link_name]
+    pieces = []
+    for collision in link.collisions:
+        g = collision.geometry
+        if g.box is not None:
+            mesh = trimesh.creation.box(extents=g.box.size)
+        else:
+            mesh = trimesh.creation.cylinder(radius=g.cylinder.radius, height=g.cylinder.length, sections=16)
+        mesh.apply_transform(collision.origin if collision.origin is not None else np.eye(4))
+        pieces.append(mesh)
+    merged = trimesh.util.concatenate(pieces)
+    points, _ = trimesh.sample.sample_surface(merged, n, seed=seed)
+    return np.asarray(points)
+
+
+class AdaptationEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 8}
+
+    def __init__(self, config: EnvConfig = EnvConfig(), render_mode: str | None = None):
+        config.validate()
+        self.config = config
+        self.render_mode = render_mode
+        self.spec_obj = load_object(config.task)
+        self.layout = LAYOUTS[config.task]
+        self.space = get_design_space(config.design_space)
+        self.sim = Sim(config.physics)
+        self.hand = make_hand(config.hand, self.sim)
+        self._cache_dir = Path(tempfile.mkdtemp(prefix="adaptation-urdf-"))
+        self._urdf_cache: dict[str, Path] = {}
+        self._link_points = link_surface_points(self.spec_obj, self.spec_obj.attach_link, LINK_POINTS)
+        self.object_body: int | None = None
+        self.n_object_joints = 1
+        design_dim = self.space.dim
+        self.obs_dim = 2 + 3 + 4 + 1 + self.hand.n_fingers + 7 + 2 * self.n_object_joints + design_dim
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float32)
+        self.action_space = gym.spaces.Dict({
+            "design": gym.spaces.Box(-1.0, 1.0, (max(design_dim, 1),), dtype=np.float32),
+            "control": gym.spaces.Box(-1.0, 1.0, (7,), dtype=np.float32),
+        })
+        self._phase_design = True
+        self._design_action = np.zeros(design_dim)
+        self.params: Params | None = None
+
+    # ------------------------------------------------------------------ episode
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        noise = self.config.init_noise_m
+        self._ee_start = (np.asarray(self.layout.ee_start_m) + self.np_random.uniform(-noise, noise, 3))
+        self._object_xyz = np.asarray(self.layout.object_xyz_m, dtype=float).copy()
+        self._object_xyz[:2] += self.np_random.uniform(-noise / 2, noise / 2, 2)
+        self._phase_design = True
+        self._design_action = np.zeros(self.space.dim)
+        self._t = 0
+        return self._design_phase_obs(), {"phase": "design"}
+
+    def step(self, action):
+        if self._phase_design:
+            return self._design_step(action)
+        return self._control_step(action)
+
+    def _design_step(self, action):
+        raw = _entry(action, "design")
+        decoded = self.space.decode(raw[: self.space.dim] if self.space.dim else np.zeros(0))
+        self.params = decoded.params
+        self._design_action = decoded.action
+        self._load_object(decoded.params)
+        self._place_robot()
+        self._phase_design = False
+        self._manipulating = False
+        self._distance = self._task_distance()
+        info = {"phase": "control", "design": params_to_json(decoded.params),
+                "clipped": list(decoded.clipped_indices), "task_state": self.task_state()}
+        return self._obs(), 0.0, False, False, info
+
+    def _control_step(self, action):
+        a = np.asarray(_entry(action, "control"), dtype=float).reshape(-1)
+        if a.shape != (7,):
+            raise ValueError(f"control action must have 7 values, got {a.size}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"control action contains NaN or infinite values: {a.tolist()}")
+        a = np.clip(a, -1.0, 1.0)
+        state = self.hand.state()
+        target_pos = np.clip(state.position_m + a[:3] * MAX_DP_M, WORKSPACE_M[0], WORKSPACE_M[1])
+        target_rot = Rotation.from_rotvec(a[3:6] * MAX_DROT_RAD) * Rotation.from_quat(state.orientation_xyzw)
+        self.hand.command(target_pos, target_rot.as_quat(), bool(a[6] > 0.0))
+        self.sim.step(self.config.substeps)
+        self._t += 1
+        return self._evaluate()
+
+    def _evaluate(self):
+        contacts = self.finger_contacts()
+        holding = bool(contacts.all())
+        r_obj = -self.distance_to_link()
+        r_holding = 0.0
+        if holding and not self._manipulating:
+            r_holding = HOLDING_REWARD
+            self._manipulating = True
+        distance = self._task_distance()
+        r_target = PROGRESS_WEIGHT * (self._distance - distance) if self._manipulating else 0.0
+        self._distance = distance
+        success = distance <= self.spec_obj.state.tolerance
+        r_success = SUCCESS_REWARD if success else 0.0
+        reward = r_obj + r_holding + r_target + r_success
+        truncated = (not success) and self._t >= self.config.control_steps
+        info = {
+            "r_obj": r_obj, "r_holding": r_holding, "r_target": r_target, "r_success": r_success,
+            "holding": holding, "manipulating": self._manipulating, "success": bool(success),
+            "task_state": self.task_state(), "distance": distance,
+        }
+        return self._obs(contacts), float(reward), bool(success), bool(truncated), info
+
+    # ------------------------------------------------------------------ object and robot
+    def _adapted_urdf(self, params: Params) -> Path:
+        key = hashlib.sha1(json.dumps(params_to_json(params), sort_keys=True).encode()).hexdigest()[:16]
+        if key not in self._urdf_cache:
+            site = self.spec_obj.site.kind
+            mesh = build_mesh(params, site)
+            adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
+            path = write_adapted_urdf(self.spec_obj, adaptation, self._cache_dir / f"object_{key}.urdf")
+            if len(self._urdf_cache) > 256:  # a design policy samples a new design every episode
+                self._urdf_cache.clear()
+            self._urdf_cache[key] = path
+        return self._urdf_cache[key]
+
+    def load_urdf(self, urdf_path: Path) -> None:
+        """Put the object described by `urdf_path` (with or without adaptation) into the scene."""
+        p = self.sim.p
+        if self.object_body is not None:
+            p.removeBody(self.object_body)
+        flags = p.URDF_USE_INERTIA_FROM_FILE
+        if self.spec_obj.self_collision:
+            flags |= p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_INCLUDE_PARENT
+        self.object_body = p.loadURDF(str(urdf_path), self._object_xyz.tolist(), [0, 0, 0, 1],
+                                      useFixedBase=self.spec_obj.fixed_base, flags=flags)
+        names = {}
+        for j in range(p.getNumJoints(self.object_body)):
+            info = p.getJointInfo(self.object_body, j)
+            names[info[12].decode()] = j
+            names["joint:" + info[1].decode()] = j
+        self._names = names
+        self.attach_index = names[self.spec_obj.attach_link]
+        self.adaptation_index = names.get(ADAPTATION_LINK)
+        self._target_links = {self.attach_index} | ({self.adaptation_index} if self.adaptation_index else set())
+        self._moving_joints = [j for j in range(p.getNumJoints(self.object_body))
+                               if p.getJointInfo(self.object_body, j)[2] != p.JOINT_FIXED]
+        if self.adaptation_index is not None:
+            p.changeDynamics(self.object_body, self.adaptation_index, lateralFriction=self.config.friction)
+            if self.spec_obj.self_collision:  # the adaptation is rigidly part of its parent link
+                p.setCollisionFilterPair(self.object_body, self.object_body, self.attach_index,
+                                         self.adaptation_index, 0)
+        for j in self._moving_joints:  # joints are passive: no default velocity motor holding them
+            p.setJointMotorControl2(self.object_body, j, p.VELOCITY_CONTROL, force=0.0)
+        self._place_object_joints()
+
+    def _load_object(self, params: Params) -> None:
+        self.load_urdf(self._adapted_urdf(params))
+        self._adaptation_points = np.zeros((0, 3))
+        mesh = build_mesh(params, self.spec_obj.site.kind)
+        if mesh is not None:
+            pts, _ = trimesh.sample.sample_surface(mesh, ADAPTATION_POINTS, seed=0)
+            self._adaptation_points = trimesh.transform_points(pts, self.spec_obj.attach_transform())
+        self._all_points = np.vstack([self._link_points, self._adaptation_points])
+
+    def _place_object_joints(self) -> None:
+        p = self.sim.p
+        for j in self._moving_joints:
+            p.resetJointState(self.object_body, j, 0.0, 0.0)
+        rest = self.spec_obj.rest_joint
+        if rest:
+            self._settle_on_rest(self._names["joint:" + rest["name"]], rest["from_rad"], rest["to_rad"])
+
+    def _settle_on_rest(self, joint: int, from_rad: float, to_rad: float) -> None:
+        """Start the joint at the first angle from `from_rad` toward `to_rad` with no self-penetration."""
+        p = self.sim.p
+        moving = {joint} | ({self.adaptation_index} if self.adaptation_index is not None else set())
+        for angle in np.linspace(from_rad, to_rad, 200):
+            p.resetJointState(self.object_body, joint, float(angle), 0.0)
+            p.performCollisionDetection()
+            worst = min((c[8] for m in moving
+                         for c in p.getClosestPoints(self.object_body, self.object_body, 0.0, -1, m)), default=1.0)
+            if worst > -1e-4:
+                return
+        raise DesignError("no collision-free start angle for the object's joint with this design")
+
+    def _place_robot(self) -> None:
+        """Put the hand at its start pose; back it off along its approach axis if it would touch."""
+        p = self.sim.p
+        orn = np.asarray(self.layout.ee_start_xyzw)
+        approach = Rotation.from_quat(orn).as_matrix()[:, 2]
+        start = self._ee_start - approach * START_BACKOFF_M[self.config.hand]
+        for _ in range(20):
+            self.hand.reset(start, orn)
+            p.performCollisionDetection()
+            if not p.getContactPoints(self.hand.body, self.object_body):
+                return
+            start = start - approach * 0.02
+        raise DesignError("the robot cannot start clear of this adaptation")
+
+    # ------------------------------------------------------------------ measurements
+    def finger_contacts(self) -> np.ndarray:
+        return self.hand.finger_contacts(self.object_body, self._target_links)
+
+    def link_pose(self, link: int) -> tuple[np.ndarray, np.ndarray]:
+        """World pose (position, 3 x 3 rotation) of a link's URDF frame."""
+        state = self.sim.p.getLinkState(self.object_body, link, computeForwardKinematics=True)
+        return np.asarray(state[4]), Rotation.from_quat(state[5]).as_matrix()
+
+    def site_pose(self) -> np.ndarray:
+        """4 x 4 world pose of the attachment frame."""
+        pos, rot = self.link_pose(self.attach_index)
+        link = np.eye(4)
+        link[:3, :3], link[:3, 3] = rot, pos
+        return link @ self.spec_obj.attach_transform()
+
+    def distance_to_link(self) -> float:
+        pos, rot = self.link_pose(self.attach_index)
+        world = self._all_points @ rot.T + pos
+        return float(np.min(np.linalg.norm(world - self.hand.state().position_m, axis=1)))
+
+    def task_state(self) -> float:
+        state = self.spec_obj.state
+        if state.kind == "joint":
+            return float(self.sim.p.getJointState(self.object_body, self._names["joint:" + state.joint])[0])
+        pos, rot = self.link_pose(self._names[state.link])
+        return float((rot @ np.asarray(state.point_m) + pos)[2])
+
+    def _task_distance(self) -> float:
+        # The state grows toward its target; overshooting counts as reaching it.
+        return max(self.spec_obj.state.target - self.task_state(), 0.0)
+
+    # ------------------------------------------------------------------ observations
+    def _obs(self, contacts: np.ndarray | None = None) -> np.ndarray:
+        p = self.sim.p
+        hand = self.hand.state()
+        if contacts is None:
+            contacts = self.finger_contacts()
+        base_pos, base_orn = p.getBasePositionAndOrientation(self.object_body)
+        joints = p.getJointStates(self.object_body, self._moving_joints)
+        obs = np.concatenate([
+            [0.0, self._t / self.config.control_steps], hand.position_m, hand.orientation_xyzw,
+            [float(hand.gripper_closed)], contacts.astype(float), base_pos, base_orn,
+            [j[0] for j in joints], [j[1] for j in joints], self._design_action,
+        ])
+        return obs.astype(np.float32)
+
+    def _design_phase_obs(self) -> np.ndarray:
+        obs = np.zeros(self.obs_dim, dtype=np.float32)
+        obs[0] = 1.0
+        obs[2:5] = self._ee_start
+        obs[5:9] = self.layout.ee_start_xyzw
+        k = 10 + self.hand.n_fingers
+        obs[k:k + 3] = self._object_xyz
+        obs[k + 6] = 1.0  # identity quaternion, xyzw
+        return obs
+
+    # ------------------------------------------------------------------ rendering
+    def render(self, width: int = 480, height: int = 360) -> np.ndarray | None:
+        if self.object_body is None:
+            return None
+        p = self.sim.p
+        target = self._object_xyz + np.array([-0.1, 0.0, 0.2])
+        view = p.computeViewMatrixFromYawPitchRoll(target.tolist(), 1.0, -150.0, -25.0, 0.0, 2)
+        proj = p.computeProjectionMatrixFOV(50.0, width / height, 0.05, 5.0)
+        _, _, rgba, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER)
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+
+    def close(self):
+        if getattr(self, "sim", None) is not None:
+            self.sim.close()
+            self.sim = None
+        shutil.rmtree(getattr(self, "_cache_dir", ""), ignore_errors=True)
+
+
+def _entry(action, key: str):
+    if isinstance(action, dict):
+        if key not in action:
+            raise ValueError(f"this step expects an action with a {key!r} entry")
+        return action[key]
+    raise ValueError(f"actions are dicts with 'design' and 'control' entries, got {type(action).__name__}")

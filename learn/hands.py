@@ -1,0 +1,198 @@
+"""End effectors: the Franka Panda (parallel-jaw gripper on its 7-DoF arm) and a Barrett-like hand.
+
+Both take the same command each control step: a desired end-effector pose (world frame, metres and
+an xyzw quaternion) and a binary gripper command, and both report per-finger contact flags. The
+end-effector point is the Panda's grasp target (0.105 m past the hand) and, for the Barrett hand,
+the point between its closed fingertips (0.05 m above the palm).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from learn.sim import Sim
+from objects.build_barrett import FINGERS, PALM_HEIGHT_M
+from objects.build_objects import OBJECTS_DIR
+
+HANDS = ("panda", "barrett")
+FINGER_FRICTION = 1.0  # PyBullet multiplies the two bodies' coefficients; the adaptation sets the product
+
+
+class HandError(ValueError):
+    """An unknown hand."""
+
+
+@dataclass
+class HandState:
+    position_m: np.ndarray  # (3,)
+    orientation_xyzw: np.ndarray  # (4,)
+    gripper_closed: bool
+
+
+class Hand:
+    name: str
+    n_fingers: int
+
+    def __init__(self, sim: Sim):
+        self.sim = sim
+        self.closed = False
+
+    def finger_links(self) -> list[tuple[int, ...]]:
+        raise NotImplementedError
+
+    def finger_contacts(self, body: int, links: set[int]) -> np.ndarray:
+        """(n_fingers,) flags: does each finger touch any of `links` of `body`?"""
+        flags = np.zeros(self.n_fingers, dtype=bool)
+        fingers = self.finger_links()
+        for contact in self.sim.p.getContactPoints(bodyA=self.body, bodyB=body):
+            link_a, link_b = contact[3], contact[4]
+            if link_b in links:
+                for i, finger in enumerate(fingers):
+                    if link_a in finger:
+                        flags[i] = True
+        return flags
+
+
+class PandaHand(Hand):
+    """The Panda arm from pybullet_data, driven by inverse kinematics and joint PD (position) control.
+
+    PyBullet ignores the finger <mimic>, so a gear constraint (ratio -1) couples the two fingers.
+    """
+
+    name = "panda"
+    n_fingers = 2
+    ARM = list(range(7))
+    FINGER_JOINTS = (9, 10)
+    EE_LINK = 11  # panda_grasptarget
+    ARM_FORCES_N_M = [87.0] * 4 + [12.0] * 3
+    GRIP_FORCE_N = 40.0
+    OPEN_M = 0.04
+    REST = [0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785]
+
+    def __init__(self, sim: Sim):
+        super().__init__(sim)
+        p = sim.p
+        self.body = p.loadURDF("franka_panda/panda.urdf", useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE)
+        gear = p.createConstraint(self.body, 9, self.body, 10, p.JOINT_GEAR, [1, 0, 0], [0, 0, 0], [0, 0, 0])
+        p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50)
+        info = [p.getJointInfo(self.body, j) for j in self.ARM]
+        self.lower = [i[8] for i in info]
+        self.upper = [i[9] for i in info]
+        self.ranges = [u - lo for lo, u in zip(self.lower, self.upper)]
+        for link in self.FINGER_JOINTS:
+            p.changeDynamics(self.body, link, lateralFriction=FINGER_FRICTION)
+
+    def finger_links(self):
+        return [(9,), (10,)]
+
+    def reset(self, position_m, orientation_xyzw) -> None:
+        """Teleport the arm to joint angles that put the grasp target at the given pose, gripper open."""
+        p = self.sim.p
+        q = list(self.REST)
+        for _ in range(8):
+            for j, angle in zip(self.ARM, q):
+                p.resetJointState(self.body, j, angle)
+            q = list(self._ik(position_m, orientation_xyzw, rest=q))
+        for j, angle in zip(self.ARM, q):
+            p.resetJointState(self.body, j, angle)
+        for j in self.FINGER_JOINTS:
+            p.resetJointState(self.body, j, self.OPEN_M)
+        self.closed = False
+        self.command(position_m, orientation_xyzw, False, q=q)
+
+    def _ik(self, position_m, orientation_xyzw, rest):
+        p = self.sim.p
+        return p.calculateInverseKinematics(
+            self.body, self.EE_LINK, list(position_m), list(orientation_xyzw),
+            lowerLimits=self.lower, upperLimits=self.upper, jointRanges=self.ranges, restPoses=rest,
+            maxNumIterations=30, residualThreshold=1e-4,
+        )[:7]
+
+    def command(self, position_m, orientation_xyzw, close: bool, q=None) -> None:
+        p = self.sim.p
+        if q is None:
+            q = self._ik(position_m, orientation_xyzw, rest=self.REST)
+        p.setJointMotorControlArray(self.body, self.ARM, p.POSITION_CONTROL, targetPositions=q,
+                                    forces=self.ARM_FORCES_N_M)
+        self.closed = bool(close)
+        target = 0.0 if close else self.OPEN_M
+        p.setJointMotorControlArray(self.body, list(self.FINGER_JOINTS), p.POSITION_CONTROL,
+                                    targetPositions=[target, target], forces=[self.GRIP_FORCE_N] * 2)
+
+    def state(self) -> HandState:
+        link = self.sim.p.getLinkState(self.body, self.EE_LINK, computeForwardKinematics=True)
+        return HandState(np.asarray(link[4]), np.asarray(link[5]), self.closed)
+
+
+class BarrettHand(Hand):
+    """The BH8-like hand of `objects/barrett`, floating: a fixed constraint to the world carries the palm.
+
+    The spread joint is held at 0 (the two spread fingers face the fixed one), so the hand closes
+    like a wide three-finger gripper; the gripper command drives the proximal joints to 0 or
+    CLOSED_RAD and the distal joints to a third of that.
+    """
+
+    name = "barrett"
+    n_fingers = 3
+    EE_OFFSET_M = PALM_HEIGHT_M + 0.05
+    CLOSED_RAD = 2.2
+    CARRY_FORCE_N = 400.0
+    FLEX_FORCE_N_M = 8.0
+
+    def __init__(self, sim: Sim):
+        super().__init__(sim)
+        p = sim.p
+        self.body = p.loadURDF(str(OBJECTS_DIR / "barrett" / "barrett_hand.urdf"), basePosition=[0, 0, 1])
+        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        self.spread = [names[f"{f}_spread"] for f in FINGERS]
+        self.proximal = [names[f"{f}_flex"] for f in FINGERS]
+        self.distal = [names[f"{f}_tip"] for f in FINGERS]
+        self._fingers = [(names[f"{f}_flex"], names[f"{f}_tip"]) for f in FINGERS]
+        for link in self.proximal + self.distal:
+            p.changeDynamics(self.body, link, lateralFriction=FINGER_FRICTION)
+        self.carrier = p.createConstraint(self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], [0, 0, 1])
+
+    def finger_links(self):
+        return self._fingers
+
+    def _palm_pose(self, position_m, orientation_xyzw):
+        rot = np.asarray(self.sim.p.getMatrixFromQuaternion(orientation_xyzw)).reshape(3, 3)
+        return np.asarray(position_m) - rot[:, 2] * self.EE_OFFSET_M
+
+    def reset(self, position_m, orientation_xyzw) -> None:
+        p = self.sim.p
+        palm = self._palm_pose(position_m, orientation_xyzw)
+        p.resetBasePositionAndOrientation(self.body, palm.tolist(), list(orientation_xyzw))
+        p.resetBaseVelocity(self.body, [0, 0, 0], [0, 0, 0])
+        for j in self.spread + self.proximal + self.distal:
+            p.resetJointState(self.body, j, 0.0)
+        self.command(position_m, orientation_xyzw, False)
+
+    def command(self, position_m, orientation_xyzw, close: bool) -> None:
+        p = self.sim.p
+        palm = self._palm_pose(position_m, orientation_xyzw)
+        p.changeConstraint(self.carrier, palm.tolist(), list(orientation_xyzw), maxForce=self.CARRY_FORCE_N)
+        self.closed = bool(close)
+        flex = self.CLOSED_RAD if close else 0.0
+        p.setJointMotorControlArray(self.body, self.spread, p.POSITION_CONTROL, targetPositions=[0.0] * 3,
+                                    forces=[5.0] * 3)
+        p.setJointMotorControlArray(self.body, self.proximal, p.POSITION_CONTROL, targetPositions=[flex] * 3,
+                                    forces=[self.FLEX_FORCE_N_M] * 3)
+        p.setJointMotorControlArray(self.body, self.distal, p.POSITION_CONTROL, targetPositions=[flex / 3] * 3,
+                                    forces=[self.FLEX_FORCE_N_M / 2] * 3)
+
+    def state(self) -> HandState:
+        p = self.sim.p
+        pos, orn = p.getBasePositionAndOrientation(self.body)
+        rot = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return HandState(np.asarray(pos) + rot[:, 2] * self.EE_OFFSET_M, np.asarray(orn), self.closed)
+
+
+def make_hand(name: str, sim: Sim) -> Hand:
+    if name == "panda":
+        return PandaHand(sim)
+    if name == "barrett":
+        return BarrettHand(sim)
+    raise HandError(f"unknown hand {name!r}; choose one of {list(HANDS)}")

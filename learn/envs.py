@@ -65,10 +65,17 @@ WORKSPACE_M = np.array([[0.10, -0.45, 0.03], [0.90, 0.45, 0.85]])
 LINK_POINTS = 400
 ADAPTATION_POINTS = 300
 
-# Robot start poses: horizontal approach toward +x with the fingers closing vertically for the
-# drawer and the bucket, from above with the fingers closing along x for the box.
-_TOWARD_X = Rotation.from_matrix(np.column_stack([(0, 1, 0), (0, 0, 1), (1, 0, 0)])).as_quat()
-_DOWN = Rotation.from_matrix(np.column_stack([(0, 1, 0), (1, 0, 0), (0, 0, -1)])).as_quat()
+# Robot start poses (the Panda's IK is exact for these hand orientations over the workspace):
+# from above with the fingers closing along x (box lid) or along y (drawer knob), and pitched 45 deg
+# down toward the bucket so that one finger can reach behind the dropped bail.
+def _frame(x_axis, y_axis, z_axis) -> tuple[float, ...]:
+    return tuple(Rotation.from_matrix(np.column_stack([x_axis, y_axis, z_axis])).as_quat())
+
+
+_S = np.sqrt(0.5)
+DOWN_FINGERS_X = _frame((0, 1, 0), (1, 0, 0), (0, 0, -1))
+DOWN_FINGERS_Y = _frame((-1, 0, 0), (0, 1, 0), (0, 0, -1))
+PITCHED_45 = _frame((0, -1, 0), (-_S, 0, -_S), (_S, 0, -_S))
 
 
 @dataclass(frozen=True)
@@ -79,9 +86,9 @@ class TaskLayout:
 
 
 LAYOUTS = {
-    "bucket": TaskLayout((0.60, 0.0, 0.0), (0.28, 0.0, 0.25), tuple(_TOWARD_X)),
-    "drawer": TaskLayout((0.65, 0.0, 0.0), (0.25, 0.0, 0.29), tuple(_TOWARD_X)),
-    "box": TaskLayout((0.55, 0.0, 0.0), (0.40, 0.0, 0.42), tuple(_DOWN)),
+    "bucket": TaskLayout((0.68, 0.0, 0.0), (0.42, 0.0, 0.36), PITCHED_45),
+    "drawer": TaskLayout((0.82, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_Y),
+    "box": TaskLayout((0.62, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_X),
 }
 # The Barrett fingers stand 0.09 m further out than the Panda's when open: start further back.
 START_BACKOFF_M = {"panda": 0.0, "barrett": 0.09}

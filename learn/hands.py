@@ -69,7 +69,7 @@ class PandaHand(Hand):
     ARM_FORCES_N_M = [87.0] * 4 + [12.0] * 3
     GRIP_FORCE_N = 40.0
     OPEN_M = 0.04
-    REST = [0.0, -0.6, 0.0, -2.4, 0.0, 1.8, 0.785]
+    SEED = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.785]  # elbow up, hand down: reset's IK starts here
 
     def __init__(self, sim: Sim):
         super().__init__(sim)
@@ -80,7 +80,6 @@ class PandaHand(Hand):
         info = [p.getJointInfo(self.body, j) for j in self.ARM]
         self.lower = [i[8] for i in info]
         self.upper = [i[9] for i in info]
-        self.ranges = [u - lo for lo, u in zip(self.lower, self.upper)]
         for link in self.FINGER_JOINTS:
             p.changeDynamics(self.body, link, lateralFriction=FINGER_FRICTION)
 
@@ -90,30 +89,32 @@ class PandaHand(Hand):
     def reset(self, position_m, orientation_xyzw) -> None:
         """Teleport the arm to joint angles that put the grasp target at the given pose, gripper open."""
         p = self.sim.p
-        q = list(self.REST)
-        for _ in range(8):
+        q = list(self.SEED)
+        for _ in range(10):
             for j, angle in zip(self.ARM, q):
                 p.resetJointState(self.body, j, angle)
-            q = list(self._ik(position_m, orientation_xyzw, rest=q))
-        for j, angle in zip(self.ARM, q):
-            p.resetJointState(self.body, j, angle)
+            q = self._ik(position_m, orientation_xyzw)
         for j in self.FINGER_JOINTS:
             p.resetJointState(self.body, j, self.OPEN_M)
         self.closed = False
         self.command(position_m, orientation_xyzw, False, q=q)
 
-    def _ik(self, position_m, orientation_xyzw, rest):
-        p = self.sim.p
-        return p.calculateInverseKinematics(
+    def _ik(self, position_m, orientation_xyzw) -> list[float]:
+        """Joint angles for the pose, found from the arm's current angles and clipped to the limits.
+
+        PyBullet's null-space IK ignores the limits near the base and jumps between branches, so the
+        local solve from the current state (continuous from step to step) is used instead.
+        """
+        q = self.sim.p.calculateInverseKinematics(
             self.body, self.EE_LINK, list(position_m), list(orientation_xyzw),
-            lowerLimits=self.lower, upperLimits=self.upper, jointRanges=self.ranges, restPoses=rest,
-            maxNumIterations=30, residualThreshold=1e-4,
+            maxNumIterations=50, residualThreshold=1e-5,
         )[:7]
+        return list(np.clip(q, self.lower, self.upper))
 
     def command(self, position_m, orientation_xyzw, close: bool, q=None) -> None:
         p = self.sim.p
         if q is None:
-            q = self._ik(position_m, orientation_xyzw, rest=self.REST)
+            q = self._ik(position_m, orientation_xyzw)
         p.setJointMotorControlArray(self.body, self.ARM, p.POSITION_CONTROL, targetPositions=q,
                                     forces=self.ARM_FORCES_N_M)
         self.closed = bool(close)

@@ -1,0 +1,118 @@
+"""Scripted demonstrations: waypoints, not learning, to show each task is solvable in simulation.
+
+Each script reads the adaptation's pose from the environment after the design step and drives the
+end effector through pre-grasp, approach, close and a task motion (pull, lift along the lid's arc,
+swing the bail up and lift), always through the environment's own control action (deltas clipped to
+[-1, 1]), so a demonstration obeys exactly the limits a learned policy has.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv
+
+# Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
+DEMO_DESIGNS: dict[str, tuple[str, Params]] = {
+    "drawer": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.03, length_m=0.07)),
+    "box": ("handle", HandleParams(r_major_m=0.05, r_minor_m=0.008)),
+    "bucket": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.04, length_m=0.08)),
+}
+
+
+@dataclass
+class DemoResult:
+    success: bool
+    steps: int
+    episode_return: float
+    final_state: float
+
+
+def grasp_offset_m(params: Params, site_kind: str) -> float:
+    """How far along the site normal to hold the adaptation (metres): near its outer end."""
+    if isinstance(params, PrimitiveParams):
+        return max(params.length_m - 0.015, 0.0) if site_kind == "face" else 0.0
+    if isinstance(params, HandleParams):
+        return params.r_major_m
+    if isinstance(params, MeshParams):
+        return 0.5 * params.scale_m if site_kind == "face" else 0.0
+    assert isinstance(params, NoneParams)
+    return 0.0
+
+
+def action_toward(env: AdaptationEnv, position_m, rotation: Rotation | None, close: bool) -> np.ndarray:
+    state = env.hand.state()
+    dp = (np.asarray(position_m) - state.position_m) / MAX_DP_M
+    if rotation is None:
+        drot = np.zeros(3)
+    else:
+        drot = (rotation * Rotation.from_quat(state.orientation_xyzw).inv()).as_rotvec() / MAX_DROT_RAD
+    return np.clip(np.concatenate([dp, drot, [1.0 if close else -1.0]]), -1.0, 1.0)
+
+
+def run_demo(env: AdaptationEnv, design_action, seed: int = 0) -> DemoResult:
+    """Run one scripted episode with the given design action."""
+    env.reset(seed=seed)
+    _, _, _, _, info = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
+                                 else np.zeros(1)})
+    site = env.site_pose()
+    normal, origin = site[:3, 2], site[:3, 3]
+    grasp = origin + normal * grasp_offset_m(env.params, env.spec_obj.site.kind)
+    start_rot = Rotation.from_quat(env.hand.state().orientation_xyzw)
+    approach = start_rot.as_matrix()[:, 2]
+    plan = [(grasp - approach * 0.10, False, 8), (grasp, False, 6), (grasp, True, 3)]
+    total, steps = 0.0, 0
+    for target, close, n in plan:
+        for _ in range(n):
+            _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, start_rot, close)})
+            total, steps = total + reward, steps + 1
+            if terminated or truncated:
+                return DemoResult(bool(info["success"]), steps, total, info["task_state"])
+    motion = TASK_MOTIONS[env.config.task]
+    while True:
+        target, rotation = motion(env, start_rot)
+        _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
+        total, steps = total + reward, steps + 1
+        if terminated or truncated:
+            return DemoResult(bool(info["success"]), steps, total, info["task_state"])
+
+
+def _pull_drawer(env: AdaptationEnv, start_rot: Rotation):
+    state = env.hand.state()
+    return state.position_m + env.site_pose()[:3, 2] * MAX_DP_M, start_rot
+
+
+def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_rot: Rotation):
+    """Carry the hand around a joint axis: the grasp point turned `step_rad` further, hand turned with it."""
+    p = env.sim.p
+    j = env._names["joint:" + joint_name]
+    # A URDF joint's frame is its child link's frame: the pivot and axis come from the child's pose.
+    pivot, child_rot = env.link_pose(j)
+    axis_local = np.asarray(p.getJointInfo(env.object_body, j)[13])  # jointAxis
+    axis = child_rot @ axis_local
+    angle = p.getJointState(env.object_body, j)[0]
+    turn = Rotation.from_rotvec(axis * step_rad)
+    hand = env.hand.state().position_m
+    return pivot + turn.apply(hand - pivot), Rotation.from_rotvec(axis * angle) * start_rot
+
+
+def _open_lid(env: AdaptationEnv, start_rot: Rotation):
+    # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
+    # orientation and lets the handle's bar roll between the fingers.
+    target, _ = _rotate_about(env, "lid_hinge", 0.5, start_rot)
+    return target, start_rot
+
+
+def _lift_bucket(env: AdaptationEnv, start_rot: Rotation):
+    angle = env.sim.p.getJointState(env.object_body, env._names["joint:bail_pivot"])[0]
+    if angle < -0.15:  # swing the bail up toward upright first
+        target, _ = _rotate_about(env, "bail_pivot", 0.35, start_rot)
+        return target, start_rot
+    return env.hand.state().position_m + np.array([0.0, 0.0, MAX_DP_M]), start_rot
+
+
+TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}

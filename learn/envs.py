@@ -192,7 +192,8 @@ class AdaptationEnv(gym.Env):
 
     def _design_step(self, action):
         raw = _entry(action, "design")
-        decoded = self.space.decode(raw[: self.space.dim] if self.space.dim else np.zeros(0))
+        # "none" has no design vector: its one-element placeholder is ignored.
+        decoded = self.space.decode(raw if self.space.dim else np.zeros(0))
         self.params = decoded.params
         self._design_action = decoded.action
         self._load_object(decoded.params)

@@ -1,0 +1,115 @@
+"""`learn ...`: the simulation side's command line (render a design, run a scripted demonstration).
+
+Library errors (unknown names, bad design vectors) become a one-line message and exit code 2.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import click
+import numpy as np
+
+from learn.design_spaces import DESIGN_SPACES, DesignError
+from learn.hands import HANDS, HandError
+from learn.objects import TASKS, ObjectError
+
+
+def _fail(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(2)
+
+
+def _save_png(image: np.ndarray, out: Path) -> None:
+    """Write atomically so a failed render never leaves a truncated PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}.png")
+    plt.imsave(tmp, image)
+    tmp.replace(out)
+
+
+def _parse_vector(text: str) -> list[float]:
+    try:
+        values = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise DesignError(f"--params must be a JSON list of numbers, e.g. '[0.1, -0.3]': {exc}") from None
+    if not isinstance(values, list) or not all(isinstance(v, (int, float)) for v in values):
+        raise DesignError("--params must be a JSON list of numbers, e.g. '[0.1, -0.3]'")
+    return [float(v) for v in values]
+
+
+@click.group()
+def main() -> None:
+    """Learn adaptations and their use in simulation."""
+
+
+@main.command()
+@click.option("--task", type=click.Choice(TASKS), default="box", show_default=True)
+@click.option("--hand", type=click.Choice(HANDS), default="panda", show_default=True)
+@click.option("--design", "design_space", type=click.Choice(sorted(DESIGN_SPACES)), default="handle",
+              show_default=True)
+@click.option("--params", "params_text", default=None,
+              help="Normalised design vector in [-1, 1]^d as JSON (default: the space's centre).")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), required=True)
+def render(task, hand, design_space, params_text, out):
+    """Render the scene with an adaptation to a PNG (headless TinyRenderer)."""
+    from learn.envs import AdaptationEnv, EnvConfig
+
+    try:
+        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design_space, init_noise_m=0.0))
+        dim = env.space.dim
+        action = _parse_vector(params_text) if params_text is not None else [0.0] * dim
+        env.reset(seed=0)
+        _, _, _, _, info = env.step({"design": np.asarray(action) if dim else np.zeros(1)})
+        image = env.render(width=640, height=480)
+        env.close()
+    except (DesignError, ObjectError, HandError, ValueError) as exc:
+        _fail(str(exc))
+    _save_png(image, out)
+    if info["clipped"]:
+        click.echo(f"note: design entries {info['clipped']} were outside [-1, 1] and were clipped")
+    click.echo(f"{task}/{hand}/{design_space}: {json.dumps(info['design'])}")
+    click.echo(f"wrote {out}")
+
+
+@main.command()
+@click.option("--task", type=click.Choice(TASKS), default="drawer", show_default=True)
+@click.option("--no-adaptation", is_flag=True, help="Run the same script on the bare object.")
+@click.option("--episodes", type=click.IntRange(1, 100), default=3, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Also write a PNG of the last episode's final state.")
+def demo(task, no_adaptation, episodes, out):
+    """Run the scripted Panda demonstration with its hand-picked adaptation and report success."""
+    from learn.demos import DEMO_DESIGNS, run_demo
+    from learn.design_spaces import get_design_space
+    from learn.envs import AdaptationEnv, EnvConfig
+
+    space_name, params = DEMO_DESIGNS[task]
+    if no_adaptation:
+        space_name = "none"
+    space = get_design_space(space_name)
+    action = space.encode(params) if space_name != "none" else []
+    env = AdaptationEnv(EnvConfig(task=task, hand="panda", design_space=space_name))
+    wins = 0
+    for seed in range(episodes):
+        result = run_demo(env, action, seed=seed)
+        wins += result.success
+        click.echo(f"episode {seed}: success={result.success} steps={result.steps} "
+                   f"return={result.episode_return:.1f} state={result.final_state:.3f}")
+    if out is not None:
+        _save_png(env.render(width=640, height=480), out)
+        click.echo(f"wrote {out}")
+    env.close()
+    click.echo(f"{task} ({space_name}): {wins}/{episodes} successful")
+
+
+if __name__ == "__main__":
+    main()

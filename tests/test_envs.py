@@ -1,0 +1,134 @@
+import pickle  # noqa: F401  (environments hold a simulator client and are rebuilt, not pickled)
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from learn.design_spaces import DesignError, get_design_space
+from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
+from learn.hands import HANDS
+from learn.objects import TASKS
+
+SIX = [(t, h) for t in TASKS for h in HANDS]
+
+
+def design_action(env, rng):
+    return rng.uniform(-1, 1, max(env.space.dim, 1))
+
+
+@pytest.mark.parametrize("task,hand", SIX)
+def test_each_environment_resets_and_steps_with_every_design_space(task, hand):
+    rng = np.random.default_rng(0)
+    for space in ("none", "primitive", "handle", "mesh"):
+        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space))
+        obs, _ = env.reset(seed=0)
+        assert obs[0] == 1.0 and obs.shape == env.observation_space.shape
+        obs, reward, terminated, truncated, info = env.step({"design": design_action(env, rng)})
+        assert reward == 0.0 and obs[0] == 0.0 and not terminated
+        # No penetration at the start, whatever the design.
+        p = env.sim.p
+        p.performCollisionDetection()
+        assert all(c[8] > -1e-3 for c in p.getContactPoints(env.hand.body, env.object_body))
+        for _ in range(3):
+            obs, reward, terminated, truncated, info = env.step({"control": rng.uniform(-1, 1, 7)})
+            assert np.all(np.isfinite(obs)) and reward <= HOLDING_REWARD + SUCCESS_REWARD + 100
+            assert set(info) >= {"r_obj", "r_holding", "r_target", "r_success", "success"}
+        env.close()
+
+
+@pytest.mark.parametrize("hand", HANDS)
+def test_gymnasium_env_checker_passes(hand):
+    env = AdaptationEnv(EnvConfig(task="drawer", hand=hand, design_space="primitive"))
+    check_env(env, skip_render_check=True)
+    env.close()
+
+
+def test_episode_is_a_design_step_then_forty_control_steps():
+    env = AdaptationEnv(EnvConfig(task="drawer", design_space="handle"))
+    env.reset(seed=1)
+    env.step({"design": np.zeros(2)})
+    steps, done = 0, False
+    while not done:
+        _, reward, terminated, truncated, info = env.step({"control": np.zeros(7)})
+        steps += 1
+        done = terminated or truncated
+        assert info["r_obj"] == pytest.approx(reward - info["r_holding"] - info["r_target"] - info["r_success"])
+        assert info["r_obj"] <= 0.0
+    assert steps == 40 and truncated and not info["success"]
+    env.close()
+
+
+def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
+    from learn.demos import DEMO_DESIGNS, action_toward, grasp_offset_m, TASK_MOTIONS
+    from scipy.spatial.transform import Rotation
+
+    space, params = DEMO_DESIGNS["drawer"]
+    env = AdaptationEnv(EnvConfig(task="drawer", design_space=space))
+    env.reset(seed=0)
+    env.step({"design": get_design_space(space).encode(params)})
+    site = env.site_pose()
+    grasp = site[:3, 3] + site[:3, 2] * grasp_offset_m(env.params, "face")
+    rot = Rotation.from_quat(env.hand.state().orientation_xyzw)
+    plan = [(grasp - rot.as_matrix()[:, 2] * 0.1, False)] * 8 + [(grasp, False)] * 6 + [(grasp, True)] * 3
+    holding_paid, infos = 0.0, []
+    terminated = truncated = False
+    for target, close in plan:
+        _, _, terminated, truncated, info = env.step({"control": action_toward(env, target, rot, close)})
+        infos.append(info)
+    while not (terminated or truncated):
+        target, rotation = TASK_MOTIONS["drawer"](env, rot)
+        _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
+        infos.append(info)
+    holding_paid = sum(i["r_holding"] for i in infos)
+    assert holding_paid == HOLDING_REWARD
+    assert terminated and infos[-1]["success"] and infos[-1]["r_success"] == SUCCESS_REWARD
+    assert sum(i["r_success"] for i in infos) == SUCCESS_REWARD
+    # Progress is paid as distance reduction: the sum of r_target is 100 x the state's gain.
+    assert sum(i["r_target"] for i in infos) == pytest.approx(100 * 0.15, abs=100 * 0.015)
+    env.close()
+
+
+def test_same_seed_gives_the_same_episode():
+    def rollout():
+        env = AdaptationEnv(EnvConfig(task="bucket", hand="panda", design_space="primitive"))
+        rng = np.random.default_rng(5)
+        obs, _ = env.reset(seed=11)
+        trace = [obs]
+        obs, *_ = env.step({"design": rng.uniform(-1, 1, 3)})
+        trace.append(obs)
+        for _ in range(10):
+            obs, reward, *_ = env.step({"control": rng.uniform(-1, 1, 7)})
+            trace.append(np.append(obs, reward))
+        env.close()
+        return np.concatenate(trace)
+
+    np.testing.assert_array_equal(rollout(), rollout())
+
+
+def test_bad_actions_get_clear_errors():
+    env = AdaptationEnv(EnvConfig(task="box", design_space="handle"))
+    env.reset(seed=0)
+    with pytest.raises(DesignError, match="NaN"):
+        env.step({"design": np.array([np.nan, 0.0])})
+    with pytest.raises(DesignError, match="takes 2 values"):
+        env.step({"design": np.zeros(3)})
+    _, _, _, _, info = env.step({"design": np.array([2.0, 0.0])})
+    assert info["clipped"] == [0]
+    with pytest.raises(ValueError, match="NaN"):
+        env.step({"control": np.full(7, np.nan)})
+    env.close()
+
+
+def test_unknown_names_are_refused_with_the_choices():
+    with pytest.raises(ValueError, match="choose one of"):
+        AdaptationEnv(EnvConfig(hand="shadow"))
+    with pytest.raises(ValueError, match="choose one of"):
+        AdaptationEnv(EnvConfig(task="fridge"))
+
+
+def test_low_friction_option_reaches_the_adaptation_link():
+    env = AdaptationEnv(EnvConfig(task="box", design_space="handle", friction=0.3))
+    env.reset(seed=0)
+    env.step({"design": np.zeros(2)})
+    assert env.sim.p.getDynamicsInfo(env.object_body, env.adaptation_index)[1] == pytest.approx(0.3)
+    env.close()

@@ -86,8 +86,14 @@ def design_from_json(data: dict) -> Design:
         raise DesignFileError(f"params do not match what the action decodes to: {params_to_json(decoded)}")
     spec = load_object(str(data["task"]))
     _check_site_matches(data, spec)
-    return Design(task=spec.name, hand=str(data["hand"]), design_space=space.name,
-                  action=tuple(action), params=params, spec=spec)
+    return Design(
+        task=spec.name,
+        hand=str(data["hand"]),
+        design_space=space.name,
+        action=tuple(action),
+        params=params,
+        spec=spec,
+    )
 
 
 def design_to_json(task: str, hand: str, params: Params, action=None) -> dict:
@@ -101,8 +107,12 @@ def design_to_json(task: str, hand: str, params: Params, action=None) -> dict:
     if spec.site.rod_radius_m is not None:
         site["rod_radius_m"] = spec.site.rod_radius_m
     return {
-        "format": DESIGN_FORMAT, "task": task, "hand": hand, "design_space": space.name,
-        "action": [float(a) for a in action], "params": params_to_json(params),
+        "format": DESIGN_FORMAT,
+        "task": task,
+        "hand": hand,
+        "design_space": space.name,
+        "action": [float(a) for a in action],
+        "params": params_to_json(params),
         "attach_link": spec.attach_link,
         "attach_frame": {"xyz_m": list(spec.attach_xyz_m), "rpy_rad": list(spec.attach_rpy_rad)},
         "site": site,
@@ -144,22 +154,30 @@ def _params_close(a: Params, b: Params) -> bool:
 
 def _check_site_matches(data: dict, spec: ObjectSpec) -> None:
     if data["attach_link"] != spec.attach_link:
-        raise DesignFileError(f"attach_link {data['attach_link']!r} is not the {spec.name} site {spec.attach_link!r}")
+        raise DesignFileError(
+            f"attach_link {data['attach_link']!r} is not the {spec.name} site {spec.attach_link!r}"
+        )
     frame = data["attach_frame"]
     if not isinstance(frame, dict) or set(frame) != {"xyz_m", "rpy_rad"}:
         raise DesignFileError("attach_frame must be {'xyz_m': [3], 'rpy_rad': [3]}")
     for key, expected in (("xyz_m", spec.attach_xyz_m), ("rpy_rad", spec.attach_rpy_rad)):
         got = _finite_vector(frame[key], f"attach_frame.{key}")
         if got.shape != (3,) or not np.allclose(got, expected, atol=1e-6):
-            raise DesignFileError(f"attach_frame.{key} {got.tolist()} differs from the {spec.name} object's {list(expected)}")
+            raise DesignFileError(
+                f"attach_frame.{key} {got.tolist()} differs from the {spec.name} object's {list(expected)}"
+            )
     site = data["site"]
     if not isinstance(site, dict) or site.get("kind") != spec.site.kind:
         raise DesignFileError(f"site {site!r} is not the {spec.name} object's {spec.site.kind} site")
     if spec.site.kind == "face":
         got = _finite_vector(site.get("face_size_m", []), "site.face_size_m")
         if got.shape != (2,) or not np.allclose(got, spec.site.face_size_m, atol=1e-6):
-            raise DesignFileError(f"site.face_size_m {got.tolist()} differs from {list(spec.site.face_size_m)}")
+            raise DesignFileError(
+                f"site.face_size_m {got.tolist()} differs from {list(spec.site.face_size_m)}"
+            )
     else:
         radius = site.get("rod_radius_m")
-        if not isinstance(radius, (int, float)) or not math.isclose(radius, spec.site.rod_radius_m, abs_tol=1e-9):
+        if not isinstance(radius, (int, float)) or not math.isclose(
+            radius, spec.site.rod_radius_m, abs_tol=1e-9
+        ):
             raise DesignFileError(f"site.rod_radius_m {radius!r} differs from {spec.site.rod_radius_m}")

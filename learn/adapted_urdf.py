@@ -88,7 +88,10 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     urdf_dir = out_path.parent
     mesh_dir = Path(mesh_dir) if mesh_dir is not None else urdf_dir
     mesh_dir.mkdir(parents=True, exist_ok=True)
-    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
+    # The null filename handler keeps mesh names exactly as given (relative); the default one makes
+    # them absolute, which breaks a folder that is written in a temporary place and then renamed.
+    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False,
+                               filename_handler=yourdfpy.filename_handler_null)
     robot = model.robot
     if adaptation is not None:
         com, inertia = adaptation.inertia()
@@ -109,7 +112,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
             origin=spec.attach_transform(),
         ))
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
-                        mesh_dir=str(urdf_dir)).write_xml_string()
+                        filename_handler=yourdfpy.filename_handler_null).write_xml_string()
     tmp = out_path.with_suffix(f".tmp{os.getpid()}")
     tmp.write_bytes(_origins_first(text))
     tmp.replace(out_path)

@@ -1,0 +1,231 @@
+"""CAD stage: design parameters in, one printable solid out (manifold3d, mm, attachment frame).
+
+Pure functions, one builder per design space, each assembled from named parts:
+  body (from the learned parameters) + mount (flange or sleeves, `fab.mounts`) - clearance cut
+  (the object at the site, offset by the clearance) - fastener holes.
+The frame is the attachment frame of `learn.design_spaces`, in millimetres: on a face +z leaves the
+face (z = 0); on a rod the rod runs along x through the origin. The assembled solid is what the
+simulation sees; `pieces` are what is printed (the solid itself on a face, two halves on a rod),
+each with the outward normal of the face that goes on the bed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from manifold3d import CrossSection, Manifold
+
+from learn.design_spaces import Params
+from learn.geometry import half_torus_parts
+
+from . import mounts, solids
+from .errors import CadError
+from .options import MountDims
+from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, m_to_mm, mm_to_m, params_to_mm
+
+HANDLE_ARC_SEGMENTS = 96
+
+
+@dataclass(frozen=True)
+class ConvexPieceMM:
+    """A convex collision piece in mm: "box" (size = extents), "cylinder" (size = radius, length;
+    axis = local z) placed by xyz/rpy, or "mesh" (the hull of `vertices_mm`, attachment frame)."""
+
+    kind: str
+    size_mm: tuple[float, ...] = ()
+    xyz_mm: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy_rad: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    vertices_mm: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One printed piece: its solid (attachment frame, mm) and the outward normal of its bed face."""
+
+    name: str
+    solid: Manifold
+    bed_normal: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Part:
+    """The built adaptation and the named parts it was assembled from (all mm, attachment frame)."""
+
+    design_space: str
+    site_kind: str
+    body: Manifold
+    mount: Manifold
+    cut: Manifold
+    solid: Manifold
+    pieces: tuple[Piece, ...]
+    convex_pieces: tuple[ConvexPieceMM, ...]
+    mount_info: dict = field(default_factory=dict)
+
+
+def build_part(
+    params: Params, site: SiteMM, clearance_mm: float, min_wall_mm: float, dims: MountDims | None = None
+) -> Part:
+    """The adaptation for `params` at `site`; CadError / MountError when it cannot be built."""
+    dims = MountDims() if dims is None else dims
+    body_mm = params_to_mm(params, site.kind)
+    body, body_pieces = build_body(body_mm, site.kind, dims)
+    if site.kind == "face":
+        return _assemble_face(params.space, body_mm, body, body_pieces, site, dims)
+    if site.kind == "rod":
+        return _assemble_rod(params.space, body_mm, body, body_pieces, site, clearance_mm, min_wall_mm, dims)
+    raise CadError(f"unknown site kind {site.kind!r}")
+
+
+def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifold, list[ConvexPieceMM]]:
+    """The learned shape where the parameters put it, and its exact convex pieces."""
+    if isinstance(body_mm, PrimitiveMM):
+        return build_primitive(body_mm, site_kind, dims.circular_segments)
+    if isinstance(body_mm, HandleMM):
+        return build_half_torus(body_mm, dims.circular_segments)
+    if isinstance(body_mm, MeshMM):
+        return build_hull(body_mm)
+    raise CadError(f"unknown body {type(body_mm).__name__}")
+
+
+def build_primitive(p: PrimitiveMM, site_kind: str, segments: int) -> tuple[Manifold, list[ConvexPieceMM]]:
+    """Face: standing on z = 0 along +z. Rod: a sleeve centred on the rod, its length along x."""
+    w, length = p.width_mm, p.length_mm
+    if site_kind == "face":
+        if p.shape == "cylinder":
+            solid = solids.cylinder_z(0.5 * w, 0.0, length, segments)
+            piece = ConvexPieceMM("cylinder", (0.5 * w, length), (0.0, 0.0, 0.5 * length))
+        else:
+            solid = solids.box([-0.5 * w, -0.5 * w, 0.0], [0.5 * w, 0.5 * w, length])
+            piece = ConvexPieceMM("box", (w, w, length), (0.0, 0.0, 0.5 * length))
+    elif p.shape == "cylinder":
+        solid = solids.cylinder_x(0.5 * w, length, segments)
+        piece = ConvexPieceMM("cylinder", (0.5 * w, length), rpy_rad=(0.0, 0.5 * np.pi, 0.0))
+    else:
+        solid = solids.box([-0.5 * length, -0.5 * w, -0.5 * w], [0.5 * length, 0.5 * w, 0.5 * w])
+        piece = ConvexPieceMM("box", (length, w, w))
+    return solids.checked(solid, "primitive body"), [piece]
+
+
+def build_half_torus(p: HandleMM, segments: int) -> tuple[Manifold, list[ConvexPieceMM]]:
+    """The tube revolved through a half turn, turned so its arch bulges along +z, feet at x = +-R."""
+    section = CrossSection.circle(p.r_minor_mm, segments).translate([p.r_major_mm, 0.0])
+    solid = section.revolve(HANDLE_ARC_SEGMENTS, 180.0).rotate([90.0, 0.0, 0.0])
+    hulls = half_torus_parts(mm_to_m(p.r_major_mm), mm_to_m(p.r_minor_mm))
+    pieces = [ConvexPieceMM("mesh", vertices_mm=m_to_mm(h.vertices_m)) for h in hulls]
+    return solids.checked(solid, "half-torus body"), pieces
+
+
+def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPieceMM]]:
+    solid = solids.checked(Manifold.hull_points(np.asarray(p.points_mm, dtype=float)), "mesh hull body")
+    return solid, [ConvexPieceMM("mesh", vertices_mm=solids.vertices_mm(solid))]
+
+
+def _assemble_face(
+    space: str, body_mm: BodyMM, body: Manifold, pieces: list[ConvexPieceMM], site: SiteMM, dims: MountDims
+) -> Part:
+    standing = body
+    if isinstance(body_mm, MeshMM):
+        neck = mounts.build_neck(body, dims)
+        standing = solids.union(body, neck, "body + neck")
+        pieces = pieces + [ConvexPieceMM("mesh", vertices_mm=solids.vertices_mm(neck))]
+    mount = mounts.build_face_mount(standing, site, dims)
+    cut = mounts.face_cut()
+    solid = solids.union(standing, mount.pad, "body + flange")
+    solid = solids.subtract(solid, cut, "clearance cut (face)")
+    solid = solids.subtract(solid, mount.tool, "screw holes")
+    loops = 1 if isinstance(body_mm, HandleMM) else 0
+    solids.check_solid(solid, f"{space} on a face", genus=len(mount.holes_mm) + loops)
+    lo, hi, t = np.asarray(mount.pad_lo_mm), np.asarray(mount.pad_hi_mm), dims.flange_thickness_mm
+    flange_piece = ConvexPieceMM("box", tuple(hi - lo) + (t,), tuple(0.5 * (lo + hi)) + (0.5 * t,))
+    info = {
+        "kind": "flange",
+        "flange_mm": [float(v) for v in hi - lo] + [t],
+        "flange_lo_mm": [float(v) for v in lo],
+        "flange_hi_mm": [float(v) for v in hi],
+        "screw_holes_mm": [list(h) for h in mount.holes_mm],
+        "screw": "M3 countersunk",
+        "glue_area_mm2": mount.glue_area_mm2,
+        "fits_site": mount.fits_site,
+        "site_face_size_mm": list(site.face_size_mm),
+    }
+    return Part(
+        design_space=space,
+        site_kind="face",
+        body=body,
+        mount=mount.pad,
+        cut=cut,
+        solid=solid,
+        pieces=(Piece("part", solid, (0.0, 0.0, -1.0)),),
+        convex_pieces=tuple(pieces) + (flange_piece,),
+        mount_info=info,
+    )
+
+
+def _assemble_rod(
+    space: str,
+    body_mm: BodyMM,
+    body: Manifold,
+    pieces: list[ConvexPieceMM],
+    site: SiteMM,
+    clearance_mm: float,
+    min_wall_mm: float,
+    dims: MountDims,
+) -> Part:
+    sleeves = None
+    sleeve_pieces: list[ConvexPieceMM] = []
+    is_handle = isinstance(body_mm, HandleMM)
+    if is_handle:
+        channel_r = site.rod_radius_mm + clearance_mm
+        sleeves = mounts.build_handle_sleeves(body_mm.r_major_mm, body_mm.r_minor_mm, channel_r, dims)
+        for sleeve in sleeves.decompose():
+            b = sleeve.bounding_box()
+            sleeve_pieces.append(
+                ConvexPieceMM(
+                    "cylinder",
+                    (0.5 * (b[5] - b[2]), b[3] - b[0]),
+                    (0.5 * (b[0] + b[3]), 0.0, 0.0),
+                    (0.0, 0.5 * np.pi, 0.0),
+                )
+            )
+    mount = mounts.build_rod_mount(
+        body, site, sleeves, clearance_mm, min_wall_mm, dims, need_both_sides=is_handle
+    )
+    solid = body if sleeves is None else solids.union(body, sleeves, "body + sleeves")
+    solid = solids.subtract(solid, mount.channel, "clearance cut (rod channel)")
+    solids.check_solid(solid, f"{space} on a rod", genus=2 if is_handle else 1)
+    # The pin holes are closed voids in the assembled part (the pins fill them): cut them per half.
+    upper, lower = solid.split_by_plane([0.0, 1.0, 0.0], 0.0)
+    upper = solids.subtract(upper, mount.pin_holes, "pin holes, half y > 0")
+    lower = solids.subtract(lower, mount.pin_holes, "pin holes, half y < 0")
+    halves = (
+        Piece("half_pos_y", solids.check_solid(upper, "half y > 0", genus=0), (0.0, -1.0, 0.0)),
+        Piece("half_neg_y", solids.check_solid(lower, "half y < 0", genus=0), (0.0, 1.0, 0.0)),
+    )
+    r_pin_hole = 0.5 * dims.pin_diameter_mm + clearance_mm
+    info = {
+        "kind": "split sleeve",
+        "split_plane": "y = 0 (contains the rod axis)",
+        "channel_diameter_mm": 2.0 * mount.channel_radius_mm,
+        "pins_xz_mm": [list(p) for p in mount.pins_mm],
+        "pin_hole_diameter_mm": 2.0 * r_pin_hole,
+        "pin": f"{dims.pin_diameter_mm} mm filament, {2 * dims.pin_depth_mm - 0.5:.1f} mm long",
+        "glue_area_mm2": _split_area_mm2(solid),
+    }
+    return Part(
+        design_space=space,
+        site_kind="rod",
+        body=body,
+        mount=sleeves if sleeves is not None else body,
+        cut=mount.channel,
+        solid=solid,
+        pieces=halves,
+        convex_pieces=tuple(pieces) + tuple(sleeve_pieces),
+        mount_info=info,
+    )
+
+
+def _split_area_mm2(solid: Manifold) -> float:
+    """Area of the split face y = 0: the glue joint of the two halves."""
+    turned = solid.rotate([-90.0, 0.0, 0.0])  # y -> -z: the split plane becomes z = 0
+    return float(turned.slice(0.0).area())

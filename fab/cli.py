@@ -1,0 +1,193 @@
+"""The `fab` command line: export, check, slice. The only place that prints or chooses exit codes.
+
+Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem),
+2 a usage error (click).
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from pathlib import Path
+
+import click
+
+from learn.design_spaces import DesignError
+from learn.objects import ObjectError
+
+from . import orient, printability
+from .errors import FabError, MeshFileError, PrintabilityError
+from .options import PRINTERS, FabOptions, get_printer
+
+
+def _fail(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(1)
+
+
+def _value(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, (list, tuple)):
+        return " x ".join(_value(x) for x in v)
+    if isinstance(v, float):
+        return f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
+    return str(v)
+
+
+def _check_rows(checks) -> list[str]:
+    rows = []
+    for c in checks:
+        c = c if isinstance(c, dict) else c.to_json()
+        status = "ok" if c["passed"] else ("WARN" if c["severity"] == "warning" else "FAIL")
+        limit = f"{c['comparison']} {_value(c['limit'])}"
+        line = f"  {c['name']:<15} {_value(c['value']):>22}  {limit:<22} {status:<5} {c['unit']}"
+        if c["where"] and not c["passed"]:
+            line += f"\n  {'':<15} {c['where']}"
+        rows.append(line)
+    return rows
+
+
+def _options(printer: str, clearance_mm: float, nozzle_mm: float) -> FabOptions:
+    options = FabOptions(printer=get_printer(printer), clearance_mm=clearance_mm, nozzle_mm=nozzle_mm)
+    options.validate()
+    return options
+
+
+@click.group()
+@click.option("-v", "--verbose", is_flag=True, help="Log progress.")
+def main(verbose: bool) -> None:
+    """Fabrication: export learned adaptations as printable parts, check STLs, slice them."""
+    logging.basicConfig(
+        level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s"
+    )
+
+
+@main.command()
+@click.option(
+    "--run", "run_dir", required=True, type=click.Path(path_type=Path), help="Run folder with design.json."
+)
+@click.option(
+    "--out", "out_root", required=True, type=click.Path(path_type=Path), help="Where <run name>/ is written."
+)
+@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option(
+    "--clearance-mm",
+    type=float,
+    default=0.3,
+    show_default=True,
+    help="Fit clearance per side: 0.1 press fit .. 0.5 loose.",
+)
+@click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
+@click.option(
+    "--coacd", "use_coacd", is_flag=True, help="Collision from CoACD instead of the exact convex pieces."
+)
+def export(
+    run_dir: Path, out_root: Path, printer: str, clearance_mm: float, nozzle_mm: float, use_coacd: bool
+) -> None:
+    """Build, check and write the printable part of a run's design."""
+    from .export import export_run
+
+    try:
+        options = _options(printer, clearance_mm, nozzle_mm)
+        result = export_run(run_dir, out_root, options, use_coacd=use_coacd)
+    except PrintabilityError as exc:
+        if exc.report is not None:
+            for piece in exc.report.pieces:
+                click.echo(f"piece {piece.name} ({_value(list(piece.report.size_mm))} mm):", err=True)
+                click.echo("\n".join(_check_rows(piece.report.checks)), err=True)
+            if exc.report.assembly_checks:
+                click.echo("assembly:\n" + "\n".join(_check_rows(exc.report.assembly_checks)), err=True)
+        _fail(f"{exc}\nnothing was written")
+    except (FabError, DesignError, ObjectError) as exc:
+        _fail(f"{exc}\nnothing was written")
+    report = result.report
+    click.echo(
+        f"{report['run']}: {report['design_space']} on {report['task']} ({report['mount']['kind']}), "
+        f"printer {report['options']['printer']}, clearance {report['options']['clearance_mm']} mm"
+    )
+    for piece in report["pieces"]:
+        click.echo(
+            f"piece {piece['name']}: {_value(piece['size_mm'])} mm, {piece['orientation']['reason']}"
+            f"{', needs support' if piece['needs_support'] else ''}"
+        )
+        click.echo("\n".join(_check_rows(piece["checks"])))
+    if report["assembly_checks"]:
+        click.echo("assembly:\n" + "\n".join(_check_rows(report["assembly_checks"])))
+    sim = report["simulation"]
+    click.echo(
+        f"mass {sim['mass_kg'] * 1000:.1f} g at {sim['solid_fraction']:.0%} solid; "
+        f"{sim['collision_parts']} collision parts ({sim['collision']})"
+    )
+    t = report["timings_s"]
+    click.echo(
+        f"time: cad {t['cad_s']:.2f} s, checks {t['validation_s']:.2f} s, "
+        f"decomposition {t['decomposition_s']:.2f} s, total {t['total_s']:.2f} s"
+    )
+    click.echo(f"files in {result.out_dir.resolve()}/:")
+    for name in report["files_sha256"]:
+        click.echo(f"  {name}")
+
+
+@main.command()
+@click.argument("stl", type=click.Path(path_type=Path))
+@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
+def check(stl: Path, printer: str, nozzle_mm: float) -> None:
+    """Check any STL (mm) for printability in its best orientation; writes nothing."""
+    from .export import load_stl_bytes
+
+    try:
+        options = _options(printer, 0.3, nozzle_mm)
+        if not stl.is_file():
+            raise MeshFileError(f"{stl} does not exist")
+        try:
+            mesh = load_stl_bytes(stl.read_bytes())
+        except Exception as exc:  # trimesh raises assorted errors on corrupt files
+            raise MeshFileError(f"{stl} is not a readable STL: {exc}") from None
+        if len(mesh.faces) == 0:
+            raise MeshFileError(f"{stl} has no triangles")
+        valid = all(c.passed for c in printability.check_validity(mesh))
+        orientation = orient.choose_orientation(mesh, printability.MAX_OVERHANG_DEG) if valid else None
+        printed = orient.apply_orientation(mesh, orientation) if valid else mesh
+        report = printability.check_piece(stl.name, printed, options)
+    except (FabError, DesignError) as exc:
+        _fail(str(exc))
+    where = (
+        f"down = {_value(list(orientation.down))} ({orientation.reason})"
+        if orientation
+        else "as given (invalid mesh)"
+    )
+    click.echo(f"{stl}: {len(mesh.faces)} triangles, {_value(list(report.size_mm))} mm, orientation {where}")
+    click.echo("\n".join(_check_rows(report.checks)))
+    if not report.passed:
+        names = ", ".join(c.name for c in report.failures())
+        _fail(f"{stl.name} is not printable: {names}")
+    click.echo("printable" + (" with support" if report.needs_support else ""))
+
+
+@main.command(name="slice")
+@click.argument("folder", type=click.Path(path_type=Path))
+@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+def slice_cmd(folder: Path, printer: str) -> None:
+    """Slice an exported folder to G-code with PrusaSlicer and add its estimates to report.json."""
+    from .slice import slice_export
+
+    try:
+        results = slice_export(folder, printer)
+    except FabError as exc:
+        _fail(str(exc))
+    for r in results:
+        click.echo(
+            f"{r.piece}: {r.gcode}  {r.print_time}  {r.filament_g:.1f} g  "
+            f"{r.filament_mm / 1000:.2f} m filament"
+        )
+    total_s = sum(r.print_time_s for r in results)
+    click.echo(
+        f"total: {total_s // 3600}h {total_s % 3600 // 60}m, {sum(r.filament_g for r in results):.1f} g PLA; "
+        f"report: {folder / 'report.json'}"
+    )
+
+
+if __name__ == "__main__":
+    main()

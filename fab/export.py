@@ -1,0 +1,309 @@
+"""`fab export`: a run's design -> printed pieces (mm), the simulation mesh (m), URDF and report.
+
+Everything is built and checked in memory first; a design that fails a check raises before any file
+exists. Files are then written into a temporary sibling folder that is renamed onto
+`<out>/<run name>/` in one step, so a failed export leaves nothing behind and a reader never sees a
+half-written folder. Layout of the folder:
+
+    <run>_<piece>.stl            binary STL, mm, print orientation, on z = 0 and centred (one per piece)
+    adaptation_attach_frame_m.stl  the assembled part in the attachment frame, metres (simulation)
+    object_adapted.urdf          the object with the part on a fixed joint; meshes/ holds its OBJs
+    report.json                  parameters, units, every check, orientations, hashes, versions
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from learn.design_spaces import params_to_json
+
+from . import orient, printability, solids, urdf
+from .cad import Part, build_part
+from .design_file import Design, load_design
+from .errors import ExportError, FabError, PrintabilityError
+from .options import FabOptions
+from .printability import Check, PrintReport
+from .units import mm_to_m, site_to_mm
+
+REPORT_FORMAT = "robot-adaptations/fab-report@1"
+REPORT_FILE = "report.json"
+URDF_FILE = "object_adapted.urdf"
+SIM_MESH_FILE = "adaptation_attach_frame_m.stl"
+VERSIONED_PACKAGES = ("numpy", "trimesh", "manifold3d", "coacd", "yourdfpy", "robot-adaptations")
+
+
+@dataclass(frozen=True)
+class CheckedPiece:
+    name: str
+    stl: bytes  # the binary STL that is written (mm, print frame)
+    mesh_mm: trimesh.Trimesh  # the same STL read back, as it was checked
+    orientation: orient.Orientation
+    report: PrintReport
+
+
+@dataclass(frozen=True)
+class CheckedPart:
+    """A built part with every piece oriented and checked, and the checks of the whole assembly."""
+
+    part: Part
+    pieces: tuple[CheckedPiece, ...]
+    assembly_checks: tuple[Check, ...]
+
+    @property
+    def passed(self) -> bool:
+        return all(p.report.passed for p in self.pieces) and all(c.passed for c in self.assembly_checks)
+
+    def failures(self) -> list[tuple[str, Check]]:
+        found = [("assembly", c) for c in self.assembly_checks if not c.passed]
+        return found + [(p.name, c) for p in self.pieces for c in p.report.failures()]
+
+
+@dataclass
+class ExportResult:
+    out_dir: Path
+    report: dict
+    timings_s: dict = field(default_factory=dict)
+
+
+def build_and_check(design: Design, options: FabOptions) -> tuple[CheckedPart, dict]:
+    """CAD stage and validation, in memory; returns the checked part and the timings (s)."""
+    options.validate()
+    timings = {}
+    t0 = time.perf_counter()
+    site = site_to_mm(design.spec.site)
+    part = build_part(design.params, site, options.clearance_mm, options.min_wall_mm, options.mount)
+    timings["cad_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    checked = check_part(part, options)
+    timings["validation_s"] = time.perf_counter() - t0
+    return checked, timings
+
+
+def check_part(part: Part, options: FabOptions) -> CheckedPart:
+    pieces = []
+    for piece in part.pieces:
+        mesh = solids.to_trimesh(piece.solid)
+        orientation = orient.choose_orientation(
+            mesh, printability.MAX_OVERHANG_DEG, bed_normal=piece.bed_normal
+        )
+        # Check the STL exactly as it will be written: float32 vertices, coincident ones merged.
+        stl = trimesh.exchange.stl.export_stl(orient.apply_orientation(mesh, orientation))
+        printed = load_stl_bytes(stl)
+        report = printability.check_piece(piece.name, printed, options)
+        pieces.append(CheckedPiece(piece.name, stl, printed, orientation, report))
+    assembly = []
+    if part.site_kind == "face":
+        info = part.mount_info
+        assembly.append(
+            Check(
+                "fits_site",
+                [round(v, 2) for v in info["flange_mm"][:2]],
+                info["site_face_size_mm"],
+                "mm flange vs face",
+                "<=",
+                bool(info["fits_site"]),
+                where="" if info["fits_site"] else "the flange overhangs the face the part is fixed to",
+            )
+        )
+    if part.design_space == "mesh":
+        assembly.append(printability.check_convexity(solids.to_trimesh(part.body)))
+    return CheckedPart(part=part, pieces=tuple(pieces), assembly_checks=tuple(assembly))
+
+
+def export_run(
+    run_dir: Path, out_root: Path, options: FabOptions | None = None, use_coacd: bool = False
+) -> ExportResult:
+    """Export `run_dir`'s design into `out_root/<run name>/`; raises FabError, writing nothing, on failure."""
+    options = FabOptions() if options is None else options
+    run_dir, out_root = Path(run_dir), Path(out_root)
+    design = load_design(run_dir)
+    t_start = time.perf_counter()
+    checked, timings = build_and_check(design, options)
+    if not checked.passed:
+        lines = [
+            f"{where}: {c.name} = {c.value} (limit {c.comparison} {c.limit} {c.unit}) {c.where}".rstrip()
+            for where, c in checked.failures()
+        ]
+        raise PrintabilityError("the part cannot be printed:\n  " + "\n  ".join(lines), report=checked)
+    t0 = time.perf_counter()
+    mesh_m = _sim_mesh(checked.part)
+    parts = urdf.coacd_parts(mesh_m) if use_coacd else urdf.exact_parts(checked.part.convex_pieces)
+    timings["decomposition_s"] = time.perf_counter() - t0
+    name = run_dir.resolve().name
+    final = out_root / name
+    out_root.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out_root))
+    os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it private; the export is an ordinary folder
+    try:
+        report = _write_files(tmp, name, design, checked, mesh_m, parts, options, use_coacd)
+        timings["total_s"] = time.perf_counter() - t_start
+        report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
+        write_json_atomic(tmp / REPORT_FILE, report)
+        _replace_dir(tmp, final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return ExportResult(out_dir=final, report=report, timings_s=timings)
+
+
+def _sim_mesh(part: Part) -> trimesh.Trimesh:
+    """The assembled part in the attachment frame, metres."""
+    mesh = solids.to_trimesh(part.solid)
+    return trimesh.Trimesh(vertices=mm_to_m(mesh.vertices), faces=mesh.faces, process=False)
+
+
+def _write_files(
+    folder: Path,
+    name: str,
+    design: Design,
+    checked: CheckedPart,
+    mesh_m: trimesh.Trimesh,
+    parts,
+    options: FabOptions,
+    use_coacd: bool,
+) -> dict:
+    files, pieces = {}, []
+    for piece in checked.pieces:
+        filename = f"{name}_{piece.name}.stl"
+        data = piece.stl
+        (folder / filename).write_bytes(data)
+        files[filename] = _sha256(data)
+        pieces.append(
+            {
+                "name": piece.name,
+                "file": filename,
+                "units": "mm",
+                "frame": "print (bed z = 0, centred)",
+                "orientation": piece.orientation.to_json(),
+                **piece.report.to_json(),
+            }
+        )
+    data = trimesh.exchange.stl.export_stl(mesh_m)
+    (folder / SIM_MESH_FILE).write_bytes(data)
+    files[SIM_MESH_FILE] = _sha256(data)
+    fraction = urdf.effective_solid_fraction(
+        solids.to_trimesh(checked.part.solid), options.min_wall_mm, options.infill_fraction
+    )
+    urdf_path = urdf.write_part_urdf(
+        design.spec, mesh_m, parts, folder / URDF_FILE, folder / "meshes", fraction
+    )
+    for path in sorted(folder.rglob("*")):
+        if path.is_file() and path.name not in files:
+            files[str(path.relative_to(folder))] = _sha256(path.read_bytes())
+    return {
+        "format": REPORT_FORMAT,
+        "run": name,
+        "task": design.task,
+        "hand": design.hand,
+        "design_space": design.design_space,
+        "action": list(design.action),
+        "params": params_to_json(design.params),
+        "params_units": "m",
+        "attach_link": design.spec.attach_link,
+        "attach_frame": {
+            "xyz_m": list(design.spec.attach_xyz_m),
+            "rpy_rad": list(design.spec.attach_rpy_rad),
+        },
+        "options": {
+            "printer": options.printer.name,
+            "build_volume_mm": list(options.printer.build_volume_mm),
+            "clearance_mm": options.clearance_mm,
+            "nozzle_mm": options.nozzle_mm,
+            "min_wall_mm": options.min_wall_mm,
+            "min_feature_mm": options.min_feature_mm,
+            "layer_height_mm": options.layer_height_mm,
+            "infill_fraction": options.infill_fraction,
+        },
+        "mount": checked.part.mount_info,
+        "passed": checked.passed,
+        "needs_support": any(p.report.needs_support for p in checked.pieces),
+        "assembly_checks": [c.to_json() for c in checked.assembly_checks],
+        "pieces": pieces,
+        "simulation": {
+            "mesh": SIM_MESH_FILE,
+            "units": "m",
+            "frame": "attachment frame of " + design.spec.attach_link,
+            "urdf": urdf_path.name,
+            "collision": "coacd" if use_coacd else "exact convex pieces",
+            "collision_parts": len(parts),
+            "solid_fraction": round(fraction, 4),
+            "mass_kg": round(float(mesh_m.volume) * 1240.0 * fraction, 6),
+        },
+        "files_sha256": files,
+        "versions": _versions(),
+    }
+
+
+def load_stl_bytes(data: bytes) -> trimesh.Trimesh:
+    """An STL (triangle soup) as an indexed mesh: only exactly coincident vertices are merged."""
+    import io
+
+    kwargs = trimesh.exchange.stl.load_stl(io.BytesIO(data))
+    mesh = trimesh.Trimesh(vertices=kwargs["vertices"], faces=kwargs["faces"], process=False)
+    mesh.merge_vertices(merge_tex=True, merge_norm=True)
+    return mesh
+
+
+def _replace_dir(tmp: Path, final: Path) -> None:
+    """Rename `tmp` onto `final`; an existing `final` is moved aside first and removed after."""
+    old = None
+    if final.exists():
+        old = final.with_name(f".{final.name}.old-{os.getpid()}")
+        os.replace(final, old)
+    try:
+        os.replace(tmp, final)
+    except OSError as exc:
+        if old is not None:
+            os.replace(old, final)
+        raise ExportError(f"cannot move the export into {final}: {exc}") from None
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def write_json_atomic(path: Path, data: dict) -> None:
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    tmp.write_text(json.dumps(data, indent=2, default=_json_default, allow_nan=False))
+    os.replace(tmp, path)
+
+
+def _json_default(value):
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _versions() -> dict:
+    versions = {"python": platform.python_version()}
+    for package in VERSIONED_PACKAGES:
+        try:
+            versions[package] = metadata.version(package)
+        except metadata.PackageNotFoundError:
+            versions[package] = None
+    return versions
+
+
+__all__ = ["export_run", "build_and_check", "check_part", "ExportResult", "FabError", "load_stl_bytes"]

@@ -1,0 +1,87 @@
+"""Options of the fabrication stage: printer, fit clearance, nozzle, and the mount dimensions (mm).
+
+Frozen dataclasses; `FabOptions.validate` rejects values a real print cannot use.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from .errors import FabError
+
+
+@dataclass(frozen=True)
+class Printer:
+    """An FDM printer's build volume (mm) and the profile file (fab/profiles/<name>.ini)."""
+
+    name: str
+    build_volume_mm: tuple[float, float, float]
+
+
+PRINTERS: dict[str, Printer] = {
+    "ender3": Printer("ender3", (220.0, 220.0, 250.0)),
+    "ender5": Printer("ender5", (220.0, 220.0, 300.0)),
+}
+
+
+@dataclass(frozen=True)
+class MountDims:
+    """Dimensions of the mounts, chosen for M3 hardware, PLA and a 0.4 mm nozzle."""
+
+    flange_thickness_mm: float = 3.0  # 7.5 walls at 0.4 mm: stiff, and deep enough for a countersink
+    flange_margin_mm: float = 3.0  # pad beyond the body footprint on sides without holes
+    flange_corner_radius_mm: float = 2.0  # rounded corners lift less from the bed
+    screw_hole_mm: float = 3.4  # M3 clearance hole
+    countersink_mm: float = 6.0  # M3 countersunk head diameter, 90 degree cone
+    hole_gap_mm: float = 1.0  # body footprint to countersink rim
+    hole_edge_mm: float = 2.0  # countersink rim to flange edge
+    neck_height_fraction: float = 0.08  # mesh designs: height of the body slab fused into the neck
+    neck_min_height_mm: float = 3.0
+    sleeve_wall_mm: float = 6.0  # rod sites: sleeve radius beyond the rod channel (room for a pin)
+    sleeve_overhang_mm: float = 5.0  # rod sites: sleeve length beyond a handle's foot on each side
+    pin_diameter_mm: float = 1.75  # alignment pins are cut from 1.75 mm filament
+    pin_depth_mm: float = 3.0  # blind depth into each half (pin length 2 x depth - 0.5)
+    pin_wall_mm: float = 1.2  # 3 lines between the pin hole and the rod channel
+    max_pins: int = 4
+    circular_segments: int = 64
+
+
+@dataclass(frozen=True)
+class FabOptions:
+    """What a person chooses at export: printer, fit clearance per side, nozzle diameter."""
+
+    printer: Printer = PRINTERS["ender3"]
+    clearance_mm: float = 0.3  # sliding fit on the rod; 0.1 press fit .. 0.5 loose
+    nozzle_mm: float = 0.4
+    layer_height_mm: float = 0.2
+    infill_fraction: float = 0.4  # the profiles' fill_density
+    mount: MountDims = field(default_factory=MountDims)
+
+    CLEARANCE_RANGE_MM = (0.05, 0.6)
+    NOZZLE_RANGE_MM = (0.2, 1.2)
+
+    @property
+    def min_wall_mm(self) -> float:
+        """Two perimeters."""
+        return 2.0 * self.nozzle_mm
+
+    @property
+    def min_feature_mm(self) -> float:
+        """One extrusion line."""
+        return self.nozzle_mm
+
+    def validate(self) -> None:
+        for name, value, (low, high) in (
+            ("clearance_mm", self.clearance_mm, self.CLEARANCE_RANGE_MM),
+            ("nozzle_mm", self.nozzle_mm, self.NOZZLE_RANGE_MM),
+        ):
+            if not isinstance(value, (int, float)) or not math.isfinite(value) or not low <= value <= high:
+                raise FabError(f"{name} = {value!r} is outside [{low}, {high}]")
+
+
+def get_printer(name: str) -> Printer:
+    try:
+        return PRINTERS[name]
+    except KeyError:
+        raise FabError(f"unknown printer {name!r}; choose one of {sorted(PRINTERS)}") from None

@@ -1,0 +1,121 @@
+"""CAD stage: every design space x task builds one valid solid where its parameters put it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fab_helpers import SPACES, TASKS, params
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from fab import solids
+from fab.cad import build_part
+from fab.design_file import Design
+from fab.errors import CadError
+from fab.export import build_and_check
+from fab.options import FabOptions, MountDims
+from fab.units import params_to_mm, site_to_mm
+from learn.design_spaces import NoneParams, get_design_space
+from learn.objects import load_object
+
+TOL_MM = 0.05
+# What a failing design may fail on: each is a named check or a named mount error.
+KNOWN_FAILURES = {"fits_site", "min_wall", "min_feature", "build_volume", "one_shell", "hull_convexity"}
+
+
+def _part(task, space, point, clearance_mm=0.3):
+    site = site_to_mm(load_object(task).site)
+    return build_part(params(space, point), site, clearance_mm, 0.8, MountDims()), site
+
+
+def _expected_body_bounds(task, p, site_kind):
+    """The body's bounding box (mm) straight from the parameters."""
+    b = params_to_mm(p, site_kind)
+    if hasattr(b, "shape"):
+        w, length = b.width_mm, b.length_mm
+        if site_kind == "face":
+            return np.array([-w / 2, -w / 2, 0]), np.array([w / 2, w / 2, length])
+        return np.array([-length / 2, -w / 2, -w / 2]), np.array([length / 2, w / 2, w / 2])
+    if hasattr(b, "r_major_mm"):
+        R, r = b.r_major_mm, b.r_minor_mm
+        return np.array([-R - r, -r, 0.0]), np.array([R + r, r, R + r])
+    return b.points_mm.min(axis=0), b.points_mm.max(axis=0)
+
+
+@pytest.mark.parametrize("point", ["default", "min", "max"])
+@pytest.mark.parametrize("space", SPACES)
+@pytest.mark.parametrize("task", TASKS)
+def test_part_is_one_valid_volume_where_parameters_put_it(task, space, point):
+    part, site = _part(task, space, point)
+    for piece in part.pieces:
+        mesh = solids.to_trimesh(piece.solid)
+        assert mesh.is_volume, piece.name
+        assert len(piece.solid.decompose()) == 1
+    assert len(part.solid.decompose()) == 1
+    lo, hi = _expected_body_bounds(task, params(space, point), site.kind)
+    body_bb = np.asarray(part.body.bounding_box())
+    np.testing.assert_allclose(body_bb[:3], lo, atol=TOL_MM)
+    np.testing.assert_allclose(body_bb[3:], hi, atol=TOL_MM)
+    bb = np.asarray(part.solid.bounding_box())
+    assert np.all(bb[:3] <= lo + TOL_MM) and np.all(bb[3:] >= hi - TOL_MM)  # the mount only adds
+    if site.kind == "face":
+        assert bb[2] == pytest.approx(0.0, abs=1e-6)  # rests on the face, nothing below it
+        assert bb[5] == pytest.approx(hi[2], abs=TOL_MM)  # the top is the body's
+
+
+def test_rod_channel_is_rod_plus_clearance():
+    for clearance in (0.1, 0.3, 0.5):
+        part, site = _part("bucket", "primitive", "default", clearance)
+        assert part.mount_info["channel_diameter_mm"] == pytest.approx(2 * (site.rod_radius_mm + clearance))
+        # The axis of the rod is free inside the channel, and the wall starts right outside it.
+        probe_in = solids.cylinder_x(site.rod_radius_mm + clearance - 0.01, 10.0, 32)
+        probe_out = solids.cylinder_x(site.rod_radius_mm + clearance + 0.2, 10.0, 32)
+        assert (probe_in ^ part.solid).volume() < 1e-6
+        assert (probe_out ^ part.solid).volume() > 1.0
+
+
+def test_rod_halves_close_into_the_assembled_part():
+    part, _ = _part("bucket", "handle", "default")
+    upper, lower = part.pieces
+    assert upper.solid.bounding_box()[1] == pytest.approx(0.0, abs=1e-9)
+    assert lower.solid.bounding_box()[4] == pytest.approx(0.0, abs=1e-9)
+    pins = part.mount_info["pins_xz_mm"]
+    assert len(pins) >= 2 and any(x < 0 for x, _ in pins) and any(x > 0 for x, _ in pins)
+    # Each half lost exactly its half of the pin holes.
+    assert upper.solid.volume() + lower.solid.volume() < part.solid.volume()
+
+
+def test_face_flange_has_countersunk_m3_holes_and_fits():
+    part, site = _part("box", "primitive", "default")
+    info = part.mount_info
+    assert len(info["screw_holes_mm"]) >= 2 and info["fits_site"]
+    assert info["glue_area_mm2"] > 100.0
+    for x, y in info["screw_holes_mm"]:
+        through = solids.cylinder_z(3.4 / 2 - 0.02, -1.0, 10.0, 32).translate([x, y, 0])
+        assert (through ^ part.solid).volume() < 1e-6  # 3.4 mm clear all the way
+        sink = solids.cylinder_z(2.9, 2.95, 3.0, 32).translate([x, y, 0])
+        assert (sink ^ part.solid).volume() < 1e-6  # countersunk at the top
+
+
+def test_none_space_has_nothing_to_print():
+    with pytest.raises(CadError, match="nothing to print"):
+        build_part(NoneParams(), site_to_mm(load_object("box").site), 0.3, 0.8)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(task=st.sampled_from(TASKS), space=st.sampled_from(SPACES), seed=st.integers(0, 2**31 - 1))
+def test_random_designs_pass_or_fail_with_a_named_reason(task, space, seed):
+    ds = get_design_space(space)
+    a = np.random.default_rng(seed).uniform(-1, 1, ds.dim)
+    design = Design(task, "panda", space, tuple(a), ds.decode(a).params, load_object(task))
+    try:
+        checked, _ = build_and_check(design, FabOptions())
+    except CadError as exc:  # includes MountError: a named reason
+        assert str(exc)
+        return
+    if checked.passed:
+        for piece in checked.pieces:
+            assert piece.mesh_mm.is_volume
+            assert piece.mesh_mm.bounds[0][2] == pytest.approx(0.0, abs=1e-4)
+    else:
+        assert {c.name for _, c in checked.failures()} <= KNOWN_FAILURES

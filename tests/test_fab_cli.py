@@ -1,0 +1,83 @@
+"""The real `fab` CLI in a subprocess: export, check, slice, and its errors (message, exit code, no files)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import trimesh
+from fab_helpers import HAS_PRUSA, params
+
+from fab.design_file import write_design
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def fab(*args, cwd):
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    return subprocess.run(
+        [sys.executable, "-m", "fab.cli", *map(str, args)],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+
+
+def test_export_check_slice(tmp_path):
+    write_design(tmp_path / "runs" / "box_primitive", "box", "panda", params("primitive", "min"))
+    done = fab(
+        "export", "--run", "runs/box_primitive", "--out", "printouts", "--clearance-mm", "0.2", cwd=tmp_path
+    )
+    assert done.returncode == 0, done.stderr
+    out = tmp_path / "printouts" / "box_primitive"
+    for word in ("min_wall", "build_volume", "box_primitive_part.stl", "object_adapted.urdf", str(out)):
+        assert word in done.stdout
+    report = json.loads((out / "report.json").read_text())
+    assert report["options"]["clearance_mm"] == 0.2
+    done = fab("check", out / "box_primitive_part.stl", cwd=tmp_path)
+    assert done.returncode == 0 and "printable" in done.stdout, done.stdout + done.stderr
+    if HAS_PRUSA:
+        done = fab("slice", out, "--printer", "ender5", cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        assert (out / "box_primitive_part_ender5.gcode").is_file()
+        assert json.loads((out / "report.json").read_text())["slicing"]["ender5"]["print_time_s"] > 0
+
+
+def test_missing_design_fails_cleanly(tmp_path):
+    (tmp_path / "runs" / "empty").mkdir(parents=True)
+    done = fab("export", "--run", "runs/empty", "--out", "printouts", cwd=tmp_path)
+    assert done.returncode == 1 and "design.json is missing" in done.stderr
+    assert not (tmp_path / "printouts").exists()
+
+
+def test_out_of_range_clearance_is_refused(tmp_path):
+    write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
+    done = fab("export", "--run", "runs/r", "--out", "printouts", "--clearance-mm", "2", cwd=tmp_path)
+    assert done.returncode == 1 and "clearance_mm" in done.stderr
+    assert not (tmp_path / "printouts").exists()
+
+
+def test_check_rejects_a_non_manifold_stl(tmp_path):
+    box = trimesh.creation.box(extents=(10, 10, 10))
+    broken = trimesh.Trimesh(box.vertices, box.faces[2:], process=False)
+    path = tmp_path / "broken.stl"
+    path.write_bytes(trimesh.exchange.stl.export_stl(broken))
+    done = fab("check", path, cwd=tmp_path)
+    assert done.returncode == 1 and "watertight" in done.stderr and "FAIL" in done.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["broken.stl"]
+    done = fab("check", tmp_path / "nope.stl", cwd=tmp_path)
+    assert done.returncode == 1 and "does not exist" in done.stderr
+
+
+@pytest.mark.skipif(HAS_PRUSA, reason="only meaningful where PrusaSlicer is absent")
+def test_slice_without_prusaslicer_says_how_to_install(tmp_path):
+    write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
+    assert fab("export", "--run", "runs/r", "--out", "printouts", cwd=tmp_path).returncode == 0
+    done = fab("slice", "printouts/r", cwd=tmp_path)
+    assert done.returncode == 1 and "apt-get install prusa-slicer" in done.stderr

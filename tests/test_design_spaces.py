@@ -4,7 +4,13 @@ import numpy as np
 import pytest
 
 from learn.design_spaces import (
-    DESIGN_SPACES, DesignError, HandleParams, PrimitiveParams, get_design_space, params_from_json, params_to_json,
+    DESIGN_SPACES,
+    DesignError,
+    HandleParams,
+    PrimitiveParams,
+    get_design_space,
+    params_from_json,
+    params_to_json,
 )
 from learn.geometry import SITE_KINDS, build_mesh, collision_parts
 

@@ -59,8 +59,9 @@ def test_episode_is_a_design_step_then_forty_control_steps():
 
 
 def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
-    from learn.demos import DEMO_DESIGNS, action_toward, grasp_offset_m, TASK_MOTIONS
     from scipy.spatial.transform import Rotation
+
+    from learn.demos import DEMO_DESIGNS, TASK_MOTIONS, action_toward, grasp_offset_m
 
     space, params = DEMO_DESIGNS["drawer"]
     env = AdaptationEnv(EnvConfig(task="drawer", design_space=space))

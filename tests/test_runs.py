@@ -1,0 +1,122 @@
+"""Run folders (config, design.json, checkpoints), evaluation, and the train/eval command lines."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
+
+from fab.design_file import design_from_json, design_to_json, load_design
+from learn import runs
+from learn.design_spaces import get_design_space, params_from_json
+from learn.evaluate import MeshFileError, evaluate
+from learn.geometry import build_mesh
+from learn.objects import load_object
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "learn.train_cli", *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_run_folder_holds_every_artefact(tiny_run):  # noqa: F811
+    run_dir, cfg = tiny_run
+    assert runs.load_config(run_dir) == cfg
+    rows = runs.read_metrics(run_dir)
+    saved = runs.list_checkpoints(run_dir)
+    assert saved[-1][0] == int(rows[-1]["env_steps"])
+    assert saved[-1][1].name == f"ckpt_{saved[-1][0]:09d}.pt"
+    wanted = {"env_steps", "charts/episode_return", "charts/success_rate", "design/action", "design/params"}
+    assert wanted <= set(rows[0])
+    assert not [p for p in run_dir.iterdir() if ".tmp" in p.name]
+
+
+def test_design_json_validates_and_round_trips(tiny_run):  # noqa: F811
+    run_dir, cfg = tiny_run
+    design = load_design(run_dir)
+    data = json.loads((run_dir / "design.json").read_text())
+    spec = load_object("box")
+    assert data["attach_link"] == spec.attach_link
+    assert data["attach_frame"]["xyz_m"] == list(spec.attach_xyz_m)
+    assert data["params"] == json.loads(runs.read_metrics(run_dir)[-1]["design/params"])
+    assert get_design_space("handle").decode(data["action"]).params == params_from_json(data["params"])
+    again = design_to_json(design.task, design.hand, design.params, design.action)
+    assert again == data and design_from_json(again) == design
+
+
+def test_config_loading_rejects_unknown_keys(tiny_run, tmp_path):  # noqa: F811
+    run_dir, _ = tiny_run
+    data = json.loads((run_dir / "config.json").read_text())
+    data["ppo"]["learning_rate"] = 1.0
+    (tmp_path / "config.json").write_text(json.dumps(data))
+    with pytest.raises(runs.RunError, match="learning_rate"):
+        runs.load_config(tmp_path)
+
+
+def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811
+    run_dir, _ = tiny_run
+    a = evaluate(run_dir, episodes=2, processes=False)
+    b = json.loads((run_dir / "eval.json").read_text())
+    assert a == b and 0.0 <= a["success_rate"] <= 1.0 and a["adaptation"] == "learned"
+    assert evaluate(run_dir, episodes=2, processes=False)["mean_return"] == a["mean_return"]
+
+
+def test_eval_accepts_an_external_adaptation_mesh(tiny_run, tmp_path):  # noqa: F811
+    run_dir, _ = tiny_run
+    params = params_from_json(json.loads((run_dir / "design.json").read_text())["params"])
+    mesh = build_mesh(params, "face")
+    mesh.export(tmp_path / "part_m.stl")
+    result = evaluate(run_dir, episodes=2, mesh=tmp_path / "part_m.stl", processes=False)
+    assert result["adaptation"]["mesh"].endswith("part_m.stl")
+    assert (run_dir / "eval_mesh_part_m.json").is_file()
+    mm = mesh.copy()
+    mm.apply_scale(1000.0)
+    mm.export(tmp_path / "part_mm.stl")
+    with pytest.raises(MeshFileError, match="millimetres"):
+        evaluate(run_dir, episodes=1, mesh=tmp_path / "part_mm.stl", processes=False)
+
+
+def test_cli_refuses_bad_input_and_overwrites_nothing(tiny_run, tmp_path):  # noqa: F811
+    run_dir, _ = tiny_run
+    bad = (("--method", "cmaes"), ("--task", "door"), ("--hand", "shadow"), ("--design", "knob"))
+    for option, value in bad:
+        result = cli("train", option, value, "--out", str(tmp_path / "x"), cwd=tmp_path)
+        assert result.returncode == 2 and "Invalid value" in result.stderr, result.stderr
+        assert not (tmp_path / "x").exists()
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    result = cli("train", "--resume", str(empty), cwd=tmp_path)
+    assert result.returncode == 2 and "config.json is missing" in result.stderr
+    before = {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()}
+    result = cli("train", "--task", "drawer", "--design", "primitive", "--out", str(run_dir), cwd=tmp_path)
+    assert result.returncode == 2 and "different run" in result.stderr
+    assert {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()} == before
+
+
+def test_resume_needs_a_checkpoint(tmp_path):
+    cfg = tiny_config()
+    runs.prepare_run_dir(tmp_path / "fresh", cfg, resume=False)
+    with pytest.raises(runs.RunError, match="no checkpoint"):
+        runs.prepare_run_dir(tmp_path / "fresh", cfg, resume=True)
+
+
+def test_cli_trains_resumes_and_evaluates(tmp_path):
+    out = tmp_path / "runs" / "drawer"
+    result = cli("train", "--task", "drawer", "--design", "primitive", "--steps", "40", "--num-envs", "1",
+                 "--out", str(out), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert (out / "policy.pt").is_file() and (out / "design.json").is_file()
+    result = cli("train", "--resume", str(out), cwd=tmp_path)  # finished: nothing more to do
+    assert result.returncode == 0, result.stderr
+    result = cli("eval", "--run", str(out), "--episodes", "2", "--num-envs", "1", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    printed = json.loads(result.stdout.strip().splitlines()[-1])
+    assert set(printed) == {"run", "episodes", "success_rate", "mean_return"}
+    assert np.isfinite(json.loads((out / "eval.json").read_text())["mean_return"])

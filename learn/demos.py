@@ -73,15 +73,16 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0) -> DemoResult:
             if terminated or truncated:
                 return DemoResult(bool(info["success"]), steps, total, info["task_state"])
     motion = TASK_MOTIONS[env.config.task]
+    grasped_at_rad = env.sim.p.getJointState(env.object_body, env._moving_joints[0])[0]
     while True:
-        target, rotation = motion(env, start_rot)
+        target, rotation = motion(env, start_rot, grasped_at_rad)
         _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
         total, steps = total + reward, steps + 1
         if terminated or truncated:
             return DemoResult(bool(info["success"]), steps, total, info["task_state"])
 
 
-def _pull_drawer(env: AdaptationEnv, start_rot: Rotation):
+def _pull_drawer(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     state = env.hand.state()
     return state.position_m + env.site_pose()[:3, 2] * MAX_DP_M, start_rot
 
@@ -100,19 +101,29 @@ def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_ro
     return pivot + turn.apply(hand - pivot), Rotation.from_rotvec(axis * angle) * start_rot
 
 
-def _open_lid(env: AdaptationEnv, start_rot: Rotation):
+def _open_lid(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
     # orientation and lets the handle's bar roll between the fingers.
     target, _ = _rotate_about(env, "lid_hinge", 0.5, start_rot)
     return target, start_rot
 
 
-def _lift_bucket(env: AdaptationEnv, start_rot: Rotation):
-    angle = env.sim.p.getJointState(env.object_body, env._names["joint:bail_pivot"])[0]
-    if angle < -0.15:  # swing the bail up toward upright first
-        target, _ = _rotate_about(env, "bail_pivot", 0.35, start_rot)
-        return target, start_rot
-    return env.hand.state().position_m + np.array([0.0, 0.0, MAX_DP_M]), start_rot
+def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
+    """Swing the bail up around its pivots, then lift straight up.
+
+    The hand turns with the bail by half its angle: a hand that keeps its orientation twists the
+    sleeve against the bail and drags the bucket over; one that follows fully runs out of wrist.
+    """
+    p = env.sim.p
+    joint = env._names["joint:bail_pivot"]
+    angle = p.getJointState(env.object_body, joint)[0]
+    _, bail_rot = env.link_pose(joint)
+    axis = bail_rot @ np.asarray(p.getJointInfo(env.object_body, joint)[13])  # jointAxis
+    rotation = Rotation.from_rotvec(axis * 0.5 * (angle - grasped_at_rad)) * start_rot
+    if angle < -0.15:
+        target, _ = _rotate_about(env, "bail_pivot", min(0.35, -angle), start_rot)
+        return target, rotation
+    return env.hand.state().position_m + np.array([0.0, 0.0, MAX_DP_M]), rotation
 
 
 TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}

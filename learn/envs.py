@@ -231,7 +231,7 @@ class AdaptationEnv(gym.Env):
         distance = self._task_distance()
         r_target = PROGRESS_WEIGHT * (self._distance - distance) if self._manipulating else 0.0
         self._distance = distance
-        success = distance <= self.spec_obj.state.tolerance
+        success = distance <= self.spec_obj.state.tolerance and self._is_upright()
         r_success = SUCCESS_REWARD if success else 0.0
         reward = r_obj + r_holding + r_target + r_success
         truncated = (not success) and self._t >= self.config.control_steps
@@ -356,6 +356,13 @@ class AdaptationEnv(gym.Env):
             return float(self.sim.p.getJointState(self.object_body, self._names["joint:" + state.joint])[0])
         pos, rot = self.link_pose(self._names[state.link])
         return float((rot @ np.asarray(state.point_m) + pos)[2])
+
+    def _is_upright(self) -> bool:
+        state = self.spec_obj.state
+        if state.upright_joint is None:
+            return True
+        angle = self.sim.p.getJointState(self.object_body, self._names["joint:" + state.upright_joint])[0]
+        return abs(angle) <= state.upright_tolerance_rad
 
     def _task_distance(self) -> float:
         # The state grows toward its target; overshooting counts as reaching it.

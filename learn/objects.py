@@ -45,6 +45,8 @@ class TaskState:
     joint: str | None = None
     link: str | None = None
     point_m: tuple[float, float, float] | None = None
+    upright_joint: str | None = None  # success also needs this joint within the tolerance of 0
+    upright_tolerance_rad: float | None = None
 
 
 @dataclass(frozen=True)
@@ -96,6 +98,8 @@ def load_object(name: str) -> ObjectSpec:
             kind=state["kind"], target=float(state["target"]), tolerance=float(state["tolerance"]),
             unit=state["unit"], joint=state.get("joint"), link=state.get("link"),
             point_m=tuple(state["point_m"]) if "point_m" in state else None,
+            upright_joint=state.get("upright_joint"),
+            upright_tolerance_rad=state.get("upright_tolerance_rad"),
         ),
         rest_joint=meta.get("rest_joint"),
         dims=meta["dims"],

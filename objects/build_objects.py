@@ -206,6 +206,9 @@ def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
             "kind": "point_height", "link": "bail", "point_m": [0.0, 0.0, d.bail_radius_m],
             "target": d.pivot_height_m + d.bail_radius_m + d.lift_m, "tolerance": 0.01,
             "unit": "m",
+            # Lifted by its handle: the bucket hangs from a near-upright bail (a rim grasp lifts it
+            # too, with the bail dangling, and does not count).
+            "upright_joint": "bail_pivot", "upright_tolerance_rad": 0.35,
         },
         # The bail starts dropped toward the robot (-x), resting on the bucket wall.
         "rest_joint": {"name": "bail_pivot", "from_rad": -1.92, "to_rad": 0.0},

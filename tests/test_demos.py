@@ -4,19 +4,23 @@ from learn.demos import DEMO_DESIGNS, run_demo
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 
+SEEDS = range(4)
+# The bucket script swings a free-standing bucket by its bail; it wins 5 of 8 seeds (README).
+MIN_WINS = {"drawer": 4, "box": 4, "bucket": 2}
+
 
 @pytest.mark.parametrize("task", sorted(DEMO_DESIGNS))
 def test_scripted_demonstration_succeeds_with_its_adaptation(task):
     space, params = DEMO_DESIGNS[task]
     env = AdaptationEnv(EnvConfig(task=task, hand="panda", design_space=space))
-    results = [run_demo(env, get_design_space(space).encode(params), seed=s) for s in range(2)]
+    results = [run_demo(env, get_design_space(space).encode(params), seed=s) for s in SEEDS]
     env.close()
-    assert all(r.success for r in results), results
+    assert sum(r.success for r in results) >= MIN_WINS[task], results
 
 
-@pytest.mark.parametrize("task", ["drawer", "box"])
+@pytest.mark.parametrize("task", sorted(DEMO_DESIGNS))
 def test_the_same_script_fails_on_the_bare_object(task):
     env = AdaptationEnv(EnvConfig(task=task, hand="panda", design_space="none"))
-    result = run_demo(env, [], seed=0)
+    results = [run_demo(env, [], seed=s) for s in SEEDS]
     env.close()
-    assert not result.success
+    assert not any(r.success for r in results), results

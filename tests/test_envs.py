@@ -77,7 +77,7 @@ def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
         _, _, terminated, truncated, info = env.step({"control": action_toward(env, target, rot, close)})
         infos.append(info)
     while not (terminated or truncated):
-        target, rotation = TASK_MOTIONS["drawer"](env, rot)
+        target, rotation = TASK_MOTIONS["drawer"](env, rot, 0.0)
         _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
         infos.append(info)
     holding_paid = sum(i["r_holding"] for i in infos)

@@ -1,9 +1,9 @@
 """Environment overhead against raw physics, for the six environments.
 
-For each task x hand (primitive design) it times random control steps of the environment and
-`stepSimulation` alone on the same scene with the same substeps, and prints control steps per second
-for both and their ratio (target: ratio >= 0.8, i.e. the environment adds at most 20 % to physics).
-Episode resets (the design step: URDF writing and loading) are included in the environment figure.
+For each task x hand (random primitive designs, random actions) it times the environment's control
+steps, episode resets and design steps included, and the `stepSimulation` calls inside those same
+steps (same scenes, same 30 substeps), and prints control steps per second for both and their ratio
+(target: ratio >= 0.8, i.e. the environment adds at most 20 % to the physics).
 
     python benchmarks/env_throughput.py [--steps 400]
 """
@@ -26,7 +26,8 @@ def measure(task: str, hand: str, steps: int) -> tuple[float, float]:
     rng = np.random.default_rng(0)
     env.reset(seed=0)
     env.step({"design": rng.uniform(-1, 1, 3)})
-    done, n, start = False, 0, time.perf_counter()
+    done, n = False, 0
+    physics_before, start = env.sim.physics_time_s, time.perf_counter()
     while n < steps:
         if done:
             env.reset()
@@ -35,12 +36,7 @@ def measure(task: str, hand: str, steps: int) -> tuple[float, float]:
         done = terminated or truncated
         n += 1
     env_rate = n / (time.perf_counter() - start)
-    # Raw physics of the scene as it stands now (robot, object and adaptation loaded).
-    substeps = env.config.substeps
-    start = time.perf_counter()
-    for _ in range(steps):
-        env.sim.step(substeps)
-    physics_rate = steps / (time.perf_counter() - start)
+    physics_rate = n / (env.sim.physics_time_s - physics_before)
     env.close()
     return env_rate, physics_rate
 

@@ -8,6 +8,8 @@ URDF so a folder can be moved. Lengths in metres.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import hashlib
 import os
 import xml.etree.ElementTree as ET
@@ -88,11 +90,8 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     urdf_dir = out_path.parent
     mesh_dir = Path(mesh_dir) if mesh_dir is not None else urdf_dir
     mesh_dir.mkdir(parents=True, exist_ok=True)
-    # The null filename handler keeps mesh names exactly as given (relative); the default one makes
-    # them absolute, which breaks a folder that is written in a temporary place and then renamed.
-    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False,
-                               filename_handler=yourdfpy.filename_handler_null)
-    robot = model.robot
+    base = _load_robot(str(spec.urdf_path), spec.urdf_path.stat().st_mtime_ns)
+    robot = dataclasses.replace(base, links=list(base.links), joints=list(base.joints))
     if adaptation is not None:
         com, inertia = adaptation.inertia()
         visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
@@ -119,6 +118,17 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     return out_path
 
 
+@functools.lru_cache(maxsize=8)
+def _load_robot(urdf_path: str, mtime_ns: int) -> yourdfpy.Robot:
+    """The object's parsed URDF, parsed once per file version (environments write one per design).
+
+    The null filename handler keeps mesh names exactly as given (relative); the default one makes
+    them absolute, which breaks a folder that is written in a temporary place and then renamed.
+    """
+    return yourdfpy.URDF.load(urdf_path, build_scene_graph=False, load_meshes=False,
+                              filename_handler=yourdfpy.filename_handler_null).robot
+
+
 def _origins_first(xml_text: str | bytes) -> bytes:
     """Move each <origin> to the front of its element.
 
@@ -132,5 +142,5 @@ def _origins_first(xml_text: str | bytes) -> bytes:
             if origin is not None:
                 element.remove(origin)
                 element.insert(0, origin)
-    ET.indent(root)
+    ET.indent(root)  # PyBullet's XML parser failed on a 16 kB single-line file
     return ET.tostring(root, encoding="utf-8", xml_declaration=True)

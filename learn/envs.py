@@ -62,8 +62,8 @@ HOLDING_REWARD = 10.0
 PROGRESS_WEIGHT = 100.0
 SUCCESS_REWARD = 100.0
 WORKSPACE_M = np.array([[0.10, -0.45, 0.03], [0.90, 0.45, 0.85]])
-LINK_POINTS = 400
-ADAPTATION_POINTS = 300
+LINK_POINTS = 250
+ADAPTATION_POINTS = 150
 
 # Robot start poses (the Panda's IK is exact for these hand orientations over the workspace):
 # from above with the fingers closing along x (box lid) or along y (drawer knob), and pitched 45 deg
@@ -214,11 +214,20 @@ class AdaptationEnv(gym.Env):
         a = np.clip(a, -1.0, 1.0)
         state = self.hand.state()
         target_pos = np.clip(state.position_m + a[:3] * MAX_DP_M, WORKSPACE_M[0], WORKSPACE_M[1])
-        target_rot = Rotation.from_rotvec(a[3:6] * MAX_DROT_RAD) * Rotation.from_quat(state.orientation_xyzw)
-        self.hand.command(target_pos, target_rot.as_quat(), bool(a[6] > 0.0))
+        self.hand.command(target_pos, self._turned(state.orientation_xyzw, a[3:6] * MAX_DROT_RAD), bool(a[6] > 0.0))
         self.sim.step(self.config.substeps)
         self._t += 1
         return self._evaluate()
+
+    def _turned(self, orientation_xyzw, rotvec_rad) -> tuple[float, ...]:
+        """The orientation turned by a world-frame rotation vector (PyBullet's quaternion maths is
+        an order of magnitude cheaper per call than scipy's Rotation here)."""
+        angle = float(np.linalg.norm(rotvec_rad))
+        if angle < 1e-9:
+            return tuple(orientation_xyzw)
+        p = self.sim.p
+        turn = p.getQuaternionFromAxisAngle((rotvec_rad / angle).tolist(), angle)
+        return p.multiplyTransforms((0, 0, 0), turn, (0, 0, 0), orientation_xyzw)[1]
 
     def _evaluate(self):
         contacts = self.finger_contacts()
@@ -336,7 +345,7 @@ class AdaptationEnv(gym.Env):
     def link_pose(self, link: int) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position, 3 x 3 rotation) of a link's URDF frame."""
         state = self.sim.p.getLinkState(self.object_body, link, computeForwardKinematics=True)
-        return np.asarray(state[4]), Rotation.from_quat(state[5]).as_matrix()
+        return np.asarray(state[4]), np.asarray(self.sim.p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
 
     def site_pose(self) -> np.ndarray:
         """4 x 4 world pose of the attachment frame."""

@@ -68,6 +68,7 @@ class PandaHand(Hand):
     EE_LINK = 11  # panda_grasptarget
     ARM_FORCES_N_M = [87.0] * 4 + [12.0] * 3
     GRIP_FORCE_N = 40.0
+    IK_ITERATIONS = 20  # each control step starts from the last solution, 4 cm away at most
     OPEN_M = 0.04
     SEED = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.785]  # elbow up, hand down: reset's IK starts here
 
@@ -107,7 +108,7 @@ class PandaHand(Hand):
         """
         q = self.sim.p.calculateInverseKinematics(
             self.body, self.EE_LINK, list(position_m), list(orientation_xyzw),
-            maxNumIterations=50, residualThreshold=1e-5,
+            maxNumIterations=self.IK_ITERATIONS, residualThreshold=1e-4,
         )[:7]
         return list(np.clip(q, self.lower, self.upper))
 

@@ -7,13 +7,14 @@ PyBullet through `sim.p`, which carries the client id. Units: SI (metres, second
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import sys
+import time
 from dataclasses import dataclass
 
 import pybullet
 import pybullet_data
-from pybullet_utils import bullet_client
 
 
 @dataclass(frozen=True)
@@ -39,11 +40,30 @@ def _quiet_stdout():
         os.close(saved)
 
 
+class Client:
+    """PyBullet's module functions bound to one client id: `client.stepSimulation()`.
+
+    pybullet_utils' BulletClient does the same but inspects every attribute on every call, which
+    cost a few percent of an environment step; here each bound function is made once and kept.
+    """
+
+    def __init__(self, client_id: int):
+        self._client_id = client_id
+
+    def __getattr__(self, name: str):
+        attribute = getattr(pybullet, name)
+        if callable(attribute):
+            attribute = functools.partial(attribute, physicsClientId=self._client_id)
+        setattr(self, name, attribute)
+        return attribute
+
+
 class Sim:
     def __init__(self, physics: PhysicsConfig = PhysicsConfig()):
         self.physics = physics
+        self.physics_time_s = 0.0  # wall time spent inside stepSimulation (for the benchmark)
         with _quiet_stdout():  # the C library prints its argv on connect
-            self.p = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
+            self.p = Client(pybullet.connect(pybullet.DIRECT))
         self.p.setAdditionalSearchPath(pybullet_data.getDataPath())
         # Adaptation meshes change between episodes under content-hashed names; no stale cache.
         self.p.setPhysicsEngineParameter(enableFileCaching=0)
@@ -58,8 +78,11 @@ class Sim:
         self.plane = p.loadURDF("plane.urdf")
 
     def step(self, n: int) -> None:
+        step = self.p.stepSimulation
+        start = time.perf_counter()
         for _ in range(n):
-            self.p.stepSimulation()
+            step()
+        self.physics_time_s += time.perf_counter() - start
 
     def close(self) -> None:
         if self.p is not None:

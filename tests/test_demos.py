@@ -5,8 +5,8 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 
 SEEDS = range(4)
-# The bucket script swings a free-standing bucket by its bail; it wins 5 of 8 seeds (README).
-MIN_WINS = {"drawer": 4, "box": 4, "bucket": 2}
+# Seeds 0-7 give 8/8 (drawer), 7/8 (box), 8/8 (bucket) (README); leave room for one slip.
+MIN_WINS = {"drawer": 4, "box": 3, "bucket": 3}
 
 
 @pytest.mark.parametrize("task", sorted(DEMO_DESIGNS))

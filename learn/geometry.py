@@ -94,7 +94,7 @@ def _tube_rings(r_major_m: float, r_minor_m: float, n_arc: int, n_tube: int) -> 
     y_axis = np.array([0.0, 1.0, 0.0])
     theta = np.linspace(0.0, 2.0 * np.pi, n_tube, endpoint=False)
     rings = []
-    for c, t in zip(centres, tangents):
+    for c, t in zip(centres, tangents, strict=True):
         u = np.cross(y_axis, t)  # in the arc's plane, perpendicular to the tangent
         rings.append(c + r_minor_m * (np.outer(np.cos(theta), u) + np.outer(np.sin(theta), y_axis)))
     return np.asarray(rings)

@@ -92,7 +92,7 @@ class PandaHand(Hand):
         p = self.sim.p
         q = list(self.SEED)
         for _ in range(10):
-            for j, angle in zip(self.ARM, q):
+            for j, angle in zip(self.ARM, q, strict=True):
                 p.resetJointState(self.body, j, angle)
             q = self._ik(position_m, orientation_xyzw)
         for j in self.FINGER_JOINTS:

@@ -63,7 +63,7 @@ class Sim:
         self.physics = physics
         self.physics_time_s = 0.0  # wall time spent inside stepSimulation (for the benchmark)
         with _quiet_stdout():  # the C library prints its argv on connect
-            self.p = Client(pybullet.connect(pybullet.DIRECT))
+            self.p = Client(pybullet.connect(pybullet.DIRECT))  # noqa: TID251 (the one place)
         self.p.setAdditionalSearchPath(pybullet_data.getDataPath())
         # Adaptation meshes change between episodes under content-hashed names; no stale cache.
         self.p.setPhysicsEngineParameter(enableFileCaching=0)

@@ -82,7 +82,7 @@ def link_inertial(link: Link) -> tuple[np.ndarray, np.ndarray]:
     centres = np.array([p.xyz for p in solid])
     com = (masses[:, None] * centres).sum(axis=0) / link.mass_kg
     inertia = np.zeros((3, 3))
-    for part, m, c in zip(solid, masses, centres):
+    for part, m, c in zip(solid, masses, centres, strict=True):
         d = c - com
         inertia += part.inertia_about_centre(m) + m * (d @ d * np.eye(3) - np.outer(d, d))
     return com, inertia

@@ -19,10 +19,10 @@ import time
 from pathlib import Path
 
 from fab import solids, urdf
-from fab.design_file import load_design, write_design
 from fab.export import build_and_check, export_run
 from fab.options import FabOptions
 from fab.units import mm_to_m
+from learn.design_file import load_design, write_design
 from learn.design_spaces import get_design_space
 
 TASKS = ("box", "drawer", "bucket")

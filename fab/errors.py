@@ -7,10 +7,6 @@ class FabError(Exception):
     """Base class: anything that stops a part from being built, checked, exported or sliced."""
 
 
-class DesignFileError(FabError):
-    """A run folder without a usable `design.json` (missing, malformed, inconsistent)."""
-
-
 class CadError(FabError):
     """A builder produced an invalid solid (manifold status, empty, wrong genus, several shells)."""
 

@@ -27,12 +27,12 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from learn.design_file import Design, load_design
 from learn.design_spaces import params_to_json
 
 from . import orient, printability, solids, urdf
 from .cad import Part, build_part
-from .design_file import Design, load_design
-from .errors import ExportError, FabError, PrintabilityError
+from .errors import CadError, ExportError, FabError, PrintabilityError
 from .options import FabOptions
 from .printability import Check, PrintReport
 from .units import mm_to_m, site_to_mm
@@ -129,6 +129,8 @@ def export_run(
     options = FabOptions() if options is None else options
     run_dir, out_root = Path(run_dir), Path(out_root)
     design = load_design(run_dir)
+    if design.design_space == "none":
+        raise CadError(f"{run_dir} was trained without an adaptation (design space 'none'): nothing to print")
     t_start = time.perf_counter()
     checked, timings = build_and_check(design, options)
     if not checked.passed:

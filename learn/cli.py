@@ -111,5 +111,15 @@ def demo(task, no_adaptation, episodes, out):
     click.echo(f"{task} ({space_name}): {wins}/{episodes} successful")
 
 
+def _register_training_commands() -> None:
+    from learn.train_cli import eval_command, train_command
+
+    main.add_command(train_command)
+    main.add_command(eval_command)
+
+
+_register_training_commands()
+
+
 if __name__ == "__main__":
     main()

@@ -148,8 +148,13 @@ def link_surface_points(spec: ObjectSpec, link_name: str, n: int, seed: int = 0)
 class AdaptationEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 8}
 
-    def __init__(self, config: EnvConfig = EnvConfig(), render_mode: str | None = None):
+    def __init__(self, config: EnvConfig = EnvConfig(), render_mode: str | None = None,
+                 fixed_adaptation: Adaptation | None = None):
+        """`fixed_adaptation` (attachment frame, metres), when given, is attached at every design step
+        instead of the part the design action describes: the sim-print parity check puts the
+        exported print there. The design action is still decoded and observed."""
         config.validate()
+        self.fixed_adaptation = fixed_adaptation
         self.config = config
         self.render_mode = render_mode
         self.spec_obj = load_object(config.task)
@@ -158,7 +163,7 @@ class AdaptationEnv(gym.Env):
         self.sim = Sim(config.physics)
         self.hand = make_hand(config.hand, self.sim)
         self._cache_dir = Path(tempfile.mkdtemp(prefix="adaptation-urdf-"))
-        self._urdf_cache: dict[str, Path] = {}
+        self._object_cache: dict[str, tuple[Path, np.ndarray]] = {}
         self._link_points = link_surface_points(self.spec_obj, self.spec_obj.attach_link, LINK_POINTS)
         self.object_body: int | None = None
         self.n_object_joints = 1
@@ -252,17 +257,27 @@ class AdaptationEnv(gym.Env):
         return self._obs(contacts), float(reward), bool(success), bool(truncated), info
 
     # ------------------------------------------------------------------ object and robot
-    def _adapted_urdf(self, params: Params) -> Path:
-        key = hashlib.sha1(json.dumps(params_to_json(params), sort_keys=True).encode()).hexdigest()[:16]
-        if key not in self._urdf_cache:
-            site = self.spec_obj.site.kind
-            mesh = build_mesh(params, site)
-            adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
+    def _prepared_object(self, params: Params) -> tuple[Path, np.ndarray]:
+        """The adapted URDF for a design and the adaptation's surface points (link frame), cached."""
+        if self.fixed_adaptation is not None:
+            key = "fixed"
+        else:
+            key = hashlib.sha1(json.dumps(params_to_json(params), sort_keys=True).encode()).hexdigest()[:16]
+        if key not in self._object_cache:
+            adaptation = self.fixed_adaptation
+            if adaptation is None:
+                site = self.spec_obj.site.kind
+                mesh = build_mesh(params, site)
+                adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
             path = write_adapted_urdf(self.spec_obj, adaptation, self._cache_dir / f"object_{key}.urdf")
-            if len(self._urdf_cache) > 256:  # a design policy samples a new design every episode
-                self._urdf_cache.clear()
-            self._urdf_cache[key] = path
-        return self._urdf_cache[key]
+            points = np.zeros((0, 3))
+            if adaptation is not None:
+                pts, _ = trimesh.sample.sample_surface(adaptation.visual, ADAPTATION_POINTS, seed=0)
+                points = trimesh.transform_points(pts, self.spec_obj.attach_transform())
+            if len(self._object_cache) > 256:  # a design policy samples a new design every episode
+                self._object_cache.clear()
+            self._object_cache[key] = (path, points)
+        return self._object_cache[key]
 
     def load_urdf(self, urdf_path: Path) -> None:
         """Put the object described by `urdf_path` (with or without adaptation) into the scene."""
@@ -295,13 +310,9 @@ class AdaptationEnv(gym.Env):
         self._place_object_joints()
 
     def _load_object(self, params: Params) -> None:
-        self.load_urdf(self._adapted_urdf(params))
-        self._adaptation_points = np.zeros((0, 3))
-        mesh = build_mesh(params, self.spec_obj.site.kind)
-        if mesh is not None:
-            pts, _ = trimesh.sample.sample_surface(mesh, ADAPTATION_POINTS, seed=0)
-            self._adaptation_points = trimesh.transform_points(pts, self.spec_obj.attach_transform())
-        self._all_points = np.vstack([self._link_points, self._adaptation_points])
+        urdf_path, adaptation_points = self._prepared_object(params)
+        self.load_urdf(urdf_path)
+        self._all_points = np.vstack([self._link_points, adaptation_points])
 
     def _place_object_joints(self) -> None:
         p = self.sim.p

@@ -10,11 +10,11 @@ from hypothesis import strategies as st
 
 from fab import solids
 from fab.cad import build_part
-from fab.design_file import Design
 from fab.errors import CadError
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
 from fab.units import params_to_mm, site_to_mm
+from learn.design_file import Design
 from learn.design_spaces import NoneParams, get_design_space
 from learn.objects import load_object
 

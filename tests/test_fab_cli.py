@@ -12,7 +12,7 @@ import pytest
 import trimesh
 from fab_helpers import HAS_PRUSA, params
 
-from fab.design_file import write_design
+from learn.design_file import write_design
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -14,11 +14,11 @@ import pytest
 import yourdfpy
 from fab_helpers import HAS_ADMESH, HAS_PRUSA, SPACES, TASKS, params
 
-from fab.design_file import load_design, write_design
-from fab.errors import DesignFileError, FabError, PrintabilityError
+from fab.errors import FabError, PrintabilityError
 from fab.export import export_run, load_stl_bytes
 from fab.options import FabOptions, MountDims, Printer
 from fab.slice import slice_export
+from learn.design_file import DesignFileError, load_design, write_design
 from learn.design_spaces import get_design_space, params_to_json
 
 REPO = Path(__file__).resolve().parent.parent
@@ -172,8 +172,7 @@ def test_bad_run_folders_are_named(tmp_path):
         load_design(run)
     none = get_design_space("none")
     data = json.loads(write_design(tmp_path / "none", "box", "panda", none.default()).read_text())
-    with pytest.raises(DesignFileError, match="nothing to print"):
-        load_design(tmp_path / "none")
-    with pytest.raises(FabError):
+    assert load_design(tmp_path / "none").design_space == "none"  # a valid run, but nothing to print
+    with pytest.raises(FabError, match="nothing to print"):
         export_run(tmp_path / "none", tmp_path / "printouts")
     assert not (tmp_path / "printouts").exists() or not list((tmp_path / "printouts").iterdir())

@@ -18,7 +18,7 @@ import torch
 from _ppo_support import deterministic_metrics, tiny_config
 
 from learn import runs
-from learn.ppo import Agent, compute_gae, make_batch, ppo_update, train
+from learn.ppo import PRESETS, Agent, compute_gae, make_batch, make_config, ppo_update, train
 from learn.rollouts import EpisodeRecord
 
 REPO = Path(__file__).resolve().parent.parent
@@ -137,3 +137,25 @@ def test_kill_and_resume_gives_the_uninterrupted_result(tmp_path):
     b = torch.load(tmp_path / "whole" / "policy.pt", weights_only=False)["agent"]
     assert all(torch.equal(a[k], b[k]) for k in a)
     assert (killed / "design.json").read_text() == (tmp_path / "whole" / "design.json").read_text()
+
+
+def test_paper_preset_is_table_ii_and_trains(tmp_path):
+    paper = PRESETS["paper"]
+    assert (paper.policy_hidden, paper.value_hidden) == ((1024, 1024), (128, 128))
+    assert (paper.init_std, paper.gamma, paper.gae_lambda) == (0.08208, 0.99, 0.95)
+    assert (paper.policy_lr, paper.value_lr, paper.clip_coef, paper.minibatch_size) == (1e-5, 1e-4, 0.2, 160)
+    cfg = make_config("drawer", "panda", "primitive", steps=80, num_envs=1, preset="paper",
+                      episodes_per_iter=2, update_epochs=1)
+    train(cfg, tmp_path / "paper", processes=False)
+    agent = torch.load(tmp_path / "paper" / "policy.pt", weights_only=False)["agent"]
+    assert agent["control.actor.0.weight"].shape == (1024, cfg_obs_dim(cfg))
+
+
+def cfg_obs_dim(cfg) -> int:
+    from learn.envs import AdaptationEnv
+
+    env = AdaptationEnv(cfg.env)
+    try:
+        return env.obs_dim
+    finally:
+        env.close()

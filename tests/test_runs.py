@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 
-from fab.design_file import design_from_json, design_to_json, load_design
 from learn import runs
+from learn.design_file import design_from_json, design_to_json, load_design
 from learn.design_spaces import get_design_space, params_from_json
 from learn.evaluate import MeshFileError, evaluate
 from learn.geometry import build_mesh
@@ -105,6 +105,9 @@ def test_resume_needs_a_checkpoint(tmp_path):
     runs.prepare_run_dir(tmp_path / "fresh", cfg, resume=False)
     with pytest.raises(runs.RunError, match="no checkpoint"):
         runs.prepare_run_dir(tmp_path / "fresh", cfg, resume=True)
+    runs.prepare_run_dir(tmp_path / "fresh", cfg, resume=False)  # killed before a checkpoint: restart
+    with pytest.raises(runs.RunError, match="different run"):
+        runs.prepare_run_dir(tmp_path / "fresh", tiny_config(seed=3), resume=False)
 
 
 def test_cli_trains_resumes_and_evaluates(tmp_path):

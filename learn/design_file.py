@@ -1,4 +1,4 @@
-"""The run-folder contract: `runs/<name>/design.json`, read by `fab export`, written by training.
+"""The run-folder contract: `runs/<name>/design.json`, written by training, read by `fab export`.
 
 Schema (format "robot-adaptations/design@1"; every key required, no others):
 
@@ -27,14 +27,16 @@ import numpy as np
 from learn.design_spaces import DesignError, Params, get_design_space, params_from_json, params_to_json
 from learn.objects import ObjectError, ObjectSpec, load_object
 
-from .errors import DesignFileError
-
 DESIGN_FORMAT = "robot-adaptations/design@1"
 DESIGN_FILE = "design.json"
 DESIGN_KEYS = frozenset(
     {"format", "task", "hand", "design_space", "action", "params", "attach_link", "attach_frame", "site"}
 )
 DECODE_REL_TOL = 1e-6
+
+
+class DesignFileError(DesignError):
+    """A run folder without a usable `design.json` (missing, malformed, inconsistent)."""
 
 
 @dataclass(frozen=True)
@@ -75,8 +77,6 @@ def design_from_json(data: dict) -> Design:
     if data["format"] != DESIGN_FORMAT:
         raise DesignFileError(f"format must be {DESIGN_FORMAT!r}, got {data['format']!r}")
     space = get_design_space(data["design_space"])
-    if space.name == "none":
-        raise DesignFileError("design space 'none' has no adaptation: there is nothing to print")
     params = params_from_json(data["params"])
     if params.space != space.name:
         raise DesignFileError(f"params are of space {params.space!r} but design_space is {space.name!r}")

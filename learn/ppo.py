@@ -1,0 +1,406 @@
+"""PPO over the dual MDP (paper III-A, III-B "Reinforcement learning"), in one readable pass.
+
+Order: configuration -> presets -> rollout batch -> GAE -> losses and update -> `train`.
+
+Each episode is one design step (a_D ~ N(mu_D, sigma_D), reward 0) followed by up to 40 control
+steps (a_C ~ pi_C(. | s), s includes a_D). One iteration collects `episodes_per_iter` whole
+episodes with the current policies; then, from the same rollouts,
+- the control actor-critic is updated with the clipped surrogate and GAE advantages;
+- the design Gaussian is updated with the clipped surrogate too, on one sample per episode whose
+  advantage is the episode's return (the design reward is 0, so its return is the discounted sum
+  of the control rewards, gamma^0 for the first) minus a learned scalar baseline.
+Episodes end at the 40-step limit; the observation carries t / 5 s, so the limit is part of the
+MDP and the value after the last step is 0 (no bootstrap). Rewards are multiplied by
+`reward_scale` for the values and advantages; reported returns are unscaled.
+
+Methods (paper IV-B): "ours" learns the design; "random" draws one design uniformly from the
+design space (from the run seed) and keeps it; design space "none" has no design policy at all.
+
+Reproducibility: every random number is derived from (seed, stream, counter): episode seeds from
+the global episode index, the design noise and the minibatch order from the iteration. So a run
+is the same whatever the process timing, and a resumed run (weights, optimiser state and counters
+from the checkpoint, fresh envs as at every checkpoint) ends exactly where an uninterrupted run ends.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+import torch
+from torch import nn
+
+from learn import runs
+from learn.agent import ControlPolicy, DesignPolicy, NetSpec
+from learn.design_spaces import get_design_space, params_to_json
+from learn.envs import AdaptationEnv, EnvConfig
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, derive_seed
+
+log = logging.getLogger(__name__)
+
+METHODS = ("ours", "random")
+STREAM_ENV, STREAM_NOISE, STREAM_DESIGN, STREAM_MINIBATCH, STREAM_RANDOM_DESIGN, STREAM_INIT = range(6)
+
+
+# ---------------------------------------------------------------------------------------- config
+@dataclass(frozen=True)
+class PPOConfig:
+    policy_hidden: tuple[int, ...] = (128, 128)
+    """hidden layer sizes of the control actor (tanh)"""
+    value_hidden: tuple[int, ...] = (128, 128)
+    """hidden layer sizes of the control critic (tanh)"""
+    init_std: float = 0.3
+    """initial standard deviation of the control Gaussian (state-independent, learned)"""
+    design_init_std: float = 0.3
+    """initial standard deviation of the design Gaussian, in normalised design units"""
+    gamma: float = 0.99
+    """discount factor"""
+    gae_lambda: float = 0.95
+    """GAE lambda"""
+    policy_lr: float = 3e-4
+    """Adam learning rate of the control actor and its log-std"""
+    value_lr: float = 1e-3
+    """Adam learning rate of the control critic and the design baseline"""
+    design_lr: float = 3e-3
+    """Adam learning rate of the design Gaussian's mean and log-std"""
+    clip_coef: float = 0.2
+    """PPO clipping range of the probability ratio (control and design)"""
+    episodes_per_iter: int = 16
+    """whole episodes collected per iteration (one design sample each; ~40 control steps each)"""
+    minibatch_size: int = 160
+    """control steps per minibatch"""
+    update_epochs: int = 10
+    """passes over the iteration's rollouts"""
+    ent_coef: float = 0.0
+    """entropy bonus weight (control)"""
+    max_grad_norm: float = 0.5
+    """gradient norm clip, per network"""
+    reward_scale: float = 0.01
+    """rewards are multiplied by this for values and advantages (success +100 -> 1)"""
+    norm_adv: bool = True
+    """normalise advantages per minibatch (control) and per iteration (design)"""
+    target_kl: float | None = None
+    """stop the epochs of an iteration early once the approximate KL exceeds this (None: never)"""
+    invalid_design_return: float = -50.0
+    """return given to a design the environment refuses (unscaled reward units)"""
+    checkpoint_every: int = 20_000
+    """environment (control) steps between checkpoints"""
+
+
+PRESETS: dict[str, PPOConfig] = {
+    # Faster learner for a 2-core machine: small nets, larger learning rates, wider exploration.
+    "default": PPOConfig(),
+    # Table II of the paper. "Batch size 160" is read as the minibatch; the paper gives no
+    # rollout length, design learning rate or epoch count, which keep the default values
+    # except that the design learns at the policy's rate and its std starts at the paper's.
+    "paper": PPOConfig(policy_hidden=(1024, 1024), value_hidden=(128, 128), init_std=0.08208,
+                       design_init_std=0.08208, gamma=0.99, gae_lambda=0.95, policy_lr=1e-5,
+                       value_lr=1e-4, design_lr=1e-5, clip_coef=0.2, minibatch_size=160),
+}
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything that defines a run; `config.json` of the run folder."""
+
+    env: EnvConfig = field(default_factory=EnvConfig)
+    method: str = "ours"
+    """ours | random"""
+    seed: int = 0
+    total_steps: int = 200_000
+    """environment (control) steps to train for"""
+    num_envs: int = 2
+    """environments, each in its own worker process"""
+    preset: str = "default"
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+
+    def validate(self) -> None:
+        self.env.validate()
+        if self.method not in METHODS:
+            raise ValueError(f"unknown method {self.method!r}; choose one of {list(METHODS)}")
+        if self.preset not in PRESETS:
+            raise ValueError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
+        if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
+            raise ValueError("total_steps, num_envs and episodes_per_iter must be positive")
+
+
+def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
+                steps: int = 200_000, preset: str = "default", num_envs: int = 2,
+                friction: float = 1.0, **ppo_overrides) -> TrainConfig:
+    if preset not in PRESETS:
+        raise ValueError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
+    ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
+    cfg = TrainConfig(env=EnvConfig(task=task, hand=hand, design_space=design, friction=friction),
+                      method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo)
+    cfg.validate()
+    return cfg
+
+
+# ---------------------------------------------------------------------------------------- agent
+class Agent(nn.Module):
+    """The control actor-critic and, for method "ours" with a design space, the design Gaussian."""
+
+    def __init__(self, cfg: TrainConfig, obs_dim: int):
+        super().__init__()
+        self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
+                            cfg.ppo.init_std)
+        self.control = ControlPolicy(self.spec)
+        dim = get_design_space(cfg.env.design_space).dim
+        self.learns_design = cfg.method == "ours" and dim > 0
+        self.design = DesignPolicy(dim, cfg.ppo.design_init_std) if self.learns_design else None
+        fixed = np.zeros(max(dim, 1))
+        if cfg.method == "random" and dim > 0:
+            fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)
+        self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
+
+    def design_mean(self) -> np.ndarray:
+        """The deterministic design action (unclipped; the design space clips)."""
+        if self.learns_design:
+            return self.design.mean.detach().numpy().astype(np.float64)
+        return self.fixed_design.numpy().copy()
+
+    def sample_designs(self, n: int, generator: torch.Generator) -> tuple[np.ndarray, np.ndarray]:
+        if self.learns_design:
+            return self.design.sample(n, generator)
+        return np.repeat(self.fixed_design.numpy()[None], n, axis=0), np.zeros(n)
+
+    def make_optimizer(self, cfg: PPOConfig) -> torch.optim.Adam:
+        groups = [
+            {"params": [*self.control.actor.parameters(), self.control.log_std], "lr": cfg.policy_lr},
+            {"params": list(self.control.critic.parameters()), "lr": cfg.value_lr},
+        ]
+        if self.learns_design:
+            groups.append({"params": [self.design.mean, self.design.log_std], "lr": cfg.design_lr})
+            groups.append({"params": [self.design.baseline], "lr": cfg.value_lr})
+        return torch.optim.Adam(groups, eps=1e-5)
+
+
+# ---------------------------------------------------------------------------------------- rollout batch
+class Batch(NamedTuple):
+    """One iteration's rollouts, control steps as (T, N, ...) with T = 40 steps, N = episodes."""
+
+    obs: torch.Tensor  # (T, N, obs_dim)
+    actions: torch.Tensor  # (T, N, 7)
+    logprobs: torch.Tensor  # (T, N)
+    values: torch.Tensor  # (T, N) scaled reward units
+    rewards: torch.Tensor  # (T, N) scaled
+    dones: torch.Tensor  # (T, N) 1 at an episode's last step and on the padding after it
+    mask: torch.Tensor  # (T, N) 1 on real steps, 0 on padding
+    design_actions: torch.Tensor  # (N, d)
+    design_logprobs: torch.Tensor  # (N,)
+    design_returns: torch.Tensor  # (N,) discounted control return of each episode, scaled
+
+
+def make_batch(records: list[EpisodeRecord], design_actions: np.ndarray, design_logprobs: np.ndarray,
+               horizon: int, obs_dim: int, cfg: PPOConfig) -> Batch:
+    n = len(records)
+    obs = np.zeros((horizon, n, obs_dim), np.float32)
+    actions = np.zeros((horizon, n, 7), np.float32)
+    logprobs, values, rewards = (np.zeros((horizon, n), np.float32) for _ in range(3))
+    dones = np.ones((horizon, n), np.float32)
+    mask = np.zeros((horizon, n), np.float32)
+    design_returns = np.zeros(n, np.float64)
+    discounts = cfg.gamma ** np.arange(horizon)
+    for i, rec in enumerate(records):
+        t = len(rec.rewards)
+        obs[:t, i], actions[:t, i] = rec.obs, rec.actions
+        logprobs[:t, i], values[:t, i] = rec.logprobs, rec.values
+        rewards[:t, i] = rec.rewards * cfg.reward_scale
+        dones[: max(t - 1, 0), i] = 0.0
+        mask[:t, i] = 1.0
+        design_returns[i] = (float(np.sum(discounts[:t] * rec.rewards)) if rec.design_error is None
+                             else cfg.invalid_design_return) * cfg.reward_scale
+    as_t = torch.as_tensor
+    return Batch(as_t(obs), as_t(actions), as_t(logprobs), as_t(values), as_t(rewards), as_t(dones),
+                 as_t(mask), as_t(design_actions, dtype=torch.float32),
+                 as_t(design_logprobs, dtype=torch.float32), as_t(design_returns, dtype=torch.float32))
+
+
+# ---------------------------------------------------------------------------------------- GAE
+def compute_gae(rewards: torch.Tensor, values: torch.Tensor, dones: torch.Tensor, last_values: torch.Tensor,
+                gamma: float, gae_lambda: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Generalised advantage estimates and returns, both (T, N).
+
+    rewards, values, dones: (T, N); dones[t] = 1 if the episode ended at step t (nothing is
+    bootstrapped from t + 1); last_values (N,): V(s_T) for columns still running after step T - 1.
+    """
+    horizon = rewards.shape[0]
+    advantages = torch.zeros_like(rewards)
+    running = torch.zeros_like(last_values)
+    for t in reversed(range(horizon)):
+        next_values = last_values if t == horizon - 1 else values[t + 1]
+        not_done = 1.0 - dones[t]
+        delta = rewards[t] + gamma * next_values * not_done - values[t]
+        running = delta + gamma * gae_lambda * not_done * running
+        advantages[t] = running
+    return advantages, advantages + values
+
+
+# ---------------------------------------------------------------------------------------- update
+def clipped_surrogate(new_logprob, old_logprob, advantages, clip_coef: float):
+    """PPO's clipped policy loss (to minimise) and the approximate KL (k3 estimator)."""
+    log_ratio = new_logprob - old_logprob
+    ratio = log_ratio.exp()
+    loss = -torch.min(ratio * advantages, ratio.clamp(1 - clip_coef, 1 + clip_coef) * advantages).mean()
+    approx_kl = ((ratio - 1) - log_ratio).mean()
+    return loss, approx_kl
+
+
+def normalise(x: torch.Tensor) -> torch.Tensor:
+    return (x - x.mean()) / (x.std() + 1e-8) if x.numel() > 1 else x - x.mean()
+
+
+def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg: PPOConfig,
+               rng: np.random.Generator) -> dict[str, float]:
+    advantages, returns = compute_gae(batch.rewards, batch.values, batch.dones,
+                                      torch.zeros(batch.rewards.shape[1]), cfg.gamma, cfg.gae_lambda)
+    valid = batch.mask.reshape(-1) > 0
+    b_obs = batch.obs.reshape(-1, batch.obs.shape[-1])[valid]
+    b_actions = batch.actions.reshape(-1, batch.actions.shape[-1])[valid]
+    b_logprobs, b_adv, b_returns = (x.reshape(-1)[valid] for x in (batch.logprobs, advantages, returns))
+    n = b_obs.shape[0]
+    design_adv = None
+    if agent.learns_design:
+        design_adv = batch.design_returns - agent.design.baseline.detach()
+        design_adv = normalise(design_adv) if cfg.norm_adv else design_adv
+    stats: dict[str, list[float]] = {k: [] for k in ("policy_loss", "value_loss", "entropy", "approx_kl",
+                                                      "clipfrac", "design_loss", "design_kl")}
+    control_params = [*agent.control.actor.parameters(), agent.control.log_std]
+    for _ in range(cfg.update_epochs):
+        order = torch.as_tensor(rng.permutation(n))
+        for start in range(0, n, cfg.minibatch_size):
+            idx = order[start:start + cfg.minibatch_size]
+            new_logprob, entropy, new_value = agent.control.evaluate(b_obs[idx], b_actions[idx])
+            adv = normalise(b_adv[idx]) if cfg.norm_adv else b_adv[idx]
+            pg_loss, approx_kl = clipped_surrogate(new_logprob, b_logprobs[idx], adv, cfg.clip_coef)
+            v_loss = 0.5 * ((new_value - b_returns[idx]) ** 2).mean()
+            loss = pg_loss - cfg.ent_coef * entropy.mean() + v_loss
+            optimizer.zero_grad()
+            loss.backward()
+            nn.utils.clip_grad_norm_(control_params, cfg.max_grad_norm)
+            nn.utils.clip_grad_norm_(agent.control.critic.parameters(), cfg.max_grad_norm)
+            optimizer.step()
+            ratio = (new_logprob - b_logprobs[idx]).exp()
+            stats["clipfrac"].append(float(((ratio - 1).abs() > cfg.clip_coef).float().mean()))
+            stats["policy_loss"].append(pg_loss.item())
+            stats["value_loss"].append(v_loss.item())
+            stats["entropy"].append(entropy.mean().item())
+            stats["approx_kl"].append(approx_kl.item())
+        if agent.learns_design:  # one full-batch step per epoch: N samples of a one-step bandit
+            new_logprob = agent.design.log_prob(batch.design_actions)
+            d_loss, d_kl = clipped_surrogate(new_logprob, batch.design_logprobs, design_adv, cfg.clip_coef)
+            b_loss = 0.5 * ((agent.design.baseline - batch.design_returns) ** 2).mean()
+            optimizer.zero_grad()
+            (d_loss + b_loss).backward()
+            nn.utils.clip_grad_norm_([agent.design.mean, agent.design.log_std], cfg.max_grad_norm)
+            optimizer.step()
+            stats["design_loss"].append(d_loss.item())
+            stats["design_kl"].append(d_kl.item())
+        if cfg.target_kl is not None and stats["approx_kl"] and stats["approx_kl"][-1] > cfg.target_kl:
+            break
+    return {k: float(np.mean(v)) if v else 0.0 for k, v in stats.items()}
+
+
+# ---------------------------------------------------------------------------------------- training
+@dataclass
+class TrainState:
+    """Everything a checkpoint restores besides the weights and the optimiser."""
+
+    iteration: int = 0
+    env_steps: int = 0
+    episodes: int = 0
+    last_checkpoint_steps: int = 0
+    metrics: list[dict] = field(default_factory=list)
+
+
+def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, dict]:
+    """The deterministic design (clipped action (d,) and params JSON) of `agent`."""
+    space = get_design_space(cfg.env.design_space)
+    decoded = space.decode(agent.design_mean()[: space.dim])
+    return decoded.action, params_to_json(decoded.params)
+
+
+def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState):
+    generator = torch.Generator().manual_seed(derive_seed(cfg.seed, STREAM_DESIGN, state.iteration))
+    design_actions, design_logprobs = agent.sample_designs(cfg.ppo.episodes_per_iter, generator)
+    jobs = [EpisodeJob(design_actions[i], derive_seed(cfg.seed, STREAM_ENV, state.episodes + i),
+                       derive_seed(cfg.seed, STREAM_NOISE, state.episodes + i), False)
+            for i in range(cfg.ppo.episodes_per_iter)]
+    return pool.run(agent.control, jobs), design_actions, design_logprobs
+
+
+def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
+          processes: bool = True) -> dict:
+    """Train (or continue training) the run in `run_dir`; returns its final metrics row.
+
+    Without `resume` the folder must be new or empty; with it, the folder's config and its latest
+    checkpoint are used and `cfg` must equal the saved config. Raises runs.RunError otherwise.
+    """
+    cfg.validate()
+    torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
+    run_dir = Path(run_dir)
+    runs.prepare_run_dir(run_dir, cfg, resume)
+    probe = AdaptationEnv(cfg.env)
+    obs_dim, horizon = probe.obs_dim, cfg.env.control_steps
+    probe.close()
+    torch.manual_seed(derive_seed(cfg.seed, STREAM_INIT))  # the network initialisation
+    agent = Agent(cfg, obs_dim)
+    optimizer = agent.make_optimizer(cfg.ppo)
+    state = TrainState()
+    if resume:
+        state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
+    bar = runs.progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
+        while state.env_steps < cfg.total_steps:
+            t_iter = time.time()
+            records, design_actions, design_logprobs = collect(agent, pool, cfg, state)
+            batch = make_batch(records, design_actions, design_logprobs, horizon, obs_dim, cfg.ppo)
+            rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_MINIBATCH, state.iteration))
+            losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng)
+            steps = int(batch.mask.sum())
+            state.iteration += 1
+            state.env_steps += steps
+            state.episodes += len(records)
+            row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
+                              time.time() - t_start)
+            state.metrics.append(row)
+            runs.write_metrics(run_dir, state.metrics)
+            bar.update(steps, row)
+            if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
+                    or state.env_steps >= cfg.total_steps):
+                state.last_checkpoint_steps = state.env_steps
+                runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
+                action, params = design_summary(agent, cfg)
+                runs.write_design(run_dir, cfg, action)
+                runs.plot_curve(run_dir, state.metrics)
+                pool.rebuild()  # the next segment starts from fresh envs, as after a resume
+    bar.close()
+    runs.save_policy(run_dir, agent, cfg)
+    return state.metrics[-1] if state.metrics else {}
+
+
+def metrics_row(agent: Agent, cfg: TrainConfig, state: TrainState, records: list[EpisodeRecord],
+                losses: dict, sps: float, wall_s: float) -> dict:
+    action, params = design_summary(agent, cfg)
+    row = {
+        "iteration": state.iteration, "env_steps": state.env_steps, "episodes": state.episodes,
+        "charts/episode_return": float(np.mean([r.rewards.sum() for r in records])),
+        "charts/success_rate": float(np.mean([r.success for r in records])),
+        "charts/holding_rate": float(np.mean([r.held for r in records])),
+        "charts/episode_length": float(np.mean([len(r.rewards) for r in records])),
+        "design/action": json.dumps([round(float(a), 6) for a in action]),
+        "design/params": json.dumps(params, sort_keys=True),
+        "design/std": agent.design.log_std.exp().mean().item() if agent.learns_design else 0.0,
+        "design/refused": int(sum(r.design_error is not None for r in records)),
+        "charts/control_std": agent.control.log_std.exp().mean().item(),
+    }
+    row.update({f"losses/{k}": v for k, v in losses.items()})
+    row.update({"time/sps": round(sps, 2), "time/wall_s": round(wall_s, 2)})
+    return row

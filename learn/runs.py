@@ -1,0 +1,255 @@
+"""Run folders: what `learn train` writes and `learn eval`, `--resume` and `fab` read.
+
+    <run>/config.json            TrainConfig (env, method, seed, steps, preset, ppo): rebuilds everything
+    <run>/design.json            the learned design (format robot-adaptations/design@1, `fab.design_file`)
+    <run>/ckpt_000020000.pt      checkpoints, named by their environment-step count
+    <run>/policy.pt              the final agent
+    <run>/metrics.csv            one row per iteration (env steps, return, success rate, design, losses)
+    <run>/curve.png              the learning curve
+    <run>/eval*.json             evaluations
+
+Every file is written to a temporary name and moved into place (`os.replace`), so a kill leaves
+either the old or the new file. Loading a config rejects unknown and missing keys.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import json
+import os
+import re
+import typing
+from pathlib import Path
+
+import numpy as np
+import torch
+
+RUN_FORMAT = "robot-adaptations/run@1"
+CONFIG_FILE, METRICS_FILE, CURVE_FILE, POLICY_FILE = "config.json", "metrics.csv", "curve.png", "policy.pt"
+CHECKPOINT_RE = re.compile(r"^ckpt_(\d{9})\.pt$")
+
+
+class RunError(ValueError):
+    """A run folder that cannot be used as asked (foreign run, no checkpoint, bad config)."""
+
+
+# ---------------------------------------------------------------------------------------- atomic writes
+def _replace_into(path: Path, write) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def write_text_atomic(path: Path, text: str) -> Path:
+    return _replace_into(path, lambda tmp: tmp.write_text(text))
+
+
+def write_json_atomic(path: Path, data) -> Path:
+    return write_text_atomic(path, json.dumps(data, indent=2, allow_nan=False) + "\n")
+
+
+# ---------------------------------------------------------------------------------------- config
+def to_jsonable(config) -> dict:
+    return json.loads(json.dumps(dataclasses.asdict(config)))
+
+
+def from_jsonable(cls, data: dict):
+    """Rebuild a (nested) frozen dataclass from `to_jsonable` output; unknown or missing keys fail."""
+    if not isinstance(data, dict):
+        raise RunError(f"{cls.__name__} must be a JSON object, got {type(data).__name__}")
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    if set(data) != names:
+        raise RunError(f"{cls.__name__}: missing keys {sorted(names - set(data))}, "
+                       f"unknown keys {sorted(set(data) - names)}")
+    values = {}
+    for name in names:
+        hint, value = hints[name], data[name]
+        if dataclasses.is_dataclass(hint):
+            value = from_jsonable(hint, value)
+        elif typing.get_origin(hint) is tuple:
+            value = tuple(value)
+        values[name] = value
+    return cls(**values)
+
+
+def save_config(run_dir: Path, cfg) -> None:
+    write_json_atomic(Path(run_dir) / CONFIG_FILE, {"format": RUN_FORMAT, **to_jsonable(cfg)})
+
+
+def load_config(run_dir: Path):
+    """The TrainConfig of a run folder."""
+    from learn.ppo import TrainConfig  # runs is imported by ppo; the class is only needed here
+
+    path = Path(run_dir) / CONFIG_FILE
+    if not path.is_file():
+        raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")
+    try:
+        data = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise RunError(f"{path} is not valid JSON: {exc}") from None
+    if data.pop("format", None) != RUN_FORMAT:
+        raise RunError(f"{path} is not a {RUN_FORMAT} config")
+    try:
+        return from_jsonable(TrainConfig, data)
+    except (TypeError, ValueError) as exc:
+        raise RunError(f"{path}: {exc}") from None
+
+
+def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
+    """Check that `run_dir` may hold `cfg` (new/empty folder, or a resume of the same run)."""
+    run_dir = Path(run_dir)
+    if resume:
+        saved = load_config(run_dir)
+        if saved != cfg:
+            raise RunError(f"{run_dir} holds a different run than the one asked for")
+        latest_checkpoint(run_dir)
+        return
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} exists and is not a folder")
+    if run_dir.is_dir() and any(run_dir.iterdir()):
+        if (run_dir / CONFIG_FILE).is_file():
+            try:
+                same = load_config(run_dir) == cfg
+            except RunError:
+                same = False
+            if same and not list_checkpoints(run_dir):
+                return  # killed before its first checkpoint: starting again loses nothing
+            if same:
+                raise RunError(f"{run_dir} already holds this run; continue it with --resume {run_dir}")
+            raise RunError(f"{run_dir} already holds a different run; choose another --out")
+        raise RunError(f"{run_dir} is not empty and not a run folder; choose another --out")
+    save_config(run_dir, cfg)
+
+
+# ---------------------------------------------------------------------------------------- checkpoints
+def checkpoint_path(run_dir: Path, env_steps: int) -> Path:
+    return Path(run_dir) / f"ckpt_{env_steps:09d}.pt"
+
+
+def list_checkpoints(run_dir: Path) -> list[tuple[int, Path]]:
+    run_dir = Path(run_dir)
+    found = [(int(m.group(1)), p) for p in run_dir.iterdir() if (m := CHECKPOINT_RE.match(p.name))] \
+        if run_dir.is_dir() else []
+    return sorted(found)
+
+
+def latest_checkpoint(run_dir: Path) -> Path:
+    found = list_checkpoints(run_dir)
+    if not found:
+        raise RunError(f"{run_dir} has no checkpoint (ckpt_*.pt) to resume from")
+    return found[-1][1]
+
+
+def _rng_states() -> dict:
+    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state()}
+
+
+def save_checkpoint(run_dir: Path, env_steps: int, agent, optimizer, state: dict) -> Path:
+    """Weights, optimiser state, training counters (the env and noise seeds derive from them) and
+    the global RNG states (unused by training, restored for code that draws from them)."""
+    payload = {"agent": agent.state_dict(), "optimizer": optimizer.state_dict(), "state": state,
+               "rng": _rng_states()}
+    return _replace_into(checkpoint_path(run_dir, env_steps), lambda tmp: torch.save(payload, tmp))
+
+
+def load_checkpoint(path: Path, agent, optimizer) -> dict:
+    payload = torch.load(path, weights_only=False)
+    agent.load_state_dict(payload["agent"])
+    optimizer.load_state_dict(payload["optimizer"])
+    torch.set_rng_state(payload["rng"]["torch"])
+    np.random.set_state(payload["rng"]["numpy"])
+    return payload["state"]
+
+
+def save_policy(run_dir: Path, agent, cfg) -> Path:
+    payload = {"agent": agent.state_dict(), "config": to_jsonable(cfg)}
+    return _replace_into(Path(run_dir) / POLICY_FILE, lambda tmp: torch.save(payload, tmp))
+
+
+def load_policy(run_dir: Path, agent) -> None:
+    path = Path(run_dir) / POLICY_FILE
+    if not path.is_file():
+        raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with --resume {run_dir}")
+    agent.load_state_dict(torch.load(path, weights_only=False)["agent"])
+
+
+# ---------------------------------------------------------------------------------------- design
+def write_design(run_dir: Path, cfg, action: np.ndarray) -> Path:
+    """`design.json` through `learn.design_file`, the one writer of that schema."""
+    from learn.design_file import write_design as write_design_file
+    from learn.design_spaces import get_design_space
+
+    params = get_design_space(cfg.env.design_space).decode(action).params
+    return write_design_file(run_dir, cfg.env.task, cfg.env.hand, params, action)
+
+
+# ---------------------------------------------------------------------------------------- metrics
+def write_metrics(run_dir: Path, rows: list[dict]) -> Path:
+    buffer = io.StringIO()
+    if rows:
+        writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    return write_text_atomic(Path(run_dir) / METRICS_FILE, buffer.getvalue())
+
+
+def read_metrics(run_dir: Path) -> list[dict]:
+    with open(Path(run_dir) / METRICS_FILE, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def plot_curve(run_dir: Path, rows: list[dict]) -> Path:
+    """curve.png: episode return and success rate against environment steps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+
+    steps = [float(r["env_steps"]) for r in rows]
+    fig, (ax_return, ax_success) = plt.subplots(1, 2, figsize=(10, 3.6))
+    ax_return.plot(steps, [float(r["charts/episode_return"]) for r in rows])
+    ax_return.set(xlabel="environment steps", ylabel="episode return", title="return")
+    ax_success.plot(steps, [float(r["charts/success_rate"]) for r in rows])
+    ax_success.set(xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02), title="success")
+    fig.suptitle(Path(run_dir).name)
+    fig.tight_layout()
+    path = _replace_into(Path(run_dir) / CURVE_FILE, lambda tmp: fig.savefig(tmp, format="png", dpi=100))
+    plt.close(fig)
+    return path
+
+
+class _NoBar:
+    def update(self, steps: int, row: dict) -> None:
+        return None
+
+    def close(self) -> None:
+        return None
+
+
+class _Bar(_NoBar):
+    def __init__(self, total: int, initial: int):
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, initial=initial, unit="step", dynamic_ncols=True)
+
+    def update(self, steps: int, row: dict) -> None:
+        self.bar.set_postfix(success=f"{float(row['charts/success_rate']):.2f}",
+                             ret=f"{float(row['charts/episode_return']):.1f}", sps=f"{row['time/sps']:.0f}")
+        self.bar.update(steps)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def progress_bar(total: int, initial: int, enabled: bool):
+    """A tqdm bar of environment steps with success rate and steps per second (or nothing)."""
+    return _Bar(total, initial) if enabled else _NoBar()

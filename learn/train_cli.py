@@ -1,0 +1,110 @@
+"""`learn train` and `learn eval` (click commands registered on `learn.cli.main`).
+
+    learn train --task box --hand panda --design handle --seed 0 --steps 200000 --out runs/box_handle
+    learn train --resume runs/box_handle
+    learn eval --run runs/box_handle --episodes 50 [--mesh part_m.obj [--frame-json frame.json]]
+
+Library errors and bad option values become a one-line message and exit code 2.
+`python -m learn.train_cli train ...` runs the same commands without the `learn` group.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import click
+
+from learn.design_spaces import DESIGN_SPACES, DesignError
+from learn.hands import HANDS, HandError
+from learn.objects import TASKS, ObjectError
+from learn.rollouts import RolloutError
+from learn.runs import RunError
+
+USER_ERRORS = (RunError, DesignError, HandError, ObjectError, RolloutError, ValueError, OSError)
+
+
+class RunFailed(click.ClickException):
+    """A library error shown as one line; exit code 2, like the other `learn` commands."""
+
+    exit_code = 2
+
+
+RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction")
+
+
+@click.command("train")
+@click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
+@click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
+@click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: handle]")
+@click.option("--method", type=click.Choice(["ours", "random"]),
+              help="ours: learn the design; random: one uniform design, fixed  [default: ours]")
+@click.option("--seed", type=int, help="run seed  [default: 0]")
+@click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
+@click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
+@click.option("--resume", type=click.Path(path_type=Path),
+              help="continue this run folder from its last checkpoint")
+@click.option("--preset", type=click.Choice(["default", "paper"]),
+              help="PPO hyper-parameters  [default: default]")
+@click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
+@click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
+def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction):
+    """Train the design and control policies jointly (PPO) and write a run folder."""
+    from learn import runs
+    from learn.ppo import make_config, train
+
+    given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
+    try:
+        if resume is not None:
+            if out is not None or given:
+                raise click.UsageError("--resume takes the run from its config.json; pass no other options")
+            cfg, run_dir = runs.load_config(resume), resume
+        else:
+            if out is None:
+                raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
+            cfg = make_config(task or "box", hand or "panda", design or "handle", method=method or "ours",
+                              seed=0 if seed is None else seed, steps=steps or 200_000,
+                              preset=preset or "default", num_envs=num_envs or 2,
+                              friction=1.0 if friction is None else friction)
+            run_dir = out
+        final = train(cfg, run_dir, resume=resume is not None, progress=True)
+    except USER_ERRORS as exc:
+        raise RunFailed(str(exc)) from None
+    click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
+               f"{float(final.get('charts/success_rate', 0.0)):.2f}, "
+               f"design {final.get('design/params', '{}')}")
+
+
+@click.command("eval")
+@click.option("--run", "run_dir", required=True, type=click.Path(path_type=Path), help="trained run folder")
+@click.option("--episodes", default=50, show_default=True, type=click.IntRange(min=1))
+@click.option("--mesh", type=click.Path(path_type=Path, exists=True, dir_okay=False),
+              help="use this adaptation mesh (metres) instead of the learned one")
+@click.option("--frame-json", type=click.Path(path_type=Path, exists=True, dir_okay=False),
+              help="the mesh's frame relative to the attach link, {xyz_m, rpy_rad} or a design.json "
+                   "[default: the object's attachment frame]")
+@click.option("--num-envs", type=click.IntRange(min=1), help="worker processes [default: the run's]")
+def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
+    """Success rate and mean return of the deterministic policy with the learned design."""
+    from learn.evaluate import MeshFileError, evaluate, load_frame
+
+    if frame_json is not None and mesh is None:
+        raise click.UsageError("--frame-json only applies with --mesh")
+    try:
+        frame = load_frame(frame_json) if frame_json is not None else None
+        result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs)
+    except (*USER_ERRORS, MeshFileError) as exc:
+        raise RunFailed(str(exc)) from None
+    click.echo(json.dumps({k: result[k] for k in ("run", "episodes", "success_rate", "mean_return")}))
+
+
+@click.group()
+def _standalone():
+    """train and eval without the `learn` group."""
+
+
+_standalone.add_command(train_command)
+_standalone.add_command(eval_command)
+
+if __name__ == "__main__":
+    _standalone()

@@ -16,13 +16,13 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
-from scipy.spatial.transform import Rotation
 
 from learn import runs
 from learn.adapted_urdf import Adaptation
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.geometry import ConvexPart
+from learn.objects import pose_matrix
 from learn.ppo import Agent
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, derive_seed
 
@@ -43,10 +43,7 @@ class Frame:
     rpy_rad: tuple[float, float, float]
 
     def transform(self) -> np.ndarray:
-        matrix = np.eye(4)
-        matrix[:3, :3] = Rotation.from_euler("xyz", self.rpy_rad).as_matrix()
-        matrix[:3, 3] = self.xyz_m
-        return matrix
+        return pose_matrix(self.xyz_m, self.rpy_rad)
 
 
 def load_frame(path: Path) -> Frame:

@@ -65,10 +65,15 @@ class ObjectSpec:
 
     def attach_transform(self) -> np.ndarray:
         """4 x 4 pose of the attachment frame in the attach link's frame (metres)."""
-        transform = np.eye(4)
-        transform[:3, :3] = Rotation.from_euler("xyz", self.attach_rpy_rad).as_matrix()
-        transform[:3, 3] = self.attach_xyz_m
-        return transform
+        return pose_matrix(self.attach_xyz_m, self.attach_rpy_rad)
+
+
+def pose_matrix(xyz_m, rpy_rad) -> np.ndarray:
+    """4 x 4 transform from a position (metres) and URDF roll-pitch-yaw (radians)."""
+    transform = np.eye(4)
+    transform[:3, :3] = Rotation.from_euler("xyz", rpy_rad).as_matrix()
+    transform[:3, 3] = xyz_m
+    return transform
 
 
 def load_object(name: str) -> ObjectSpec:

@@ -1,5 +1,3 @@
-import pickle  # noqa: F401  (environments hold a simulator client and are rebuilt, not pickled)
-
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env

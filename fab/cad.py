@@ -64,17 +64,66 @@ class Part:
 
 
 def build_part(
-    params: Params, site: SiteMM, clearance_mm: float, min_wall_mm: float, dims: MountDims | None = None
+    params: Params,
+    site: SiteMM,
+    clearance_mm: float,
+    min_wall_mm: float,
+    dims: MountDims | None = None,
+    body_offset_mm: float = 0.0,
 ) -> Part:
-    """The adaptation for `params` at `site`; CadError / MountError when it cannot be built."""
+    """The adaptation for `params` at `site`; CadError / MountError when it cannot be built.
+
+    `body_offset_mm` moves every surface of the learned body outward (> 0) or inward (< 0), as an
+    FDM print comes out slightly over or under size; the mount keeps its dimensions.
+    """
     dims = MountDims() if dims is None else dims
-    body_mm = params_to_mm(params, site.kind)
+    body_mm = offset_body(params_to_mm(params, site.kind), site.kind, body_offset_mm)
     body, body_pieces = build_body(body_mm, site.kind, dims)
     if site.kind == "face":
         return _assemble_face(params.space, body_mm, body, body_pieces, site, dims)
     if site.kind == "rod":
         return _assemble_rod(params.space, body_mm, body, body_pieces, site, clearance_mm, min_wall_mm, dims)
     raise CadError(f"unknown site kind {site.kind!r}")
+
+
+def offset_body(body_mm: BodyMM, site_kind: str, offset_mm: float) -> BodyMM:
+    """The body with every free surface moved by `offset_mm` along its outward normal (mm).
+
+    A face primitive grows from its base on the face, so its length changes by one offset; a rod
+    sleeve is free at both ends. A mesh hull has each face plane moved (a mitred offset, exact for
+    a convex body) and is placed back on the face.
+    """
+    if offset_mm == 0.0:
+        return body_mm
+    if isinstance(body_mm, PrimitiveMM):
+        ends = 1.0 if site_kind == "face" else 2.0
+        grown = PrimitiveMM(body_mm.shape, body_mm.width_mm + 2.0 * offset_mm, body_mm.length_mm + ends * offset_mm)
+        if min(grown.width_mm, grown.length_mm) <= 0.0:
+            raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the primitive")
+        return grown
+    if isinstance(body_mm, HandleMM):
+        if body_mm.r_minor_mm + offset_mm <= 0.0:
+            raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the handle's tube")
+        return HandleMM(body_mm.r_major_mm, body_mm.r_minor_mm + offset_mm)
+    if isinstance(body_mm, MeshMM):
+        points = offset_convex_points(np.asarray(body_mm.points_mm, dtype=float), offset_mm)
+        if site_kind == "face":
+            points[:, 2] -= points[:, 2].min()
+        return MeshMM(points_mm=points)
+    raise CadError(f"unknown body {type(body_mm).__name__}")
+
+
+def offset_convex_points(points_mm: np.ndarray, offset_mm: float) -> np.ndarray:
+    """Vertices of the hull of `points_mm` with every face plane moved outward by `offset_mm`."""
+    from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
+
+    hull = ConvexHull(points_mm)
+    planes = hull.equations.copy()  # n . x + d <= 0 inside, |n| = 1
+    planes[:, 3] -= offset_mm
+    try:
+        return np.asarray(HalfspaceIntersection(planes, points_mm[hull.vertices].mean(axis=0)).intersections)
+    except QhullError:
+        raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the mesh hull") from None
 
 
 def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifold, list[ConvexPieceMM]]:

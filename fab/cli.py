@@ -82,15 +82,37 @@ def main(verbose: bool) -> None:
 @click.option(
     "--coacd", "use_coacd", is_flag=True, help="Collision from CoACD instead of the exact convex pieces."
 )
+@click.option("--no-verify", is_flag=True, help="Skip the sim-print verification (parity, trajectory, GIF).")
+@click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
+@click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
+              help="Least parity ratio that passes.")
 def export(
-    run_dir: Path, out_root: Path, printer: str, clearance_mm: float, nozzle_mm: float, use_coacd: bool
+    run_dir: Path,
+    out_root: Path,
+    printer: str,
+    clearance_mm: float,
+    nozzle_mm: float,
+    use_coacd: bool,
+    no_verify: bool,
+    episodes: int,
+    threshold: float,
 ) -> None:
-    """Build, check and write the printable part of a run's design."""
+    """Build, check and write the printable part of a run's design, then verify it in simulation."""
     from .export import export_run
+
+    verified = {}
+
+    def verify(folder: Path, report: dict) -> None:
+        from .handoff import verify_export
+        from .verify import VerifyOptions
+
+        verified["result"] = verify_export(
+            folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold), report=report
+        )
 
     try:
         options = _options(printer, clearance_mm, nozzle_mm)
-        result = export_run(run_dir, out_root, options, use_coacd=use_coacd)
+        result = export_run(run_dir, out_root, options, use_coacd=use_coacd, finish=None if no_verify else verify)
     except PrintabilityError as exc:
         if exc.report is not None:
             for piece in exc.report.pieces:
@@ -126,7 +148,61 @@ def export(
     )
     click.echo(f"files in {result.out_dir.resolve()}/:")
     for name in report["files_sha256"]:
-        click.echo(f"  {name}")
+        if not name.startswith("sim/meshes/"):
+            click.echo(f"  {name}")
+    if "result" in verified:
+        _print_parity(verified["result"])
+
+
+@main.command()
+@click.argument("folder", type=click.Path(path_type=Path))
+@click.option("--run", "run_dir", type=click.Path(path_type=Path), default=None,
+              help="The trained run [default: the run folder recorded in report.json].")
+@click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True)
+@click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
+              help="Least parity ratio (exported / ideal success) that passes.")
+@click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
+              help="Worker processes (0: this process).")
+def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int) -> None:
+    """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop)."""
+    from .handoff import verify_export
+    from .verify import VerifyOptions
+
+    try:
+        result = verify_export(folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold, workers=workers))
+    except (FabError, DesignError, ObjectError) as exc:
+        _fail(f"{exc}\nnothing was written")
+    _print_parity(result)
+
+
+def _print_parity(result) -> None:
+    """The parity table; exit 1 when parity fails or is undefined (the files stay, with the verdict)."""
+    parity = result.parity
+    click.echo(f"sim-print parity, {parity.options.episodes} episodes per condition (seeds disjoint from training):")
+    click.echo(f"  {'condition':<24}{'closed loop':>12}{'open loop':>11}{'return':>9}")
+    for r in parity.results:
+        if r.condition.loop != "closed":
+            continue
+        names = [o for o in parity.results if o.condition.loop == "open" and o.condition.name == r.condition.name]
+        open_text = f"{names[0].success_rate:.2f}" if names else "-"
+        click.echo(f"  {r.condition.name:<24}{r.success_rate:>12.2f}{open_text:>11}{r.mean_return:>9.1f}")
+    ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
+    click.echo(f"parity ratio {ratio} (threshold {parity.options.threshold}), robust success "
+               f"{parity.robust_success:.2f}, verdict {parity.verdict}, {parity.wall_s:.0f} s")
+    if parity.fragile:
+        click.echo(f"fragile: below {parity.options.robust_fraction:g} x ideal under {', '.join(parity.fragile)}")
+    if result.trajectory is not None:
+        t = result.trajectory
+        click.echo(f"trajectory: {t['file']}, {t['duration_s']:.2f} s at {t['rate_hz']:.0f} Hz, time scale "
+                   f"{t['time_scale']:g}, limits {'ok' if t['passed'] else 'FAIL'}, open-loop replay "
+                   f"{'succeeds' if t['open_loop_replay_success'] else 'FAILS'}")
+    if parity.verdict == "undefined":
+        _fail("parity is undefined: the trained policy solves no verification episode with its own ideal design "
+              "(train longer, or export with --no-verify)")
+    if parity.verdict == "fail":
+        worst = parity.result("exported")
+        _fail(f"sim-print parity fails: exported success {worst.success_rate:.2f} vs ideal {parity.ideal:.2f} "
+              f"(ratio {ratio} < {parity.options.threshold}); failing condition: exported")
 
 
 @main.command()

@@ -5,32 +5,40 @@ exists. Files are then written into a temporary sibling folder that is renamed o
 `<out>/<run name>/` in one step, so a failed export leaves nothing behind and a reader never sees a
 half-written folder. Layout of the folder:
 
-    <run>_<piece>.stl            binary STL, mm, print orientation, on z = 0 and centred (one per piece)
-    adaptation_attach_frame_m.stl  the assembled part in the attachment frame, metres (simulation)
-    object_adapted.urdf          the object with the part on a fixed joint; meshes/ holds its OBJs
+    <run>_<piece>.stl            binary STL, mm, print orientation, on z = 0 and centred (one per piece):
+                                 every STL at the top of the folder is print-ready
+    part.png                     the printed pieces in print orientation
     report.json                  parameters, units, every check, orientations, hashes, versions
+    sim/object_adapted.urdf      the object with the part on a fixed joint; sim/meshes/ holds its OBJs
+    sim/adaptation_attach_frame_m.stl  the assembled part in the attachment frame, metres (simulation)
+
+`finish`, when given, runs on the complete temporary folder before it is moved into place: the
+CLI passes the sim-print verification (`fab.verify`), so a verification that cannot run leaves
+nothing behind either.
 """
 
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import platform
 import shutil
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 
-import numpy as np
 import trimesh
 
+from learn.adapted_urdf import PLA_DENSITY_KG_M3
+from learn.atomic_files import write_bytes_atomic, write_json_atomic
 from learn.design_file import Design, load_design
 from learn.design_spaces import params_to_json
+from learn.objects import ObjectSpec
 
-from . import orient, printability, solids, urdf
+from . import orient, pictures, printability, solids, urdf
 from .cad import Part, build_part
 from .errors import CadError, ExportError, FabError, PrintabilityError
 from .options import FabOptions
@@ -39,8 +47,10 @@ from .units import mm_to_m, site_to_mm
 
 REPORT_FORMAT = "robot-adaptations/fab-report@1"
 REPORT_FILE = "report.json"
-URDF_FILE = "object_adapted.urdf"
-SIM_MESH_FILE = "adaptation_attach_frame_m.stl"
+SIM_DIR = "sim"
+URDF_FILE = f"{SIM_DIR}/object_adapted.urdf"
+SIM_MESH_FILE = f"{SIM_DIR}/adaptation_attach_frame_m.stl"
+PART_PICTURE_FILE = "part.png"
 VERSIONED_PACKAGES = ("numpy", "trimesh", "manifold3d", "coacd", "yourdfpy", "robot-adaptations")
 
 
@@ -68,6 +78,17 @@ class CheckedPart:
     def failures(self) -> list[tuple[str, Check]]:
         found = [("assembly", c) for c in self.assembly_checks if not c.passed]
         return found + [(p.name, c) for p in self.pieces for c in p.report.failures()]
+
+
+@dataclass(frozen=True)
+class SimFiles:
+    """The simulation side of an export: the adapted URDF (with its meshes) and the part in metres."""
+
+    urdf_path: Path
+    mesh_m: trimesh.Trimesh
+    collision: str
+    collision_parts: int
+    solid_fraction: float
 
 
 @dataclass
@@ -123,14 +144,24 @@ def check_part(part: Part, options: FabOptions) -> CheckedPart:
 
 
 def export_run(
-    run_dir: Path, out_root: Path, options: FabOptions | None = None, use_coacd: bool = False
+    run_dir: Path,
+    out_root: Path,
+    options: FabOptions | None = None,
+    use_coacd: bool = False,
+    finish: Callable[[Path, dict], None] | None = None,
 ) -> ExportResult:
-    """Export `run_dir`'s design into `out_root/<run name>/`; raises FabError, writing nothing, on failure."""
+    """Export `run_dir`'s design into `out_root/<run name>/`; raises FabError, writing nothing, on failure.
+
+    `finish(folder, report)` may add files and report sections to the complete folder before it
+    is moved into place; the report is written after it returns.
+    """
     options = FabOptions() if options is None else options
     run_dir, out_root = Path(run_dir), Path(out_root)
     design = load_design(run_dir)
     if design.design_space == "none":
         raise CadError(f"{run_dir} was trained without an adaptation (design space 'none'): nothing to print")
+    if out_root.exists() and not out_root.is_dir():
+        raise ExportError(f"--out {out_root} is a file; give a folder to write <run name>/ into")
     t_start = time.perf_counter()
     checked, timings = build_and_check(design, options)
     if not checked.passed:
@@ -139,19 +170,27 @@ def export_run(
             for where, c in checked.failures()
         ]
         raise PrintabilityError("the part cannot be printed:\n  " + "\n  ".join(lines), report=checked)
-    t0 = time.perf_counter()
-    mesh_m = _sim_mesh(checked.part)
-    parts = urdf.coacd_parts(mesh_m) if use_coacd else urdf.exact_parts(checked.part.convex_pieces)
-    timings["decomposition_s"] = time.perf_counter() - t0
     name = run_dir.resolve().name
     final = out_root / name
-    out_root.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out_root))
+    try:
+        out_root.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out_root))
+    except OSError as exc:
+        raise ExportError(f"cannot write into {out_root}: {exc}") from None
     os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it private; the export is an ordinary folder
     try:
-        report = _write_files(tmp, name, design, checked, mesh_m, parts, options, use_coacd)
+        t0 = time.perf_counter()
+        sim = write_simulation(tmp, design.spec, checked.part, options, use_coacd)
+        timings["decomposition_s"] = time.perf_counter() - t0
+        pictures.render_pieces(
+            [(p.name, p.mesh_mm) for p in checked.pieces], tmp / PART_PICTURE_FILE, title=f"{name}: print orientation"
+        )
+        report = _report(tmp, name, run_dir, design, checked, sim, options)
         timings["total_s"] = time.perf_counter() - t_start
         report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
+        if finish is not None:
+            finish(tmp, report)
+            report["files_sha256"] = _hashes(tmp)
         write_json_atomic(tmp / REPORT_FILE, report)
         _replace_dir(tmp, final)
     except BaseException:
@@ -160,28 +199,36 @@ def export_run(
     return ExportResult(out_dir=final, report=report, timings_s=timings)
 
 
-def _sim_mesh(part: Part) -> trimesh.Trimesh:
+def write_simulation(
+    folder: Path, spec: ObjectSpec, part: Part, options: FabOptions, use_coacd: bool
+) -> SimFiles:
+    """`folder/sim/`: the adapted URDF with the part's collision pieces, mass and inertia, its meshes,
+    and the part in metres. Verification writes perturbed parts the same way into scratch folders."""
+    mesh_m = sim_mesh(part)
+    parts = urdf.coacd_parts(mesh_m) if use_coacd else urdf.exact_parts(part.convex_pieces)
+    (folder / SIM_DIR).mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(folder / SIM_MESH_FILE, trimesh.exchange.stl.export_stl(mesh_m))
+    fraction = urdf.effective_solid_fraction(
+        solids.to_trimesh(part.solid), options.min_wall_mm, options.infill_fraction
+    )
+    urdf_path = urdf.write_part_urdf(spec, mesh_m, parts, folder / URDF_FILE, folder / SIM_DIR / "meshes", fraction)
+    return SimFiles(urdf_path, mesh_m, "coacd" if use_coacd else "exact convex pieces", len(parts), fraction)
+
+
+def sim_mesh(part: Part) -> trimesh.Trimesh:
     """The assembled part in the attachment frame, metres."""
     mesh = solids.to_trimesh(part.solid)
     return trimesh.Trimesh(vertices=mm_to_m(mesh.vertices), faces=mesh.faces, process=False)
 
 
-def _write_files(
-    folder: Path,
-    name: str,
-    design: Design,
-    checked: CheckedPart,
-    mesh_m: trimesh.Trimesh,
-    parts,
-    options: FabOptions,
-    use_coacd: bool,
+def _report(
+    folder: Path, name: str, run_dir: Path, design: Design, checked: CheckedPart, sim: SimFiles, options: FabOptions
 ) -> dict:
-    files, pieces = {}, []
+    """Write the printable STLs and return the report (the schema of report.json)."""
+    pieces = []
     for piece in checked.pieces:
         filename = f"{name}_{piece.name}.stl"
-        data = piece.stl
-        (folder / filename).write_bytes(data)
-        files[filename] = _sha256(data)
+        write_bytes_atomic(folder / filename, piece.stl)
         pieces.append(
             {
                 "name": piece.name,
@@ -192,21 +239,10 @@ def _write_files(
                 **piece.report.to_json(),
             }
         )
-    data = trimesh.exchange.stl.export_stl(mesh_m)
-    (folder / SIM_MESH_FILE).write_bytes(data)
-    files[SIM_MESH_FILE] = _sha256(data)
-    fraction = urdf.effective_solid_fraction(
-        solids.to_trimesh(checked.part.solid), options.min_wall_mm, options.infill_fraction
-    )
-    urdf_path = urdf.write_part_urdf(
-        design.spec, mesh_m, parts, folder / URDF_FILE, folder / "meshes", fraction
-    )
-    for path in sorted(folder.rglob("*")):
-        if path.is_file() and path.name not in files:
-            files[str(path.relative_to(folder))] = _sha256(path.read_bytes())
     return {
         "format": REPORT_FORMAT,
         "run": name,
+        "run_dir": str(run_dir.resolve()),
         "task": design.task,
         "hand": design.hand,
         "design_space": design.design_space,
@@ -233,18 +269,28 @@ def _write_files(
         "needs_support": any(p.report.needs_support for p in checked.pieces),
         "assembly_checks": [c.to_json() for c in checked.assembly_checks],
         "pieces": pieces,
+        "picture": PART_PICTURE_FILE,
         "simulation": {
             "mesh": SIM_MESH_FILE,
             "units": "m",
             "frame": "attachment frame of " + design.spec.attach_link,
-            "urdf": urdf_path.name,
-            "collision": "coacd" if use_coacd else "exact convex pieces",
-            "collision_parts": len(parts),
-            "solid_fraction": round(fraction, 4),
-            "mass_kg": round(float(mesh_m.volume) * 1240.0 * fraction, 6),
+            "urdf": URDF_FILE,
+            "collision": sim.collision,
+            "collision_parts": sim.collision_parts,
+            "solid_fraction": round(sim.solid_fraction, 4),
+            "mass_kg": round(float(sim.mesh_m.volume) * PLA_DENSITY_KG_M3 * sim.solid_fraction, 6),
         },
-        "files_sha256": files,
+        "files_sha256": _hashes(folder),
         "versions": _versions(),
+    }
+
+
+def _hashes(folder: Path) -> dict:
+    """sha256 of every file in the folder but the report itself, by relative path."""
+    return {
+        str(path.relative_to(folder)): _sha256(path.read_bytes())
+        for path in sorted(folder.rglob("*"))
+        if path.is_file() and path.name != REPORT_FILE
     }
 
 
@@ -274,20 +320,6 @@ def _replace_dir(tmp: Path, final: Path) -> None:
         shutil.rmtree(old, ignore_errors=True)
 
 
-def write_json_atomic(path: Path, data: dict) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(json.dumps(data, indent=2, default=_json_default, allow_nan=False))
-    os.replace(tmp, path)
-
-
-def _json_default(value):
-    if isinstance(value, (np.floating, np.integer)):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
-
-
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -308,4 +340,5 @@ def _versions() -> dict:
     return versions
 
 
-__all__ = ["export_run", "build_and_check", "check_part", "ExportResult", "FabError", "load_stl_bytes"]
+__all__ = ["export_run", "build_and_check", "check_part", "write_simulation", "sim_mesh", "ExportResult", "FabError",
+           "load_stl_bytes"]

@@ -17,8 +17,10 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from learn.atomic_files import write_json_atomic
+
 from .errors import SlicerError
-from .export import REPORT_FILE, write_json_atomic
+from .export import REPORT_FILE
 from .options import get_printer
 
 PROFILES_DIR = Path(__file__).resolve().parent / "profiles"

@@ -9,32 +9,17 @@ filled by the rod, the parent link. Mass and inertia come from the exported mesh
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
 from learn.adapted_urdf import Adaptation, write_adapted_urdf
-from learn.geometry import ConvexPart
+from learn.geometry import ConvexPart, decompose_convex
 from learn.objects import ObjectSpec
 
 from .cad import ConvexPieceMM
 from .units import mm_to_m
-
-
-@dataclass(frozen=True)
-class CoacdOptions:
-    """CoACD settings tuned for small printed parts: a coarse concavity threshold, few hulls, and no
-    remeshing preprocess (the input is already manifold, and remeshing blurs the detail)."""
-
-    threshold: float = 0.08
-    max_convex_hull: int = 12
-    preprocess_mode: str = "off"
-    resolution: int = 2000
-    mcts_iterations: int = 60
-    mcts_max_depth: int = 2
-    seed: int = 0
 
 
 def exact_parts(pieces: tuple[ConvexPieceMM, ...]) -> tuple[ConvexPart, ...]:
@@ -55,22 +40,9 @@ def exact_parts(pieces: tuple[ConvexPieceMM, ...]) -> tuple[ConvexPart, ...]:
     return tuple(parts)
 
 
-def coacd_parts(mesh_m: trimesh.Trimesh, options: CoacdOptions = CoacdOptions()) -> tuple[ConvexPart, ...]:
-    """Approximate convex decomposition of a closed mesh (metres) with CoACD."""
-    import coacd  # imported here: it prints a banner and is only needed on this path
-
-    coacd.set_log_level("error")
-    result = coacd.run_coacd(
-        coacd.Mesh(np.asarray(mesh_m.vertices, float), np.asarray(mesh_m.faces, np.int64)),
-        threshold=options.threshold,
-        max_convex_hull=options.max_convex_hull,
-        preprocess_mode=options.preprocess_mode,
-        resolution=options.resolution,
-        mcts_iterations=options.mcts_iterations,
-        mcts_max_depth=options.mcts_max_depth,
-        seed=options.seed,
-    )
-    return tuple(ConvexPart(kind="mesh", vertices_m=np.asarray(vertices, float)) for vertices, _ in result)
+def coacd_parts(mesh_m: trimesh.Trimesh) -> tuple[ConvexPart, ...]:
+    """The project's one convex decomposition (`learn.geometry.decompose_convex`) of the part."""
+    return decompose_convex(mesh_m)
 
 
 def write_part_urdf(

@@ -118,6 +118,32 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     return out_path
 
 
+def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -> Path:
+    """Copy an adapted URDF with the adaptation's mount moved by `delta` (4 x 4, in the attachment
+    frame): a part glued on slightly off its place. Mesh paths are re-expressed relative to
+    `out_path`, so the copy may live in another folder than the meshes it uses."""
+    urdf_path, out_path = Path(urdf_path), Path(out_path)
+    robot = yourdfpy.URDF.load(str(urdf_path), build_scene_graph=False, load_meshes=False,
+                               filename_handler=yourdfpy.filename_handler_null).robot
+    mounts = [j for j in robot.joints if j.name == ADAPTATION_JOINT]
+    if not mounts:
+        raise ValueError(f"{urdf_path} has no {ADAPTATION_JOINT!r} joint: it carries no adaptation")
+    mounts[0].origin = mounts[0].origin @ np.asarray(delta, dtype=float)
+    for link in robot.links:
+        for element in (*link.visuals, *link.collisions):
+            mesh = element.geometry.mesh if element.geometry is not None else None
+            if mesh is not None:
+                absolute = (urdf_path.parent / mesh.filename).resolve()
+                mesh.filename = os.path.relpath(absolute, out_path.parent.resolve())
+    text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
+                        filename_handler=yourdfpy.filename_handler_null).write_xml_string()
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
+    tmp.write_bytes(_origins_first(text))
+    tmp.replace(out_path)
+    return out_path
+
+
 @functools.lru_cache(maxsize=8)
 def _load_robot(urdf_path: str, mtime_ns: int) -> yourdfpy.Robot:
     """The object's parsed URDF, parsed once per file version (environments write one per design).

@@ -52,7 +52,7 @@ from scipy.spatial.transform import Rotation
 from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, write_adapted_urdf
 from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
 from learn.geometry import build_mesh, collision_parts
-from learn.hands import HANDS, HandError, make_hand
+from learn.hands import HANDS, HandCommand, HandError, make_hand
 from learn.objects import ObjectSpec, load_object
 from learn.sim import PhysicsConfig, Sim
 
@@ -127,6 +127,16 @@ class EnvConfig:
         return max(1, round(self.episode_s / self.control_steps / self.physics.dt_s))
 
 
+@dataclass(frozen=True)
+class AdaptedObjectFile:
+    """An adapted object URDF written elsewhere (an export folder): loaded as it is, collision
+    pieces, mass and inertia included. `adaptation_mesh_m` (attachment frame, metres) gives the
+    surface points of the reward's distance term."""
+
+    urdf_path: Path
+    adaptation_mesh_m: trimesh.Trimesh
+
+
 def link_surface_points(spec: ObjectSpec, link_name: str, n: int, seed: int = 0) -> np.ndarray:
     """(n, 3) points on the collision surface of a URDF link, in the link frame (metres)."""
     model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
@@ -149,10 +159,11 @@ class AdaptationEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 8}
 
     def __init__(self, config: EnvConfig = EnvConfig(), render_mode: str | None = None,
-                 fixed_adaptation: Adaptation | None = None):
-        """`fixed_adaptation` (attachment frame, metres), when given, is attached at every design step
-        instead of the part the design action describes: the sim-print parity check puts the
-        exported print there. The design action is still decoded and observed."""
+                 fixed_adaptation: Adaptation | AdaptedObjectFile | None = None):
+        """`fixed_adaptation`, when given, is attached at every design step instead of the part the
+        design action describes: an `Adaptation` (attachment frame, metres) gets a URDF written
+        here; an `AdaptedObjectFile` (the sim-print parity check's exported object) is loaded as
+        it is. The design action is still decoded and observed."""
         config.validate()
         self.fixed_adaptation = fixed_adaptation
         self.config = config
@@ -210,6 +221,16 @@ class AdaptationEnv(gym.Env):
                 "clipped": list(decoded.clipped_indices), "task_state": self.task_state()}
         return self._obs(), 0.0, False, False, info
 
+    def replay_step(self, command: HandCommand):
+        """A control step that re-sends a recorded low-level hand command instead of a policy action
+        (the open-loop protocol); returns what `step` returns."""
+        if self._phase_design:
+            raise ValueError("replay_step comes after the design step")
+        self.hand.apply(command)
+        self.sim.step(self.config.substeps)
+        self._t += 1
+        return self._evaluate()
+
     def _control_step(self, action):
         a = np.asarray(_entry(action, "control"), dtype=float).reshape(-1)
         if a.shape != (7,):
@@ -245,14 +266,14 @@ class AdaptationEnv(gym.Env):
         distance = self._task_distance()
         r_target = PROGRESS_WEIGHT * (self._distance - distance) if self._manipulating else 0.0
         self._distance = distance
-        success = distance <= self.spec_obj.state.tolerance and self._is_upright()
+        success = self.is_success(distance)
         r_success = SUCCESS_REWARD if success else 0.0
         reward = r_obj + r_holding + r_target + r_success
         truncated = (not success) and self._t >= self.config.control_steps
         info = {
             "r_obj": r_obj, "r_holding": r_holding, "r_target": r_target, "r_success": r_success,
             "holding": holding, "manipulating": self._manipulating, "success": bool(success),
-            "task_state": self.task_state(), "distance": distance,
+            "task_state": self.task_state(), "distance": distance, "command": self.hand.last_command,
         }
         return self._obs(contacts), float(reward), bool(success), bool(truncated), info
 
@@ -265,14 +286,18 @@ class AdaptationEnv(gym.Env):
             key = hashlib.sha1(json.dumps(params_to_json(params), sort_keys=True).encode()).hexdigest()[:16]
         if key not in self._object_cache:
             adaptation = self.fixed_adaptation
-            if adaptation is None:
-                site = self.spec_obj.site.kind
-                mesh = build_mesh(params, site)
-                adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
-            path = write_adapted_urdf(self.spec_obj, adaptation, self._cache_dir / f"object_{key}.urdf")
+            if isinstance(adaptation, AdaptedObjectFile):
+                path, mesh = Path(adaptation.urdf_path), adaptation.adaptation_mesh_m
+            else:
+                if adaptation is None:
+                    site = self.spec_obj.site.kind
+                    mesh = build_mesh(params, site)
+                    adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
+                path = write_adapted_urdf(self.spec_obj, adaptation, self._cache_dir / f"object_{key}.urdf")
+                mesh = None if adaptation is None else adaptation.visual
             points = np.zeros((0, 3))
-            if adaptation is not None:
-                pts, _ = trimesh.sample.sample_surface(adaptation.visual, ADAPTATION_POINTS, seed=0)
+            if mesh is not None:
+                pts, _ = trimesh.sample.sample_surface(mesh, ADAPTATION_POINTS, seed=0)
                 points = trimesh.transform_points(pts, self.spec_obj.attach_transform())
             if len(self._object_cache) > 256:  # a design policy samples a new design every episode
                 self._object_cache.clear()
@@ -376,6 +401,11 @@ class AdaptationEnv(gym.Env):
             return float(self.sim.p.getJointState(self.object_body, self._names["joint:" + state.joint])[0])
         pos, rot = self.link_pose(self._names[state.link])
         return float((rot @ np.asarray(state.point_m) + pos)[2])
+
+    def is_success(self, distance: float | None = None) -> bool:
+        """Is the task state within tolerance of its target (and the bail upright, for the bucket)?"""
+        distance = self._task_distance() if distance is None else distance
+        return distance <= self.spec_obj.state.tolerance and self._is_upright()
 
     def _is_upright(self) -> bool:
         state = self.spec_obj.state

@@ -21,7 +21,7 @@ from learn import runs
 from learn.adapted_urdf import Adaptation
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
-from learn.geometry import ConvexPart
+from learn.geometry import decompose_convex
 from learn.objects import pose_matrix
 from learn.ppo import Agent
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, derive_seed
@@ -77,19 +77,6 @@ def load_adaptation_mesh(path: Path) -> trimesh.Trimesh:
     return mesh
 
 
-def convex_parts(mesh: trimesh.Trimesh) -> tuple[ConvexPart, ...]:
-    """Convex collision pieces (PyBullet uses each moving mesh's hull): the hull itself if the mesh
-    is convex, otherwise an approximate convex decomposition (CoACD)."""
-    if mesh.is_convex:
-        return (ConvexPart(kind="mesh", vertices_m=np.asarray(mesh.vertices)),)
-    import coacd
-
-    coacd.set_log_level("error")  # it logs every step to stdout otherwise
-    cmesh = coacd.Mesh(np.asarray(mesh.vertices), np.asarray(mesh.faces))
-    pieces = coacd.run_coacd(cmesh, threshold=0.03, seed=0)
-    return tuple(ConvexPart(kind="mesh", vertices_m=np.asarray(v)) for v, _ in pieces)
-
-
 def load_external_adaptation(config: EnvConfig, mesh_path: Path, frame: Frame | None) -> Adaptation:
     """The mesh file as an adaptation in the object's attachment frame, with its convex parts."""
     mesh = load_adaptation_mesh(mesh_path)
@@ -98,7 +85,7 @@ def load_external_adaptation(config: EnvConfig, mesh_path: Path, frame: Frame | 
 
         attach = load_object(config.task).attach_transform()
         mesh.apply_transform(np.linalg.inv(attach) @ frame.transform())
-    return Adaptation(mesh, convex_parts(mesh))
+    return Adaptation(mesh, decompose_convex(mesh))
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,38 @@ class ConvexPart:
     vertices_m: np.ndarray | None = None
 
 
+@dataclass(frozen=True)
+class CoacdOptions:
+    """CoACD settings tuned for small printed parts: a coarse concavity threshold, few hulls, and no
+    remeshing preprocess (the input is already manifold, and remeshing blurs the detail)."""
+
+    threshold: float = 0.08
+    max_convex_hull: int = 12
+    preprocess_mode: str = "off"
+    resolution: int = 2000
+    mcts_iterations: int = 60
+    mcts_max_depth: int = 2
+    seed: int = 0
+
+
+def decompose_convex(mesh_m: trimesh.Trimesh, options: CoacdOptions = CoacdOptions()) -> tuple[ConvexPart, ...]:
+    """Convex collision pieces of a closed mesh (metres): the mesh itself if it is convex, otherwise
+    CoACD's approximate convex decomposition. The one decomposition of the project: `fab export
+    --coacd` and `learn eval --mesh` both use it."""
+    if mesh_m.is_convex:
+        return (ConvexPart(kind="mesh", vertices_m=np.asarray(mesh_m.vertices, float)),)
+    import coacd  # imported here: it prints a banner and is only needed on this path
+
+    coacd.set_log_level("error")
+    result = coacd.run_coacd(
+        coacd.Mesh(np.asarray(mesh_m.vertices, float), np.asarray(mesh_m.faces, np.int64)),
+        threshold=options.threshold, max_convex_hull=options.max_convex_hull,
+        preprocess_mode=options.preprocess_mode, resolution=options.resolution,
+        mcts_iterations=options.mcts_iterations, mcts_max_depth=options.mcts_max_depth, seed=options.seed,
+    )
+    return tuple(ConvexPart(kind="mesh", vertices_m=np.asarray(vertices, float)) for vertices, _ in result)
+
+
 def icosphere_vertices() -> np.ndarray:
     """(12, 3) unit vertices of the level-0 icosphere, in trimesh's order."""
     return np.asarray(trimesh.creation.icosphere(subdivisions=0, radius=1.0).vertices, dtype=float)

@@ -31,6 +31,18 @@ class HandState:
     gripper_closed: bool
 
 
+@dataclass(frozen=True)
+class HandCommand:
+    """What a hand was last told, in its own low-level terms, so that it can be replayed open loop.
+
+    Panda: the 7 arm joint targets (rad) from IK; Barrett: the palm's target position (3, m) and
+    orientation (4, xyzw). `close` is the gripper command.
+    """
+
+    targets: tuple[float, ...]
+    close: bool
+
+
 class Hand:
     name: str
     n_fingers: int
@@ -38,6 +50,11 @@ class Hand:
     def __init__(self, sim: Sim):
         self.sim = sim
         self.closed = False
+        self.last_command: HandCommand | None = None
+
+    def apply(self, command: HandCommand) -> None:
+        """Send a recorded low-level command again (open-loop replay)."""
+        raise NotImplementedError
 
     def finger_links(self) -> list[tuple[int, ...]]:
         raise NotImplementedError
@@ -113,15 +130,32 @@ class PandaHand(Hand):
         return list(np.clip(q, self.lower, self.upper))
 
     def command(self, position_m, orientation_xyzw, close: bool, q=None) -> None:
-        p = self.sim.p
         if q is None:
             q = self._ik(position_m, orientation_xyzw)
+        self.command_joints(q, close)
+
+    def command_joints(self, q, close: bool) -> None:
+        """Joint PD targets for the arm (7, rad) and the gripper command."""
+        p = self.sim.p
+        q = [float(v) for v in q]
         p.setJointMotorControlArray(self.body, self.ARM, p.POSITION_CONTROL, targetPositions=q,
                                     forces=self.ARM_FORCES_N_M)
         self.closed = bool(close)
         target = 0.0 if close else self.OPEN_M
         p.setJointMotorControlArray(self.body, list(self.FINGER_JOINTS), p.POSITION_CONTROL,
                                     targetPositions=[target, target], forces=[self.GRIP_FORCE_N] * 2)
+        self.last_command = HandCommand(tuple(q), self.closed)
+
+    def apply(self, command: HandCommand) -> None:
+        self.command_joints(command.targets, command.close)
+
+    def joint_positions(self) -> np.ndarray:
+        """(7,) measured arm joint angles, rad."""
+        return np.asarray([s[0] for s in self.sim.p.getJointStates(self.body, self.ARM)])
+
+    def finger_width_m(self) -> float:
+        """Measured opening between the two fingers, metres (each finger travels 0 .. OPEN_M)."""
+        return float(sum(s[0] for s in self.sim.p.getJointStates(self.body, list(self.FINGER_JOINTS))))
 
     def state(self) -> HandState:
         link = self.sim.p.getLinkState(self.body, self.EE_LINK, computeForwardKinematics=True)
@@ -184,6 +218,10 @@ class BarrettHand(Hand):
                                     forces=[self.FLEX_FORCE_N_M] * 3)
         p.setJointMotorControlArray(self.body, self.distal, p.POSITION_CONTROL, targetPositions=[flex / 3] * 3,
                                     forces=[self.FLEX_FORCE_N_M / 2] * 3)
+        self.last_command = HandCommand(tuple(float(v) for v in (*position_m, *orientation_xyzw)), self.closed)
+
+    def apply(self, command: HandCommand) -> None:
+        self.command(command.targets[:3], command.targets[3:], command.close)
 
     def state(self) -> HandState:
         p = self.sim.p

@@ -18,13 +18,14 @@ import csv
 import dataclasses
 import io
 import json
-import os
 import re
 import typing
 from pathlib import Path
 
 import numpy as np
 import torch
+
+from learn.atomic_files import replace_into, write_json_atomic, write_text_atomic
 
 RUN_FORMAT = "robot-adaptations/run@1"
 CONFIG_FILE, METRICS_FILE, CURVE_FILE, POLICY_FILE = "config.json", "metrics.csv", "curve.png", "policy.pt"
@@ -33,27 +34,6 @@ CHECKPOINT_RE = re.compile(r"^ckpt_(\d{9})\.pt$")
 
 class RunError(ValueError):
     """A run folder that cannot be used as asked (foreign run, no checkpoint, bad config)."""
-
-
-# ---------------------------------------------------------------------------------------- atomic writes
-def _replace_into(path: Path, write) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
-
-
-def write_text_atomic(path: Path, text: str) -> Path:
-    return _replace_into(path, lambda tmp: tmp.write_text(text))
-
-
-def write_json_atomic(path: Path, data) -> Path:
-    return write_text_atomic(path, json.dumps(data, indent=2, allow_nan=False) + "\n")
 
 
 # ---------------------------------------------------------------------------------------- config
@@ -158,7 +138,7 @@ def save_checkpoint(run_dir: Path, env_steps: int, agent, optimizer, state: dict
     the global RNG states (unused by training, restored for code that draws from them)."""
     payload = {"agent": agent.state_dict(), "optimizer": optimizer.state_dict(), "state": state,
                "rng": _rng_states()}
-    return _replace_into(checkpoint_path(run_dir, env_steps), lambda tmp: torch.save(payload, tmp))
+    return replace_into(checkpoint_path(run_dir, env_steps), lambda tmp: torch.save(payload, tmp))
 
 
 def load_checkpoint(path: Path, agent, optimizer) -> dict:
@@ -172,7 +152,7 @@ def load_checkpoint(path: Path, agent, optimizer) -> dict:
 
 def save_policy(run_dir: Path, agent, cfg) -> Path:
     payload = {"agent": agent.state_dict(), "config": to_jsonable(cfg)}
-    return _replace_into(Path(run_dir) / POLICY_FILE, lambda tmp: torch.save(payload, tmp))
+    return replace_into(Path(run_dir) / POLICY_FILE, lambda tmp: torch.save(payload, tmp))
 
 
 def load_policy(run_dir: Path, agent) -> None:
@@ -222,7 +202,7 @@ def plot_curve(run_dir: Path, rows: list[dict]) -> Path:
     ax_success.set(xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02), title="success")
     fig.suptitle(Path(run_dir).name)
     fig.tight_layout()
-    path = _replace_into(Path(run_dir) / CURVE_FILE, lambda tmp: fig.savefig(tmp, format="png", dpi=100))
+    path = replace_into(Path(run_dir) / CURVE_FILE, lambda tmp: fig.savefig(tmp, format="png", dpi=100))
     plt.close(fig)
     return path
 

@@ -32,7 +32,8 @@ def fab(*args, cwd):
 def test_export_check_slice(tmp_path):
     write_design(tmp_path / "runs" / "box_primitive", "box", "panda", params("primitive", "min"))
     done = fab(
-        "export", "--run", "runs/box_primitive", "--out", "printouts", "--clearance-mm", "0.2", cwd=tmp_path
+        "export", "--run", "runs/box_primitive", "--out", "printouts", "--clearance-mm", "0.2", "--no-verify",
+        cwd=tmp_path,
     )
     assert done.returncode == 0, done.stderr
     out = tmp_path / "printouts" / "box_primitive"
@@ -78,6 +79,6 @@ def test_check_rejects_a_non_manifold_stl(tmp_path):
 @pytest.mark.skipif(HAS_PRUSA, reason="only meaningful where PrusaSlicer is absent")
 def test_slice_without_prusaslicer_says_how_to_install(tmp_path):
     write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
-    assert fab("export", "--run", "runs/r", "--out", "printouts", cwd=tmp_path).returncode == 0
+    assert fab("export", "--run", "runs/r", "--out", "printouts", "--no-verify", cwd=tmp_path).returncode == 0
     done = fab("slice", "printouts/r", cwd=tmp_path)
     assert done.returncode == 1 and "apt-get install prusa-slicer" in done.stderr

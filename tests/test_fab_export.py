@@ -64,8 +64,14 @@ def test_export_writes_the_folder(exports, task, space):
             "build_volume",
             "min_feature",
         }
-    sim = load_stl_bytes((out / "adaptation_attach_frame_m.stl").read_bytes())
+    sim = load_stl_bytes((out / "sim" / "adaptation_attach_frame_m.stl").read_bytes())
     assert sim.is_volume and sim.extents.max() < 0.25  # metres
+    # Every STL at the top of the folder is a printable piece in mm (a slicer user drags these).
+    top = sorted(p.name for p in out.glob("*.stl"))
+    assert top == sorted(p["file"] for p in report["pieces"])
+    for name in top:
+        assert load_stl_bytes((out / name).read_bytes()).extents.max() > 5.0  # mm, not metres
+    assert (out / "part.png").stat().st_size > 10_000
     assert not list(out.parent.glob(".*tmp*"))  # no temporary folder left behind
 
 
@@ -105,7 +111,7 @@ def test_urdf_loads_in_yourdfpy_and_pybullet_from_elsewhere(exports, task, tmp_p
     out = exports[(task, "handle")].out_dir
     moved = tmp_path / "moved"
     shutil.copytree(out, moved)  # the folder can be moved: mesh paths are relative
-    urdf = moved / "object_adapted.urdf"
+    urdf = moved / "sim" / "object_adapted.urdf"
     model = yourdfpy.URDF.load(str(urdf))
     assert "adaptation" in model.link_map
     script = (

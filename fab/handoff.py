@@ -1,0 +1,185 @@
+"""`fab verify`: measure sim-print parity of an export folder and hand the robot what it needs.
+
+Writes into the export folder, each file atomically and only once everything is measured:
+    parity.png                 success per condition (closed and open loop)
+    rollout.gif                the policy using the exported part (first verification seed it solves)
+    trajectory_panda.csv/.json the Panda's joint trajectory of that rollout, jerk-limited, limit-checked,
+                               replayed open loop in simulation at its own timing (Panda runs only)
+    report.json                gains `parity` and `trajectory` sections (written last)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from learn.atomic_files import write_json_atomic, write_text_atomic
+
+from . import pictures, trajectory
+from .export import REPORT_FILE
+from .verify import (
+    PARITY_PICTURE_FILE,
+    Condition,
+    Parity,
+    VerifyError,
+    VerifyOptions,
+    exported_adaptation,
+    load_run,
+    make_env,
+    measure_parity,
+    read_report,
+    run_closed_loop,
+)
+
+ROLLOUT_GIF_FILE = "rollout.gif"
+TRAJECTORY_CSV_FILE = "trajectory_panda.csv"
+TRAJECTORY_JSON_FILE = "trajectory_panda.json"
+REPLAY_HOLD_S = 1.0
+MAX_TRAJECTORY_SEEDS = 5  # after the trajectory ends the robot holds its last pose this long
+
+
+@dataclass(frozen=True)
+class VerifyResult:
+    folder: Path
+    parity: Parity
+    trajectory: dict | None  # the report's trajectory section
+    report: dict
+
+
+def resolve_run(report: dict, run_dir: Path | None) -> Path:
+    if run_dir is not None:
+        return Path(run_dir)
+    recorded = report.get("run_dir")
+    if recorded and Path(recorded).is_dir():
+        return Path(recorded)
+    raise VerifyError(f"the run folder of this export ({recorded or report['run']}) is not here: pass --run RUN")
+
+
+def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOptions | None = None,
+                  report: dict | None = None, gif: bool = True) -> VerifyResult:
+    """Measure parity, plan the trajectory, write the pictures and the report sections.
+
+    `report` (the export's, not yet on disk) is updated in place and not written when given: `fab
+    export` writes it after this returns."""
+    folder = Path(folder)
+    options = VerifyOptions() if options is None else options
+    on_disk = report is None
+    report = read_report(folder) if on_disk else report
+    run = load_run(resolve_run(report, run_dir), report)
+    parity = measure_parity(folder, report, run, options)
+    section = csv_text = None
+    if report["hand"] == "panda" and parity.exported > 0:
+        section, csv_text = _trajectory(folder, run, parity)
+    frames = _rollout_frames(folder, run, _source_seed(parity)) if gif else None
+    # Everything is measured: write the files, the report last.
+    ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
+    title = f"{report['run']}: parity {ratio} ({parity.verdict})"
+    pictures.parity_chart([r.to_json() for r in parity.results], folder / PARITY_PICTURE_FILE, title)
+    if frames:
+        fps = run.config.env.control_steps / run.config.env.episode_s
+        pictures.write_gif(frames, folder / ROLLOUT_GIF_FILE, fps=fps)
+    if section is not None:
+        write_text_atomic(folder / TRAJECTORY_CSV_FILE, csv_text)
+        write_json_atomic(folder / TRAJECTORY_JSON_FILE, section)
+    report["parity"] = {**parity.to_json(), "picture": PARITY_PICTURE_FILE,
+                        "rollout_gif": ROLLOUT_GIF_FILE if frames else None, "run_dir": str(run.run_dir.resolve())}
+    report["trajectory"] = section if section is not None else {
+        "file": None, "reason": "the Barrett hand is driven floating: no joint trajectory"
+        if report["hand"] != "panda" else "the exported part solved no verification episode"}
+    if on_disk:
+        write_json_atomic(folder / REPORT_FILE, report)
+    return VerifyResult(folder, parity, section, report)
+
+
+def _source_seed(parity: Parity) -> int:
+    """The first verification seed the exported part solves (else the first seed)."""
+    return (_solved_seeds(parity) or [parity.seeds[0]])[0]
+
+
+def _solved_seeds(parity: Parity) -> list[int]:
+    outcomes = parity.result("exported").outcomes
+    return [s for s, o in zip(parity.seeds, outcomes, strict=True) if o.success]
+
+
+def _trajectory(folder: Path, run, parity: Parity) -> tuple[dict, str]:
+    """The trajectory of the first solved seed whose timed open-loop replay also succeeds.
+
+    Waypoints are the start pose and then the joint targets the rollout commanded at each control
+    step (what the arm was told to reach in 0.125 s), not the lagging measured angles."""
+    env_cfg = run.config.env
+    step_s = env_cfg.episode_s / env_cfg.control_steps
+    options = trajectory.TrajectoryOptions()
+    tried = []
+    for seed in _solved_seeds(parity)[:MAX_TRAJECTORY_SEEDS]:
+        outcome = parity.result("exported").outcomes[parity.seeds.index(seed)]
+        closed = np.array([c.close for c in outcome.commands], dtype=bool)
+        waypoints = np.vstack([outcome.joints_rad[:1], [c.targets for c in outcome.commands]])
+        plan, checks = trajectory.plan(waypoints, outcome.widths_m, closed, step_s, options)
+        tried.append(seed)
+        replay_success = replay_in_sim(folder, run, seed, plan)
+        if replay_success:
+            break
+    limits = options.limits
+    section = {
+        "file": TRAJECTORY_CSV_FILE,
+        "columns": ["time_s", *[f"q{j + 1}_rad" for j in range(7)], "gripper_width_m", "gripper_closed"],
+        "units": {"time": "s", "joints": "rad", "gripper_width": "m (measured opening in simulation)",
+                  "gripper_closed": "1: grasp (close with force), 0: open"},
+        "rate_hz": options.rate_hz, "duration_s": round(plan.duration_s, 4),
+        "source": {"condition": "exported", "seed": seed, "seeds_tried": tried, "control_steps": int(outcome.steps),
+                   "simulated_step_s": step_s, "waypoints": "start angles, then the commanded joint targets"},
+        "time_scale": round(plan.time_scale, 4),
+        "rollout_duration_s": round(step_s * int(outcome.steps), 4),
+        "generator": "ruckig (jerk-limited, one state-to-state segment per control step)",
+        "planning_fraction": options.planning_fraction,
+        "limits": {"q_min_rad": list(limits.q_min_rad), "q_max_rad": list(limits.q_max_rad),
+                   "q_source": "the simulated Panda's URDF (pybullet_data)",
+                   "velocity_rad_s": list(limits.velocity_rad_s),
+                   "acceleration_rad_s2": list(limits.acceleration_rad_s2), "jerk_rad_s3": list(limits.jerk_rad_s3),
+                   "source": "libfranka's published Franka Panda limits"},
+        "checks": [c.to_json() for c in checks],
+        "passed": all(c.passed for c in checks if c.severity == "error"),
+        "open_loop_replay_success": replay_success,
+    }
+    return section, trajectory.to_csv(plan)
+
+
+def replay_in_sim(folder: Path, run, seed: int, plan: trajectory.JointTrajectory) -> bool:
+    """Follow the timed trajectory open loop on the exported part, joint targets at every physics step."""
+    env = make_env(run.config.env, Condition("exported", "open", exported_adaptation(folder)))
+    try:
+        env.reset(seed=seed)
+        env.step({"design": run.design_action})
+        dt_s = env.config.physics.dt_s
+        check_every = env.config.substeps
+        ticks = int(np.ceil((plan.duration_s + REPLAY_HOLD_S) / dt_s))
+        for tick in range(ticks):
+            k = min(int(round(tick * dt_s * (len(plan.t_s) - 1) / plan.duration_s)), len(plan.t_s) - 1)
+            env.hand.command_joints(plan.q_rad[k], bool(plan.gripper_closed[k]))
+            env.sim.step(1)
+            if tick % check_every == check_every - 1 and env.is_success():
+                return True
+        return bool(env.is_success())
+    finally:
+        env.close()
+
+
+def _rollout_frames(folder: Path, run, seed: int) -> list[np.ndarray]:
+    import torch
+
+    from learn.agent import ControlPolicy
+
+    policy = ControlPolicy(run.net_spec)
+    policy.load_state_dict({k: torch.from_numpy(v) for k, v in run.weights.items()})
+    env = make_env(run.config.env, Condition("exported", "closed", exported_adaptation(folder)))
+    frames: list[np.ndarray] = []
+    try:
+        run_closed_loop(env, policy, run.design_action, seed, frames=frames)
+    finally:
+        env.close()
+    return [f for f in frames if f is not None]
+
+
+__all__ = ["verify_export", "VerifyOptions", "VerifyError", "VerifyResult"]

@@ -1,0 +1,241 @@
+"""`fab verify`: parity reads the exported files, every error condition changes the simulation, the
+trajectory keeps every limit, and bad input gets a clear error with nothing written.
+
+The trained run is `tests/data/runs/drawer_primitive` (the main job's 40k-step drawer knob: config,
+design and final policy only), so these tests need no training.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fab import trajectory
+from fab.cad import offset_body
+from fab.export import export_run
+from fab.handoff import verify_export
+from fab.units import HandleMM, MeshMM, PrimitiveMM
+from fab.verify import (
+    Condition,
+    VerifyError,
+    VerifyOptions,
+    error_conditions,
+    exported_adaptation,
+    load_run,
+    make_env,
+    read_report,
+)
+
+REPO = Path(__file__).resolve().parent.parent
+RUN = REPO / "tests" / "data" / "runs" / "drawer_primitive"
+QUICK = VerifyOptions(episodes=3, workers=2)
+
+
+def fab(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "fab.cli", *map(str, args)], cwd=cwd, capture_output=True,
+                          text=True, timeout=900)
+
+
+@pytest.fixture(scope="module")
+def run_copy(tmp_path_factory) -> Path:
+    run = tmp_path_factory.mktemp("runs") / "drawer_primitive"
+    shutil.copytree(RUN, run)
+    return run
+
+
+@pytest.fixture(scope="module")
+def export(run_copy, tmp_path_factory) -> Path:
+    """The drawer knob exported without verification (the tests verify it themselves)."""
+    return export_run(run_copy, tmp_path_factory.mktemp("printouts")).out_dir
+
+
+@pytest.fixture(scope="module")
+def verified(export, run_copy, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("verified") / "drawer_primitive"
+    shutil.copytree(export, folder)
+    return verify_export(folder, run_copy, QUICK)
+
+
+def _copy(folder: Path, tmp_path: Path) -> Path:
+    target = tmp_path / folder.name
+    shutil.copytree(folder, target)
+    return target
+
+
+def test_verify_writes_parity_trajectory_and_pictures(verified):
+    report = json.loads((verified.folder / "report.json").read_text())
+    parity = report["parity"]
+    assert parity["ideal_success"] > 0 and parity["verdict"] == "pass" and parity["ratio"] >= 0.9
+    names = {(c["name"], c["loop"]) for c in parity["conditions"]}
+    expected = {"exported", "body -0.2 mm", "body +0.2 mm", "friction x0.7", "friction x1.3", "mount x -2 mm",
+                "mount x +2 mm", "mount y -2 mm", "mount y +2 mm", "mount turn -3 deg", "mount turn +3 deg"}
+    assert names == {("ideal", "closed")} | {(n, loop) for n in expected for loop in ("closed", "open")}
+    assert all(len(c["successes"]) == QUICK.episodes for c in parity["conditions"])
+    assert len(set(parity["seeds"])) == QUICK.episodes
+    for name in ("parity.png", "rollout.gif", "trajectory_panda.csv", "trajectory_panda.json"):
+        assert (verified.folder / name).stat().st_size > 1000, name
+    section = report["trajectory"]
+    assert section["passed"] and section["open_loop_replay_success"]
+    assert {c["name"] for c in section["checks"]} >= {f"joint{j}_{k}" for j in range(1, 8)
+                                                      for k in ("position", "velocity", "acceleration", "jerk")}
+
+
+def test_trajectory_file_stays_within_every_limit(verified):
+    data = np.loadtxt(verified.folder / "trajectory_panda.csv", delimiter=",", skiprows=1)
+    meta = json.loads((verified.folder / "trajectory_panda.json").read_text())
+    dt = 1.0 / meta["rate_hz"]
+    t, q = data[:, 0], data[:, 1:8]
+    assert np.allclose(np.diff(t)[:-1], dt, atol=1e-6)
+    limits = meta["limits"]
+    assert np.all(q >= np.asarray(limits["q_min_rad"]) - 1e-9) and np.all(q <= np.asarray(limits["q_max_rad"]) + 1e-9)
+    # Finite differences of the file itself (the CSV rounds to 1e-6 rad, so allow for that noise).
+    qd = np.diff(q[:-1], axis=0) / dt
+    assert np.all(np.abs(qd).max(axis=0) <= np.asarray(limits["velocity_rad_s"]) + 0.01)
+    qdd = np.diff(qd, axis=0) / dt
+    assert np.all(np.abs(qdd).max(axis=0) <= np.asarray(limits["acceleration_rad_s2"]) + 5.0)
+
+
+def test_a_too_fast_trajectory_is_slowed_until_it_fits():
+    waypoints = np.zeros((6, 7))
+    waypoints[:, 1] = np.linspace(0.0, 1.5, 6)  # 0.3 rad per 0.125 s step: 2.4 rad/s, over 2.175
+    plan, checks = trajectory.plan(waypoints, np.full(6, 0.08), np.zeros(5, bool), 0.125)
+    # Ruckig stretches each segment it cannot fit in 0.125 s; the plan is slower than the rollout.
+    assert plan.duration_s > 5 * 0.125 * 1.5 and all(c.passed for c in checks if c.severity == "error")
+    assert np.abs(plan.qd_rad_s).max(axis=0)[1] <= trajectory.FRANKA_VELOCITY_RAD_S[1] + 1e-6
+    too_fast = trajectory.JointTrajectory(plan.t_s, plan.q_rad, plan.qd_rad_s * 10, plan.qdd_rad_s2,
+                                          plan.jerk_rad_s3, plan.gripper_width_m, plan.gripper_closed, 1.0,
+                                          plan.segment_s)
+    failed = [c.name for c in trajectory.check_limits(too_fast, trajectory.JointLimits()) if not c.passed]
+    assert "joint2_velocity" in failed
+
+
+def test_tampered_export_drops_success_and_fails(verified, run_copy, tmp_path):
+    """Verification loads the exported URDF: a knob glued 25 cm to the side, off the drawer front,
+    is not where the policy reaches (a 5 cm move still leaves this 5 cm wide knob in its grasp)."""
+    folder = _copy(verified.folder, tmp_path)
+    urdf = folder / "sim" / "object_adapted.urdf"
+    tree = ET.parse(urdf)
+    joint = next(j for j in tree.getroot().iter("joint") if j.get("name") == "adaptation_mount")
+    origin = joint.find("origin")
+    xyz = np.asarray(origin.get("xyz").split(), float) + np.array([0.0, 0.25, 0.0])
+    origin.set("xyz", " ".join(map(str, xyz)))
+    tree.write(urdf)
+    done = fab("verify", folder, "--run", run_copy, "--episodes", 3, cwd=tmp_path)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "parity fails" in done.stderr and "exported" in done.stderr
+    report = json.loads((folder / "report.json").read_text())
+    assert report["parity"]["verdict"] == "fail"
+    assert report["parity"]["exported_success"] < report["parity"]["ideal_success"]
+
+
+def test_error_conditions_change_the_simulation(export, run_copy, tmp_path):
+    report = read_report(export)
+    run = load_run(run_copy, report)
+    exported = exported_adaptation(export)
+    conditions = {c.name: c for c in error_conditions(export, report, run, exported, tmp_path, VerifyOptions())}
+    nominal = _adaptation_state(run, Condition("exported", "closed", exported))
+    # Friction: read back from PyBullet.
+    assert _adaptation_state(run, conditions["friction x0.7"])["friction"] == pytest.approx(0.7 * nominal["friction"])
+    # Body offset: the printed cuboid's collision box is 0.4 mm wider (0.2 mm a side) and 0.2 mm longer.
+    grown, shrunk = (_adaptation_state(run, conditions[f"body {s}0.2 mm"])["extent"] for s in "+-")
+    assert np.allclose(np.sort(grown - shrunk)[-2:], 0.0008, atol=2e-5)
+    # Mount shift: the part's frame moves 2 mm in the face plane.
+    shift = _adaptation_state(run, conditions["mount x +2 mm"])["position"] - nominal["position"]
+    assert np.linalg.norm(shift) == pytest.approx(0.002, abs=2e-4)
+    turned = _adaptation_state(run, conditions["mount turn +3 deg"])["orientation"]
+    angle = 2 * np.degrees(np.arccos(min(1.0, abs(float(np.dot(turned, nominal["orientation"]))))))
+    assert angle == pytest.approx(3.0, abs=0.2)
+
+
+def _adaptation_state(run, condition) -> dict:
+    env = make_env(run.config.env, condition)
+    try:
+        env.reset(seed=0)
+        env.step({"design": run.design_action})
+        p, body, link = env.sim.p, env.object_body, env.adaptation_index
+        state = p.getLinkState(body, link, computeForwardKinematics=True)
+        lo, hi = p.getAABB(body, link)
+        return {"friction": p.getDynamicsInfo(body, link)[1], "position": np.asarray(state[4]),
+                "orientation": np.asarray(state[5]), "extent": np.sort(np.asarray(hi) - np.asarray(lo))}
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("body, offset, expected", [
+    (PrimitiveMM("cuboid", 20.0, 50.0), 0.2, PrimitiveMM("cuboid", 20.4, 50.2)),
+    (HandleMM(60.0, 8.0), -0.2, HandleMM(60.0, 7.8)),
+])
+def test_offset_body_moves_every_free_surface(body, offset, expected):
+    got = offset_body(body, "face", offset)
+    assert got == pytest.approx(expected) if not isinstance(got, PrimitiveMM) else (
+        got.shape == expected.shape and got.width_mm == pytest.approx(expected.width_mm)
+        and got.length_mm == pytest.approx(expected.length_mm))
+
+
+def test_offset_mesh_hull_grows_by_the_offset():
+    cube = np.array([[x, y, z] for x in (0, 10) for y in (-5, 5) for z in (0, 10)], float)
+    grown = offset_body(MeshMM(cube), "face", 0.2)
+    assert np.allclose(np.ptp(grown.points_mm, axis=0), [10.4, 10.4, 10.4]) and grown.points_mm[:, 2].min() == 0
+
+
+def test_bad_inputs_get_a_clear_error_and_write_nothing(export, run_copy, tmp_path):
+    folder = _copy(export, tmp_path)
+    before = sorted(p.relative_to(folder) for p in folder.rglob("*"))
+    report_text = (folder / "report.json").read_text()
+
+    no_report = tmp_path / "no_report"
+    no_report.mkdir()
+    done = fab("verify", no_report, "--run", run_copy, cwd=tmp_path)
+    assert done.returncode == 1 and "report.json" in done.stderr and "Traceback" not in done.stderr
+
+    other = tmp_path / "runs" / "box_handle"
+    shutil.copytree(run_copy, other)
+    config = json.loads((other / "config.json").read_text())
+    config["env"]["task"] = "box"
+    (other / "config.json").write_text(json.dumps(config))
+    done = fab("verify", folder, "--run", other, cwd=tmp_path)
+    assert done.returncode == 1 and "box" in done.stderr and "Traceback" not in done.stderr
+
+    no_policy = tmp_path / "runs" / "no_policy"
+    shutil.copytree(run_copy, no_policy)
+    (no_policy / "policy.pt").unlink()
+    done = fab("verify", folder, "--run", no_policy, cwd=tmp_path)
+    assert done.returncode == 1 and "policy" in done.stderr and "Traceback" not in done.stderr
+
+    urdf = folder / "sim" / "object_adapted.urdf"
+    original = urdf.read_text()
+    urdf.write_text(original.replace("<robot", "<robot><broken", 1))
+    done = fab("verify", folder, "--run", run_copy, cwd=tmp_path)
+    assert done.returncode == 1 and "does not load" in done.stderr and "Traceback" not in done.stderr
+
+    assert sorted(p.relative_to(folder) for p in folder.rglob("*")) == before
+    assert (folder / "report.json").read_text() == report_text
+
+
+def test_export_verifies_by_default_and_refuses_a_run_without_policy(run_copy, tmp_path):
+    done = fab("export", "--run", run_copy, "--out", tmp_path / "printouts", "--episodes", 2, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "parity ratio" in done.stdout and "trajectory:" in done.stdout
+    report = json.loads((tmp_path / "printouts" / "drawer_primitive" / "report.json").read_text())
+    assert report["parity"]["verdict"] == "pass" and report["trajectory"]["passed"]
+    assert all(report["files_sha256"].get(n) for n in ("parity.png", "rollout.gif", "trajectory_panda.csv"))
+
+    bare = tmp_path / "runs" / "design_only"
+    bare.mkdir(parents=True)
+    shutil.copy(run_copy / "design.json", bare / "design.json")
+    done = fab("export", "--run", bare, "--out", tmp_path / "other", cwd=tmp_path)
+    assert done.returncode == 1 and "config.json" in done.stderr and "nothing was written" in done.stderr
+    assert not (tmp_path / "other" / "design_only").exists()
+    assert not [p for p in (tmp_path / "other").iterdir()] if (tmp_path / "other").exists() else True
+
+
+def test_verify_options_are_checked():
+    with pytest.raises(VerifyError):
+        VerifyOptions(episodes=0).validate()

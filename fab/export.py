@@ -190,7 +190,7 @@ def export_run(
         report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
         if finish is not None:
             finish(tmp, report)
-            report["files_sha256"] = _hashes(tmp)
+            report["files_sha256"] = file_hashes(tmp)
         write_json_atomic(tmp / REPORT_FILE, report)
         _replace_dir(tmp, final)
     except BaseException:
@@ -280,12 +280,12 @@ def _report(
             "solid_fraction": round(sim.solid_fraction, 4),
             "mass_kg": round(float(sim.mesh_m.volume) * PLA_DENSITY_KG_M3 * sim.solid_fraction, 6),
         },
-        "files_sha256": _hashes(folder),
+        "files_sha256": file_hashes(folder),
         "versions": _versions(),
     }
 
 
-def _hashes(folder: Path) -> dict:
+def file_hashes(folder: Path) -> dict:
     """sha256 of every file in the folder but the report itself, by relative path."""
     return {
         str(path.relative_to(folder)): _sha256(path.read_bytes())

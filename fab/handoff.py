@@ -18,7 +18,7 @@ import numpy as np
 from learn.atomic_files import write_json_atomic, write_text_atomic
 
 from . import pictures, trajectory
-from .export import REPORT_FILE
+from .export import REPORT_FILE, file_hashes
 from .verify import (
     PARITY_PICTURE_FILE,
     Condition,
@@ -89,6 +89,7 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
         "file": None, "reason": "the Barrett hand is driven floating: no joint trajectory"
         if report["hand"] != "panda" else "the exported part solved no verification episode"}
     if on_disk:
+        report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)
     return VerifyResult(folder, parity, section, report)
 

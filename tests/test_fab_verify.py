@@ -239,3 +239,20 @@ def test_export_verifies_by_default_and_refuses_a_run_without_policy(run_copy, t
 def test_verify_options_are_checked():
     with pytest.raises(VerifyError):
         VerifyOptions(episodes=0).validate()
+
+
+def test_untrained_barrett_run_has_undefined_parity(tmp_path):
+    """A policy that never solves its own ideal design: parity is undefined, said clearly, exit 1;
+    the Barrett hand's palm commands replay open loop, and it gets no joint trajectory."""
+    from _ppo_support import tiny_config
+
+    from learn.ppo import train
+
+    run = tmp_path / "runs" / "drawer_barrett"
+    train(tiny_config(task="drawer", hand="barrett", design="primitive"), run, processes=False)
+    done = fab("export", "--run", run, "--out", tmp_path / "printouts", "--episodes", 2, cwd=tmp_path)
+    assert done.returncode == 1 and "parity is undefined" in done.stderr, done.stdout + done.stderr
+    report = json.loads((tmp_path / "printouts" / "drawer_barrett" / "report.json").read_text())
+    assert report["parity"]["verdict"] == "undefined" and report["parity"]["ratio"] is None
+    assert {c["loop"] for c in report["parity"]["conditions"]} == {"closed", "open"}
+    assert report["trajectory"]["file"] is None and "Barrett" in report["trajectory"]["reason"]

@@ -112,10 +112,11 @@ def demo(task, no_adaptation, episodes, out):
 
 
 def _register_training_commands() -> None:
-    from learn.train_cli import eval_command, train_command
+    from learn.train_cli import eval_command, sweep_command, train_command
 
     main.add_command(train_command)
     main.add_command(eval_command)
+    main.add_command(sweep_command)
 
 
 _register_training_commands()

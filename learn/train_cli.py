@@ -98,6 +98,31 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
     click.echo(json.dumps({k: result[k] for k in ("run", "episodes", "success_rate", "mean_return")}))
 
 
+@click.command("sweep")
+@click.argument("spec_path", type=click.Path(path_type=Path, exists=True, dir_okay=False))
+@click.option("--out", type=click.Path(path_type=Path), default=None,
+              help="results folder [default: results/<spec name>]")
+@click.option("--list", "list_only", is_flag=True, help="print the grid's runs and their state, train nothing")
+def sweep_command(spec_path, out, list_only):
+    """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
+    from learn.sweep import SweepError, load_spec, run_sweep
+
+    try:
+        spec = load_spec(spec_path)
+        out = out or Path("results") / spec.name
+        if list_only:
+            for cell in spec.cells():
+                run_dir = out / "runs" / cell.name
+                state = "done" if (run_dir / "policy.pt").is_file() else (
+                    "started" if run_dir.is_dir() else "to do")
+                click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
+            return
+        rows = run_sweep(spec, out, report=click.echo)
+    except (*USER_ERRORS, SweepError) as exc:
+        raise RunFailed(str(exc)) from None
+    click.echo(f"{len(rows)} runs; summary: {out / 'summary.csv'}")
+
+
 @click.group()
 def _standalone():
     """train and eval without the `learn` group."""
@@ -105,6 +130,7 @@ def _standalone():
 
 _standalone.add_command(train_command)
 _standalone.add_command(eval_command)
+_standalone.add_command(sweep_command)
 
 if __name__ == "__main__":
     _standalone()

@@ -1,0 +1,170 @@
+"""`learn sweep SPEC.toml`: a grid of training runs, resumable, with one summary row per run.
+
+Spec (TOML; every key but `name` and `tasks` has a default):
+
+    name = "fig3"                  # results/<name>/ (or --out)
+    tasks = ["box", "drawer", "bucket"]
+    hands = ["panda", "barrett"]
+    designs = ["primitive", "handle", "mesh", "none"]
+    methods = ["ours", "random"]   # design "none" runs once per seed, whatever the methods
+    seeds = [0, 1, 2]
+    frictions = [1.0]
+    steps = 160000                 # environment steps per run
+    eval_episodes = 50
+    preset = "default"
+    [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
+    [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
+
+Each cell becomes `results/<name>/runs/<task>-<hand>-<design>-<method>-s<seed>-f<friction>/`, a
+normal run folder. A cell whose final policy exists is skipped (and evaluated if it has no
+`eval.json`); one with checkpoints is resumed; others start. So a second invocation after a kill
+completes the grid. `summary.csv` is rewritten (atomically) after every finished run: config, final
+and best training success, steps to 80 % training success, evaluation success and return, wall time.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import tomllib
+
+from learn import runs
+from learn.atomic_files import write_text_atomic
+from learn.design_spaces import DESIGN_SPACES
+from learn.hands import HANDS
+from learn.objects import TASKS
+
+SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
+             "preset", "steps_per_env", "ppo"}
+SUCCESS_MARK = 0.8
+SUMMARY_FILE = "summary.csv"
+SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
+                   "best_success", "steps_to_80", "eval_success", "eval_return", "wall_s")
+
+
+class SweepError(ValueError):
+    """A spec that cannot be run (unreadable, unknown keys or values)."""
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One run of the grid."""
+
+    task: str
+    hand: str
+    design: str
+    method: str
+    seed: int
+    friction: float
+    steps: int
+
+    @property
+    def name(self) -> str:
+        return f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    name: str
+    tasks: tuple[str, ...]
+    hands: tuple[str, ...] = ("panda",)
+    designs: tuple[str, ...] = ("primitive",)
+    methods: tuple[str, ...] = ("ours",)
+    seeds: tuple[int, ...] = (0,)
+    frictions: tuple[float, ...] = (1.0,)
+    steps: int = 160_000
+    eval_episodes: int = 50
+    preset: str = "default"
+    steps_per_env: dict = field(default_factory=dict)
+    ppo: dict = field(default_factory=dict)
+
+    def cells(self) -> list[Cell]:
+        """The grid in a fixed order; design "none" has no design to learn, so one method."""
+        out = []
+        for task, hand, design, seed, friction in itertools.product(self.tasks, self.hands, self.designs,
+                                                                    self.seeds, self.frictions):
+            steps = int(self.steps_per_env.get(f"{task}-{hand}", self.steps))
+            methods = ("ours",) if design == "none" else self.methods
+            out += [Cell(task, hand, design, method, seed, float(friction), steps) for method in methods]
+        return out
+
+
+def load_spec(path: Path) -> SweepSpec:
+    try:
+        data = tomllib.loads(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise SweepError(f"cannot read the sweep spec {path}: {exc}") from None
+    unknown = set(data) - SPEC_KEYS
+    if unknown or "name" not in data or "tasks" not in data:
+        raise SweepError(f"{path}: needs 'name' and 'tasks'; unknown keys {sorted(unknown)}")
+    listed = {k: tuple(v) for k, v in data.items() if isinstance(v, list)}
+    spec = SweepSpec(**{**data, **listed})
+    for values, allowed, what in ((spec.tasks, TASKS, "task"), (spec.hands, HANDS, "hand"),
+                                  (spec.designs, tuple(DESIGN_SPACES), "design"),
+                                  (spec.methods, ("ours", "random"), "method")):
+        bad = [v for v in values if v not in allowed]
+        if bad:
+            raise SweepError(f"{path}: unknown {what} {bad}; choose from {list(allowed)}")
+    if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
+        raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
+    return spec
+
+
+def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
+    """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
+    from learn.evaluate import evaluate
+    from learn.ppo import make_config, train
+
+    try:
+        cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
+                          preset=spec.preset, friction=cell.friction, **spec.ppo)
+    except TypeError as exc:
+        raise SweepError(f"the spec's [ppo] table: {exc}") from None
+    if not (run_dir / runs.POLICY_FILE).is_file():
+        train(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
+    elif runs.load_config(run_dir) != cfg:
+        raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
+    eval_path = run_dir / "eval.json"
+    result = json.loads(eval_path.read_text()) if eval_path.is_file() else None
+    if result is None or result.get("episodes") != spec.eval_episodes:
+        result = evaluate(run_dir, spec.eval_episodes)
+    return summary_row(cell, run_dir, result)
+
+
+def summary_row(cell: Cell, run_dir: Path, result: dict) -> dict:
+    metrics = runs.read_metrics(run_dir)
+    success = [float(r["charts/success_rate"]) for r in metrics]
+    reached = next((int(r["env_steps"]) for r in metrics if float(r["charts/success_rate"]) >= SUCCESS_MARK), None)
+    return {"run": cell.name, "task": cell.task, "hand": cell.hand, "design": cell.design, "method": cell.method,
+            "seed": cell.seed, "friction": cell.friction, "steps": int(metrics[-1]["env_steps"]),
+            "final_success": success[-1], "best_success": max(success), "steps_to_80": reached,
+            "eval_success": result["success_rate"], "eval_return": round(result["mean_return"], 3),
+            "wall_s": float(metrics[-1]["time/wall_s"])}
+
+
+def write_summary(path: Path, rows: list[dict]) -> Path:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(sorted(rows, key=lambda r: r["run"]))
+    return write_text_atomic(path, buffer.getvalue())
+
+
+def run_sweep(spec: SweepSpec, out: Path, report=print) -> list[dict]:
+    """Run every cell of the grid in order (local backend, one run at a time: each run already uses
+    its own worker processes); `report(line)` gets a progress line per finished run."""
+    cells = spec.cells()
+    rows = []
+    for k, cell in enumerate(cells, start=1):
+        row = run_cell(cell, out / "runs" / cell.name, spec)
+        rows.append(row)
+        write_summary(out / SUMMARY_FILE, rows)
+        to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
+        report(f"[{k}/{len(cells)}] {cell.name}: eval success {row['eval_success']:.2f}, "
+               f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
+    return rows

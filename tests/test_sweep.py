@@ -1,0 +1,60 @@
+"""`learn sweep`: a small grid completes, a second invocation skips finished runs, a killed run resumes."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+from _ppo_support import TINY, deterministic_metrics
+
+SPEC = """
+name = "tiny"
+tasks = ["box"]
+designs = ["handle"]
+methods = ["ours", "random"]
+seeds = [0]
+steps = 160
+eval_episodes = 2
+[ppo]
+""" + "\n".join(f"{k} = {v}" for k, v in TINY.items()) + "\n"
+
+
+def sweep(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "learn.cli", "sweep", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, timeout=900)
+
+
+def test_sweep_completes_skips_and_resumes(tmp_path):
+    (tmp_path / "tiny.toml").write_text(SPEC)
+    done = sweep("tiny.toml", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "[2/2]" in done.stdout
+    out = tmp_path / "results" / "tiny"
+    rows = list(csv.DictReader((out / "summary.csv").open()))
+    assert [r["run"] for r in rows] == ["box-panda-handle-ours-s0-f1", "box-panda-handle-random-s0-f1"]
+    assert all(int(r["steps"]) >= 160 and r["eval_success"] != "" for r in rows)
+
+    ours = out / "runs" / rows[0]["run"]
+    policy_mtime = (ours / "policy.pt").stat().st_mtime_ns
+    metrics_before = deterministic_metrics(ours)
+    done = sweep("tiny.toml", cwd=tmp_path)  # everything finished: nothing retrains
+    assert done.returncode == 0 and (ours / "policy.pt").stat().st_mtime_ns == policy_mtime
+
+    # A kill after the last checkpoint but before the final policy: the next invocation resumes it.
+    (ours / "policy.pt").unlink()
+    (ours / "eval.json").unlink()
+    done = sweep("tiny.toml", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (ours / "policy.pt").is_file() and deterministic_metrics(ours) == metrics_before
+
+
+def test_bad_spec_is_a_clear_error(tmp_path):
+    (tmp_path / "bad.toml").write_text('name = "x"\ntasks = ["boxx"]\n')
+    done = sweep("bad.toml", cwd=tmp_path)
+    assert done.returncode != 0 and "unknown task" in done.stderr and "Traceback" not in done.stderr
+    (tmp_path / "typo.toml").write_text('name = "x"\ntasks = ["box"]\nseed = [0]\n')
+    done = sweep("typo.toml", cwd=tmp_path)
+    assert done.returncode != 0 and "seed" in done.stderr and "Traceback" not in done.stderr
+    assert not (tmp_path / "results").exists()

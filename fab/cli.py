@@ -196,6 +196,12 @@ def _print_parity(result) -> None:
         click.echo(f"trajectory: {t['file']}, {t['duration_s']:.2f} s at {t['rate_hz']:.0f} Hz, time scale "
                    f"{t['time_scale']:g}, limits {'ok' if t['passed'] else 'FAIL'}, open-loop replay "
                    f"{'succeeds' if t['open_loop_replay_success'] else 'FAILS'}")
+    section = result.report.get("strength") or {}
+    if section.get("load"):
+        load = section["load"]
+        click.echo(f"strength under the peak finger load {load['magnitude_n']:.1f} N (safety factor "
+                   f">= {section['safety_factor']:g}):")
+        click.echo("\n".join(_check_rows(section["checks"])))
     if parity.verdict == "undefined":
         _fail("parity is undefined: the trained policy solves no verification episode with its own ideal design "
               "(train longer, or export with --no-verify)")

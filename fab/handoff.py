@@ -17,8 +17,8 @@ import numpy as np
 
 from learn.atomic_files import write_json_atomic, write_text_atomic
 
-from . import pictures, trajectory
-from .export import REPORT_FILE, file_hashes
+from . import pictures, strength, trajectory
+from .export import REPORT_FILE, file_hashes, load_stl_bytes
 from .verify import (
     PARITY_PICTURE_FILE,
     Condition,
@@ -85,6 +85,7 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
         write_json_atomic(folder / TRAJECTORY_JSON_FILE, section)
     report["parity"] = {**parity.to_json(), "picture": PARITY_PICTURE_FILE,
                         "rollout_gif": ROLLOUT_GIF_FILE if frames else None, "run_dir": str(run.run_dir.resolve())}
+    report["strength"] = strength_section(folder, report, parity)
     report["trajectory"] = section if section is not None else {
         "file": None, "reason": "the Barrett hand is driven floating: no joint trajectory"
         if report["hand"] != "panda" else "the exported part solved no verification episode"}
@@ -92,6 +93,31 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
         report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)
     return VerifyResult(folder, parity, section, report)
+
+
+def strength_section(folder: Path, report: dict, parity: Parity) -> dict:
+    """The strength checks of every piece under the peak finger load of the exported part's rollouts."""
+    outcomes = parity.result("exported").outcomes
+    samples = [(seed, *load) for seed, o in zip(parity.seeds, outcomes, strict=True) for load in o.loads]
+    load = strength.load_case([(seed, step, force, point, peak) for seed, step, force, point, peak in samples])
+    if load is None:
+        return {"load": None, "checks": [], "passed": None, "reason": "the fingers never touched the part"}
+    fraction = float(report["simulation"]["solid_fraction"])
+    layer_mm = float(report["options"]["layer_height_mm"])
+    checks = []
+    for piece in report["pieces"]:
+        mesh = load_stl_bytes((folder / piece["file"]).read_bytes())
+        transform = np.asarray(piece["orientation"]["transform_part_to_print_mm"], float)
+        checks += strength.check_piece_strength(piece["name"], mesh, transform, load, layer_mm, fraction)
+    return {
+        "load": load.to_json(), "checks": [c.to_json() for c in checks], "passed": all(c.passed for c in checks),
+        "safety_factor": strength.SAFETY_FACTOR,
+        "interlayer_tensile_mpa": strength.PLA_INTERLAYER_TENSILE_MPA, "solid_fraction": fraction,
+        "glue_tensile_mpa": strength.GLUE_TENSILE_MPA,
+        "sources": {"interlayer": "Perez et al., 3D Printing and Additive Manufacturing 8(1):23-32 (2021), "
+                                  "doi:10.1089/3dp.2020.0109 (22.8 MPa across layers)",
+                    "glue": "assumed (hand-glued PLA joint); screws and pins not counted"},
+    }
 
 
 def _source_seed(parity: Parity) -> int:

@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import trimesh
 
 from learn import runs
 from learn.adapted_urdf import write_moved_adaptation
@@ -48,7 +49,7 @@ from .cad import build_part
 from .errors import CadError, FabError
 from .export import REPORT_FILE, SIM_MESH_FILE, URDF_FILE, load_stl_bytes, write_simulation
 from .options import FabOptions, get_printer
-from .units import site_to_mm
+from .units import m_to_mm, site_to_mm
 
 STREAM_VERIFY = 1001  # evaluation seeds of verification: disjoint from training's streams and learn eval's
 PARITY_PICTURE_FILE = "parity.png"
@@ -101,6 +102,8 @@ class EpisodeOutcome:
     joints_rad: np.ndarray | None  # (steps + 1, 7) measured Panda arm angles, else None
     widths_m: np.ndarray | None  # (steps + 1,) measured Panda finger opening
     error: str | None = None
+    loads: tuple = ()  # per control step: (step, net finger force on the part (3, N), its point (3, mm),
+    #                   largest single contact (N)), attachment frame; steps without contact left out
 
 
 @dataclass(frozen=True)
@@ -161,7 +164,7 @@ def run_closed_loop(env: AdaptationEnv, policy: ControlPolicy, design_action, se
     except DesignError as exc:
         return EpisodeOutcome(False, 0.0, 0, (), None, None, str(exc))
     joints, widths = _arm_sample(env, [], [])
-    commands, total, success = [], 0.0, False
+    commands, total, success, loads = [], 0.0, False, []
     if frames is not None:
         frames.append(env.render(width=320, height=240))
     for _ in range(env.config.control_steps):
@@ -171,11 +174,41 @@ def run_closed_loop(env: AdaptationEnv, policy: ControlPolicy, design_action, se
         total += reward
         success = success or bool(info["success"])
         _arm_sample(env, joints, widths)
+        load = finger_load(env)
+        if load is not None:
+            loads.append((len(commands), *load))
         if frames is not None:
             frames.append(env.render(width=320, height=240))
         if terminated or truncated:
             break
-    return _outcome(success, total, commands, joints, widths)
+    return dataclasses.replace(_outcome(success, total, commands, joints, widths), loads=tuple(loads))
+
+
+def finger_load(env: AdaptationEnv) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """Net force of the hand on the adaptation (N), its force-weighted point (mm) and the largest
+    single contact force (N), in the attachment frame; None without contact.
+
+    PyBullet's contact normal on B points toward A (the hand) and its forces act on A, so the
+    force on the part is their negative."""
+    if env.adaptation_index is None:
+        return None
+    p = env.sim.p
+    contacts = p.getContactPoints(bodyA=env.hand.body, bodyB=env.object_body, linkIndexB=env.adaptation_index)
+    if not contacts:
+        return None
+    forces, points = [], []
+    for c in contacts:
+        on_hand = c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
+        forces.append(-on_hand)
+        points.append(c[6])
+    forces, points = np.asarray(forces), np.asarray(points)
+    weights = np.linalg.norm(forces, axis=1)
+    if weights.sum() <= 0.0:
+        return None
+    world_to_site = np.linalg.inv(env.site_pose())
+    point = trimesh.transform_points([weights @ points / weights.sum()], world_to_site)[0]
+    force = world_to_site[:3, :3] @ forces.sum(axis=0)
+    return force, m_to_mm(point), float(weights.max())
 
 
 def run_open_loop(env: AdaptationEnv, design_action, seed: int, commands: tuple[HandCommand, ...]) -> EpisodeOutcome:

@@ -256,3 +256,27 @@ def test_untrained_barrett_run_has_undefined_parity(tmp_path):
     assert report["parity"]["verdict"] == "undefined" and report["parity"]["ratio"] is None
     assert {c["loop"] for c in report["parity"]["conditions"]} == {"closed", "open"}
     assert report["trajectory"]["file"] is None and "Barrett" in report["trajectory"]["reason"]
+
+
+def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_part(tmp_path):
+    """The check on the CAD stage's own parts, under loads given here (not from a rollout)."""
+    from fab import strength
+    from fab.export import build_and_check
+    from fab.options import FabOptions
+    from learn.design_file import load_design, write_design
+    from learn.design_spaces import PrimitiveParams
+
+    def checks(params, force_n):
+        run = tmp_path / f"r{len(list(tmp_path.iterdir()))}"
+        write_design(run, "drawer", "panda", params)
+        checked, _ = build_and_check(load_design(run), FabOptions())
+        piece = checked.pieces[0]
+        tip = (0.0, 0.0, params.length_m * 1000.0 - 2.0)  # near the knob's end, attachment frame mm
+        load = strength.LoadCase(force_n, tip, float(np.linalg.norm(force_n)), 0, 0)
+        return strength.check_piece_strength("part", piece.mesh_mm, piece.orientation.transform, load, 0.2, 0.5)
+
+    sideways_pull = (20.0, 0.0, 20.0)  # a 28 N pull at the tip, half of it sideways
+    default = checks(PrimitiveParams("cylinder", 0.03, 0.07), sideways_pull)
+    assert all(c.passed and c.value is not None for c in default), [c.to_json() for c in default]
+    thin = checks(PrimitiveParams("cylinder", 0.016, 0.12), (150.0, 0.0, 150.0))
+    assert not next(c for c in thin if c.name == "strength_layers_part").passed

@@ -4,9 +4,9 @@ The load case comes from the verification rollouts: the 95th percentile of the n
 put on the exported part per control step (its application point, the force-weighted mean of the
 contact points), in the attachment frame. The simulated Panda is position controlled with its full
 joint torques, so these forces (hundreds of newtons when it presses on a part) are an upper bound of
-what a real arm with collision thresholds would apply. Each printed piece is checked in its print orientation, where layers are the
-planes z = k x layer height and the bed face is the joint (glued to the object face, or to the other
-half of a split sleeve):
+what a real arm with collision thresholds would apply. Each printed piece is checked in its print
+orientation, where layers are the planes z = k x layer height and the bed face is the joint (glued
+to the object face, or to the other half of a split sleeve):
 
 - every layer section between the bed and the load point carries the load as a linear normal
   stress field (axial force plus bending, exact polygon section properties); its largest tension

@@ -155,16 +155,65 @@ def write_summary(path: Path, rows: list[dict]) -> Path:
     return write_text_atomic(path, buffer.getvalue())
 
 
-def run_sweep(spec: SweepSpec, out: Path, report=print) -> list[dict]:
-    """Run every cell of the grid in order (local backend, one run at a time: each run already uses
-    its own worker processes); `report(line)` gets a progress line per finished run."""
+BACKENDS = ("local", "ray")
+
+
+def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", jobs: int = 1,
+              address: str | None = None) -> list[dict]:
+    """Run every cell of the grid; `report(line)` gets a progress line per finished run.
+
+    local: `jobs` runs at a time in this machine's processes (each run has its own `num_envs`
+    environment workers, so 1 fits a 2-core machine). ray: every run is a Ray task needing `num_envs`
+    CPUs, on a local Ray (`address=None`) or a cluster (`address`; `out` must then be a folder all
+    nodes share). Runs are deterministic, so both backends give the same results for the same spec."""
+    if backend not in BACKENDS:
+        raise SweepError(f"unknown backend {backend!r}; choose one of {list(BACKENDS)}")
+    if jobs < 1:
+        raise SweepError("jobs must be >= 1")
     cells = spec.cells()
+    jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in cells]
     rows = []
-    for k, cell in enumerate(cells, start=1):
-        row = run_cell(cell, out / "runs" / cell.name, spec)
+    finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
+    for k, row in enumerate(finished, start=1):
         rows.append(row)
         write_summary(out / SUMMARY_FILE, rows)
         to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
-        report(f"[{k}/{len(cells)}] {cell.name}: eval success {row['eval_success']:.2f}, "
+        report(f"[{k}/{len(cells)}] {row['run']}: eval success {row['eval_success']:.2f}, "
                f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
     return rows
+
+
+def _run_cell_args(args) -> dict:
+    return run_cell(*args)
+
+
+def _run_local(jobs_in: list, jobs: int):
+    if jobs == 1:
+        for args in jobs_in:
+            yield run_cell(*args)
+        return
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from multiprocessing import get_context
+
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+        futures = [pool.submit(_run_cell_args, args) for args in jobs_in]
+        for future in as_completed(futures):
+            yield future.result()
+
+
+def _run_ray(jobs_in: list, address: str | None):
+    try:
+        import ray
+    except ImportError:
+        raise SweepError("the ray backend needs Ray: pip install 'ray>=2.9'") from None
+    ray.init(address=address, include_dashboard=False, log_to_driver=False, ignore_reinit_error=True,
+             configure_logging=False)
+    try:
+        cpus = 2  # the default num_envs of a run: its environment workers
+        task = ray.remote(num_cpus=min(cpus, int(ray.cluster_resources().get("CPU", 1))))(run_cell)
+        pending = [task.remote(*args) for args in jobs_in]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+    finally:
+        ray.shutdown()

@@ -103,7 +103,11 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
 @click.option("--out", type=click.Path(path_type=Path), default=None,
               help="results folder [default: results/<spec name>]")
 @click.option("--list", "list_only", is_flag=True, help="print the grid's runs and their state, train nothing")
-def sweep_command(spec_path, out, list_only):
+@click.option("--backend", type=click.Choice(["local", "ray"]), default="local", show_default=True)
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="runs at a time (local backend)")
+@click.option("--address", default=None, help="Ray cluster address (ray backend) [default: a local Ray]")
+def sweep_command(spec_path, out, list_only, backend, jobs, address):
     """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
     from learn.sweep import SweepError, load_spec, run_sweep
 
@@ -117,7 +121,7 @@ def sweep_command(spec_path, out, list_only):
                     "started" if run_dir.is_dir() else "to do")
                 click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
             return
-        rows = run_sweep(spec, out, report=click.echo)
+        rows = run_sweep(spec, out, report=click.echo, backend=backend, jobs=jobs, address=address)
     except (*USER_ERRORS, SweepError) as exc:
         raise RunFailed(str(exc)) from None
     click.echo(f"{len(rows)} runs; summary: {out / 'summary.csv'}")

@@ -5,7 +5,6 @@ from __future__ import annotations
 import csv
 import subprocess
 import sys
-from pathlib import Path
 
 from _ppo_support import TINY, deterministic_metrics
 
@@ -58,3 +57,19 @@ def test_bad_spec_is_a_clear_error(tmp_path):
     done = sweep("typo.toml", cwd=tmp_path)
     assert done.returncode != 0 and "seed" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_ray_backend_gives_the_local_results(tmp_path):
+    """The same spec on a local Ray gives the same runs as the local backend (wall time aside)."""
+    import pytest
+
+    pytest.importorskip("ray")
+    spec = SPEC.replace('methods = ["ours", "random"]', 'methods = ["ours"]').replace('"handle"', '"handle", "none"')
+    (tmp_path / "tiny.toml").write_text(spec)
+    results = {}
+    for backend in ("local", "ray"):
+        done = sweep("tiny.toml", "--backend", backend, "--out", tmp_path / backend, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr[-3000:]
+        rows = list(csv.DictReader((tmp_path / backend / "summary.csv").open()))
+        results[backend] = [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
+    assert len(results["local"]) == 2 and results["local"] == results["ray"]

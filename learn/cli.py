@@ -111,6 +111,22 @@ def demo(task, no_adaptation, episodes, out):
     click.echo(f"{task} ({space_name}): {wins}/{episodes} successful")
 
 
+@main.command()
+@click.argument("results", type=click.Path(path_type=Path, file_okay=False))
+@click.option("--out", type=click.Path(path_type=Path, file_okay=False), default=None,
+              help="where the PNGs go [default: the results folder]")
+def plot(results, out):
+    """Figures 3-5 of the paper from a sweep's results folder (PNG)."""
+    from learn.plots import PlotError, plot_results
+
+    try:
+        written = plot_results(results, out)
+    except (PlotError, OSError, KeyError) as exc:
+        _fail(f"cannot plot {results}: {exc}")
+    for name, path in written.items():
+        click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")
+
+
 def _register_training_commands() -> None:
     from learn.train_cli import eval_command, sweep_command, train_command
 

@@ -1,0 +1,186 @@
+"""`learn plot results/<sweep>`: the paper's figures from a sweep's run folders, as PNG files.
+
+- `fig3_success.png`: one panel per environment (task x hand), training success against
+  environment steps, ours and random per design space, no adaptation and CMA-ES; mean +- standard
+  error over seeds (friction 1.0 runs).
+- `fig4_low_friction.png`: the Panda environments at friction 0.3: ours, random, Control UP and
+  Control UP + CMA-ES.
+- `fig5_designs_<space>.png`: a 2 x 3 gallery per design space, the learned design of the first
+  seed of method "ours" in each environment, rendered from its `design.json`.
+A figure whose runs are not in the results is skipped (and said so); curves are interpolated on a
+common step grid up to the shortest run of their group.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from learn.atomic_files import write_bytes_atomic
+from learn.hands import HANDS
+from learn.objects import TASKS
+
+LOW_FRICTION = 0.3
+GRID_POINTS = 60
+GALLERY_PX = (480, 360)
+STYLES = {  # (method, design) -> colour per design space family, line style per method
+    "ours": "-", "random": "--", "cmaes": ":", "control-up": "-.", "up-cmaes": (0, (1, 1)),
+}
+SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:green", "none": "tab:gray"}
+
+
+class PlotError(ValueError):
+    """A results folder that cannot be plotted."""
+
+
+@dataclass(frozen=True)
+class RunCurve:
+    task: str
+    hand: str
+    design: str
+    method: str
+    seed: int
+    friction: float
+    steps: np.ndarray
+    success: np.ndarray
+    run_dir: Path
+
+
+def load_curves(results: Path) -> list[RunCurve]:
+    """Every run of `results/summary.csv` with its training curve from `metrics.csv`."""
+    summary = Path(results) / "summary.csv"
+    if not summary.is_file():
+        raise PlotError(f"{results} has no summary.csv: run `learn sweep` first")
+    curves = []
+    with summary.open(newline="") as handle:
+        for row in csv.DictReader(handle):
+            run_dir = Path(results) / "runs" / row["run"]
+            with (run_dir / "metrics.csv").open(newline="") as metrics:
+                rows = list(csv.DictReader(metrics))
+            curves.append(RunCurve(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
+                                   float(row["friction"]), np.array([float(r["env_steps"]) for r in rows]),
+                                   np.array([float(r["charts/success_rate"]) for r in rows]), run_dir))
+    return curves
+
+
+def mean_and_error(curves: list[RunCurve]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Steps grid, mean success and its standard error over the curves (0 for a single seed)."""
+    end = min(c.steps[-1] for c in curves)
+    grid = np.linspace(0.0, end, GRID_POINTS)
+    values = np.array([np.interp(grid, c.steps, c.success, left=0.0) for c in curves])
+    error = values.std(axis=0, ddof=1) / np.sqrt(len(curves)) if len(curves) > 1 else np.zeros(len(grid))
+    return grid, values.mean(axis=0), error
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig, path: Path) -> Path:
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=100)
+    _pyplot().close(fig)
+    return write_bytes_atomic(path, buffer.getvalue())
+
+
+def _panel(ax, curves: list[RunCurve], title: str) -> int:
+    groups: dict[tuple[str, str], list[RunCurve]] = defaultdict(list)
+    for c in curves:
+        groups[(c.method, c.design)].append(c)
+    for (method, design), members in sorted(groups.items()):
+        grid, mean, error = mean_and_error(members)
+        label = "no adaptation" if design == "none" else f"{method} / {design}"
+        colour = SPACE_COLOURS.get(design, "black")
+        ax.plot(grid, mean, color=colour, ls=STYLES.get(method, "-"), label=f"{label} (n={len(members)})")
+        ax.fill_between(grid, mean - error, mean + error, color=colour, alpha=0.15)
+    ax.set(title=title, xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02))
+    if groups:
+        ax.legend(fontsize=6)
+    return len(groups)
+
+
+def plot_figure3(curves: list[RunCurve], path: Path) -> Path | None:
+    chosen = [c for c in curves if c.friction != LOW_FRICTION and c.method in ("ours", "random", "cmaes")]
+    if not chosen:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(HANDS), len(TASKS), figsize=(15, 8), squeeze=False)
+    for i, hand in enumerate(HANDS):
+        for j, task in enumerate(TASKS):
+            _panel(axes[i][j], [c for c in chosen if c.task == task and c.hand == hand], f"{hand} / {task}")
+    fig.suptitle("Figure 3: success over training (mean +- s.e. over seeds)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_figure4(curves: list[RunCurve], path: Path) -> Path | None:
+    chosen = [c for c in curves if c.friction == LOW_FRICTION and c.hand == "panda"]
+    if not chosen:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(TASKS), figsize=(15, 4.2), squeeze=False)
+    for j, task in enumerate(TASKS):
+        _panel(axes[0][j], [c for c in chosen if c.task == task], f"panda / {task}, friction {LOW_FRICTION}")
+    fig.suptitle("Figure 4: low friction (mean +- s.e. over seeds)")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_gallery(curves: list[RunCurve], space: str, path: Path) -> Path | None:
+    """The learned design of the first seed of "ours" per environment, rendered (TinyRenderer)."""
+    from learn.envs import AdaptationEnv, EnvConfig
+
+    chosen = {}
+    for c in sorted(curves, key=lambda c: c.seed):
+        if c.design == space and c.method == "ours" and c.friction != LOW_FRICTION:
+            chosen.setdefault((c.hand, c.task), c)
+    if not chosen:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(HANDS), len(TASKS), figsize=(12, 6.4), squeeze=False)
+    for i, hand in enumerate(HANDS):
+        for j, task in enumerate(TASKS):
+            ax = axes[i][j]
+            ax.set_axis_off()
+            run = chosen.get((hand, task))
+            if run is None:
+                ax.set_title(f"{hand} / {task}: no run", fontsize=9)
+                continue
+            action = json.loads((run.run_dir / "design.json").read_text())["action"]
+            env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space, init_noise_m=0.0))
+            try:
+                env.reset(seed=0)
+                env.step({"design": np.asarray(action, float) if action else np.zeros(1)})
+                image = env.render(width=2 * GALLERY_PX[0], height=2 * GALLERY_PX[1])
+                top, left = GALLERY_PX[1] // 2, GALLERY_PX[0] // 2  # the object sits mid-frame: zoom 2x
+                ax.imshow(image[top:top + GALLERY_PX[1], left:left + GALLERY_PX[0]])
+            finally:
+                env.close()
+            ax.set_title(f"{hand} / {task} (seed {run.seed})", fontsize=9)
+    fig.suptitle(f"Figure 5: learned {space} designs")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_results(results: Path, out: Path | None = None) -> dict[str, Path | None]:
+    """Every figure into `out` (default: the results folder); values are None for skipped figures."""
+    results = Path(results)
+    out = results if out is None else Path(out)
+    curves = load_curves(results)
+    written = {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
+               "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
+    for space in ("primitive", "handle", "mesh"):
+        name = f"fig5_designs_{space}.png"
+        written[name] = plot_gallery(curves, space, out / name)
+    return written

@@ -19,6 +19,7 @@ import platform
 from pathlib import Path
 
 from learn import runs
+from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluate
 from learn.ppo import make_config, train
 
@@ -74,7 +75,7 @@ def main() -> None:
         print(f"{row['run']:<26}{row['env_steps']:>9}{row['train_minutes']:>11.1f}{row['eval_success']:>14.2f}"
               f"{row['eval_return']:>13.1f}  {verdict}")
     summary = {"preset": args.preset, "seed": args.seed, "rows": rows}
-    runs.write_json_atomic(args.out / "summary.json", summary)
+    write_json_atomic(args.out / "summary.json", summary)
 
 
 if __name__ == "__main__":

@@ -10,14 +10,13 @@ under temporary names and renamed when every piece has sliced.
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-from learn.atomic_files import write_json_atomic
+from learn.atomic_files import replacing_all, write_json_atomic
 
 from .errors import SlicerError
 from .export import REPORT_FILE
@@ -115,13 +114,13 @@ def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:
     report = json.loads(report_path.read_text())
     find_slicer()
     printer = get_printer(printer_name)
-    results, staged = [], []
-    try:
-        for piece in report["pieces"]:
-            stl = folder / piece["file"]
-            gcode = stl.with_name(f"{stl.stem}_{printer.name}.gcode")
-            tmp = gcode.with_name(f".{gcode.name}.tmp{os.getpid()}.gcode")
-            staged.append((tmp, gcode))
+    pieces = report["pieces"]
+    stls = [folder / piece["file"] for piece in pieces]
+    gcodes = [stl.with_name(f"{stl.stem}_{printer.name}.gcode") for stl in stls]
+    results = []
+    # Every piece's G-code appears only once all have sliced; PrusaSlicer wants the extension.
+    with replacing_all(gcodes, suffix=".gcode") as staged:
+        for piece, stl, gcode, tmp in zip(pieces, stls, gcodes, staged, strict=True):
             est = slice_stl(stl, tmp, printer.name, support=bool(piece.get("needs_support")))
             results.append(
                 SliceResult(
@@ -138,12 +137,6 @@ def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:
                 "support": bool(piece.get("needs_support")),
                 **est,
             }
-        for tmp, gcode in staged:
-            os.replace(tmp, gcode)
-    except BaseException:
-        for tmp, _ in staged:
-            tmp.unlink(missing_ok=True)
-        raise
     report.setdefault("slicing", {})[printer.name] = {
         "slicer": _slicer_version(),
         "profile": f"fab/profiles/{printer.name}.ini",

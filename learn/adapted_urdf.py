@@ -20,6 +20,7 @@ import numpy as np
 import trimesh
 import yourdfpy
 
+from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.geometry import ConvexPart
 from learn.objects import ObjectSpec
 
@@ -59,9 +60,7 @@ def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
     digest = hashlib.sha1(data.encode()).hexdigest()[:16]
     path = folder / f"{stem}_{digest}.obj"
     if not path.exists():
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(data)
-        tmp.replace(path)
+        write_text_atomic(path, data)
     return path
 
 
@@ -112,10 +111,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
         ))
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_bytes(_origins_first(text))
-    tmp.replace(out_path)
-    return out_path
+    return write_bytes_atomic(out_path, _origins_first(text))
 
 
 def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -> Path:
@@ -137,11 +133,7 @@ def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -
                 mesh.filename = os.path.relpath(absolute, out_path.parent.resolve())
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_bytes(_origins_first(text))
-    tmp.replace(out_path)
-    return out_path
+    return write_bytes_atomic(out_path, _origins_first(text))
 
 
 @functools.lru_cache(maxsize=8)

@@ -6,13 +6,13 @@ Library errors (unknown names, bad design vectors) become a one-line message and
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 
 import click
 import numpy as np
 
+from learn.atomic_files import replace_into
 from learn.design_spaces import DESIGN_SPACES, DesignError
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
@@ -30,10 +30,7 @@ def _save_png(image: np.ndarray, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}.png")
-    plt.imsave(tmp, image)
-    tmp.replace(out)
+    replace_into(out, lambda tmp: plt.imsave(tmp, image, format="png"))
 
 
 def _parse_vector(text: str) -> list[float]:

@@ -18,12 +18,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from learn.atomic_files import write_json_atomic
 from learn.design_spaces import DesignError, Params, get_design_space, params_from_json, params_to_json
 from learn.objects import ObjectError, ObjectSpec, load_object
 
@@ -121,13 +121,7 @@ def design_to_json(task: str, hand: str, params: Params, action=None) -> dict:
 
 def write_design(run_dir: Path, task: str, hand: str, params: Params, action=None) -> Path:
     """Write `run_dir/design.json` atomically and return its path."""
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    path = run_dir / DESIGN_FILE
-    tmp = path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_text(json.dumps(design_to_json(task, hand, params, action), indent=2, allow_nan=False))
-    tmp.replace(path)
-    return path
+    return write_json_atomic(Path(run_dir) / DESIGN_FILE, design_to_json(task, hand, params, action))
 
 
 def _finite_vector(values, name: str) -> np.ndarray:

@@ -19,6 +19,7 @@ import trimesh
 
 from learn import runs
 from learn.adapted_urdf import Adaptation
+from learn.atomic_files import write_json_atomic
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.geometry import decompose_convex
@@ -150,5 +151,5 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
         "deterministic": True, "wall_s": round(time.time() - t0, 2),
     }
     name = "eval.json" if mesh is None else f"eval_mesh_{Path(mesh).stem}.json"
-    runs.write_json_atomic(run_dir / name, result)
+    write_json_atomic(run_dir / name, result)
     return result

@@ -21,7 +21,8 @@ from pathlib import Path
 from learn import runs
 from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluate
-from learn.ppo import make_config, train
+from learn.ppo import train
+from learn.train_config import make_config
 
 RUNS = [("box", "handle"), ("drawer", "primitive"), ("bucket", "primitive"),
         ("box", "none"), ("drawer", "none"), ("bucket", "none")]

@@ -9,17 +9,26 @@
   design action used, so the control policy is conditioned on the design.
 
 Both are plain `torch.nn.Module`s so their `state_dict` travels to the rollout workers as is.
+`Agent` holds both for a run (what `policy.pt` stores): training updates it, evaluation and
+`fab verify` load it.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 from torch import nn
 from torch.distributions import Normal
+
+from learn.design_spaces import get_design_space
+from learn.seeds import STREAM_RANDOM_DESIGN, derive_seed
+
+if TYPE_CHECKING:  # annotations only: the configuration module pulls in the simulator
+    from learn.train_config import PPOConfig, TrainConfig
 
 CONTROL_DIM = 7
 
@@ -104,3 +113,41 @@ class DesignPolicy(nn.Module):
         dist = self.distribution()
         actions = self.mean + dist.stddev * torch.randn((n, self.dim), generator=generator)
         return actions.numpy().astype(np.float64), self.log_prob(actions).numpy().astype(np.float64)
+
+
+class Agent(nn.Module):
+    """The control actor-critic and, for method "ours" with a design space, the design Gaussian."""
+
+    def __init__(self, cfg: TrainConfig, obs_dim: int):
+        super().__init__()
+        self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
+                            cfg.ppo.init_std)
+        self.control = ControlPolicy(self.spec)
+        dim = get_design_space(cfg.env.design_space).dim
+        self.learns_design = cfg.method == "ours" and dim > 0
+        self.design = DesignPolicy(dim, cfg.ppo.design_init_std) if self.learns_design else None
+        fixed = np.zeros(max(dim, 1))
+        if cfg.method == "random" and dim > 0:
+            fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)
+        self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
+
+    def design_mean(self) -> np.ndarray:
+        """The deterministic design action (unclipped; the design space clips)."""
+        if self.learns_design:
+            return self.design.mean.detach().numpy().astype(np.float64)
+        return self.fixed_design.numpy().copy()
+
+    def sample_designs(self, n: int, generator: torch.Generator) -> tuple[np.ndarray, np.ndarray]:
+        if self.learns_design:
+            return self.design.sample(n, generator)
+        return np.repeat(self.fixed_design.numpy()[None], n, axis=0), np.zeros(n)
+
+    def make_optimizer(self, cfg: PPOConfig) -> torch.optim.Adam:
+        groups = [
+            {"params": [*self.control.actor.parameters(), self.control.log_std], "lr": cfg.policy_lr},
+            {"params": list(self.control.critic.parameters()), "lr": cfg.value_lr},
+        ]
+        if self.learns_design:
+            groups.append({"params": [self.design.mean, self.design.log_std], "lr": cfg.design_lr})
+            groups.append({"params": [self.design.baseline], "lr": cfg.value_lr})
+        return torch.optim.Adam(groups, eps=1e-5)

@@ -19,16 +19,16 @@ import trimesh
 
 from learn import runs
 from learn.adapted_urdf import Adaptation
+from learn.agent import Agent
 from learn.atomic_files import write_json_atomic
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.geometry import decompose_convex
 from learn.objects import pose_matrix
-from learn.ppo import Agent
-from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, derive_seed
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
+from learn.seeds import STREAM_EVAL, derive_seed
 
 EVAL_FORMAT = "robot-adaptations/eval@1"
-STREAM_EVAL = 1000
 MAX_MESH_EXTENT_M = 0.5  # an adaptation larger than this is almost surely a millimetre file
 
 

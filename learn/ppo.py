@@ -1,6 +1,7 @@
 """PPO over the dual MDP (paper III-A, III-B "Reinforcement learning"), in one readable pass.
 
-Order: configuration -> presets -> rollout batch -> GAE -> losses and update -> `train`.
+Order: rollout batch -> GAE -> losses and update -> `train`. The configuration and its presets
+are `learn.train_config`, the networks `learn.agent`.
 
 Each episode is one design step (a_D ~ N(mu_D, sigma_D), reward 0) followed by up to 40 control
 steps (a_C ~ pi_C(. | s), s includes a_D). One iteration collects `episodes_per_iter` whole
@@ -37,148 +38,17 @@ import torch
 from torch import nn
 
 from learn import runs
-from learn.agent import ControlPolicy, DesignPolicy, NetSpec
+from learn.agent import Agent
 from learn.design_spaces import get_design_space, params_to_json
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, derive_seed
+from learn.envs import AdaptationEnv
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord
+from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
+from learn.train_config import PPOConfig, TrainConfig, make_config  # noqa: F401 (make_config: see below)
+
+# `from learn.ppo import make_config, train` (benchmarks/parity.py) and `from learn.ppo import Agent`
+# (fab.verify) stay valid; new code imports them from learn.train_config and learn.agent.
 
 log = logging.getLogger(__name__)
-
-METHODS = ("ours", "random")
-STREAM_ENV, STREAM_NOISE, STREAM_DESIGN, STREAM_MINIBATCH, STREAM_RANDOM_DESIGN, STREAM_INIT = range(6)
-
-
-# ---------------------------------------------------------------------------------------- config
-@dataclass(frozen=True)
-class PPOConfig:
-    policy_hidden: tuple[int, ...] = (128, 128)
-    """hidden layer sizes of the control actor (tanh)"""
-    value_hidden: tuple[int, ...] = (128, 128)
-    """hidden layer sizes of the control critic (tanh)"""
-    init_std: float = 0.3
-    """initial standard deviation of the control Gaussian (state-independent, learned)"""
-    design_init_std: float = 0.3
-    """initial standard deviation of the design Gaussian, in normalised design units"""
-    gamma: float = 0.99
-    """discount factor"""
-    gae_lambda: float = 0.95
-    """GAE lambda"""
-    policy_lr: float = 3e-4
-    """Adam learning rate of the control actor and its log-std"""
-    value_lr: float = 1e-3
-    """Adam learning rate of the control critic and the design baseline"""
-    design_lr: float = 3e-3
-    """Adam learning rate of the design Gaussian's mean and log-std"""
-    clip_coef: float = 0.2
-    """PPO clipping range of the probability ratio (control and design)"""
-    episodes_per_iter: int = 16
-    """whole episodes collected per iteration (one design sample each; ~40 control steps each)"""
-    minibatch_size: int = 160
-    """control steps per minibatch"""
-    update_epochs: int = 10
-    """passes over the iteration's rollouts"""
-    ent_coef: float = 0.0
-    """entropy bonus weight (control)"""
-    max_grad_norm: float = 0.5
-    """gradient norm clip, per network"""
-    reward_scale: float = 0.01
-    """rewards are multiplied by this for values and advantages (success +100 -> 1)"""
-    norm_adv: bool = True
-    """normalise advantages per minibatch (control) and per iteration (design)"""
-    target_kl: float | None = None
-    """stop the epochs of an iteration early once the approximate KL exceeds this (None: never)"""
-    invalid_design_return: float = -50.0
-    """return given to a design the environment refuses (unscaled reward units)"""
-    checkpoint_every: int = 20_000
-    """environment (control) steps between checkpoints"""
-
-
-PRESETS: dict[str, PPOConfig] = {
-    # Faster learner for a 2-core machine: small nets, larger learning rates, wider exploration.
-    "default": PPOConfig(),
-    # Table II of the paper. "Batch size 160" is read as the minibatch; the paper gives no
-    # rollout length, design learning rate or epoch count, which keep the default values
-    # except that the design learns at the policy's rate and its std starts at the paper's.
-    "paper": PPOConfig(policy_hidden=(1024, 1024), value_hidden=(128, 128), init_std=0.08208,
-                       design_init_std=0.08208, gamma=0.99, gae_lambda=0.95, policy_lr=1e-5,
-                       value_lr=1e-4, design_lr=1e-5, clip_coef=0.2, minibatch_size=160),
-}
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    """Everything that defines a run; `config.json` of the run folder."""
-
-    env: EnvConfig = field(default_factory=EnvConfig)
-    method: str = "ours"
-    """ours | random"""
-    seed: int = 0
-    total_steps: int = 200_000
-    """environment (control) steps to train for"""
-    num_envs: int = 2
-    """environments, each in its own worker process"""
-    preset: str = "default"
-    ppo: PPOConfig = field(default_factory=PPOConfig)
-
-    def validate(self) -> None:
-        self.env.validate()
-        if self.method not in METHODS:
-            raise ValueError(f"unknown method {self.method!r}; choose one of {list(METHODS)}")
-        if self.preset not in PRESETS:
-            raise ValueError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
-        if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
-            raise ValueError("total_steps, num_envs and episodes_per_iter must be positive")
-
-
-def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
-                steps: int = 200_000, preset: str = "default", num_envs: int = 2,
-                friction: float = 1.0, **ppo_overrides) -> TrainConfig:
-    if preset not in PRESETS:
-        raise ValueError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
-    ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
-    cfg = TrainConfig(env=EnvConfig(task=task, hand=hand, design_space=design, friction=friction),
-                      method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo)
-    cfg.validate()
-    return cfg
-
-
-# ---------------------------------------------------------------------------------------- agent
-class Agent(nn.Module):
-    """The control actor-critic and, for method "ours" with a design space, the design Gaussian."""
-
-    def __init__(self, cfg: TrainConfig, obs_dim: int):
-        super().__init__()
-        self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
-                            cfg.ppo.init_std)
-        self.control = ControlPolicy(self.spec)
-        dim = get_design_space(cfg.env.design_space).dim
-        self.learns_design = cfg.method == "ours" and dim > 0
-        self.design = DesignPolicy(dim, cfg.ppo.design_init_std) if self.learns_design else None
-        fixed = np.zeros(max(dim, 1))
-        if cfg.method == "random" and dim > 0:
-            fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)
-        self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
-
-    def design_mean(self) -> np.ndarray:
-        """The deterministic design action (unclipped; the design space clips)."""
-        if self.learns_design:
-            return self.design.mean.detach().numpy().astype(np.float64)
-        return self.fixed_design.numpy().copy()
-
-    def sample_designs(self, n: int, generator: torch.Generator) -> tuple[np.ndarray, np.ndarray]:
-        if self.learns_design:
-            return self.design.sample(n, generator)
-        return np.repeat(self.fixed_design.numpy()[None], n, axis=0), np.zeros(n)
-
-    def make_optimizer(self, cfg: PPOConfig) -> torch.optim.Adam:
-        groups = [
-            {"params": [*self.control.actor.parameters(), self.control.log_std], "lr": cfg.policy_lr},
-            {"params": list(self.control.critic.parameters()), "lr": cfg.value_lr},
-        ]
-        if self.learns_design:
-            groups.append({"params": [self.design.mean, self.design.log_std], "lr": cfg.design_lr})
-            groups.append({"params": [self.design.baseline], "lr": cfg.value_lr})
-        return torch.optim.Adam(groups, eps=1e-5)
 
 
 # ---------------------------------------------------------------------------------------- rollout batch

@@ -22,6 +22,7 @@ import torch
 from learn.agent import CONTROL_DIM, ControlPolicy, NetSpec
 from learn.design_spaces import DesignError
 from learn.envs import AdaptationEnv, EnvConfig
+from learn.seeds import derive_seed  # noqa: F401 (fab.verify imports it from here)
 
 
 class RolloutError(RuntimeError):
@@ -62,11 +63,6 @@ class EpisodeRecord(NamedTuple):
     held: bool  # every finger touched the link or adaptation at some step (manipulation phase)
     design: dict | None  # params_to_json of the design used; None if refused
     design_error: str | None
-
-
-def derive_seed(*keys: int) -> int:
-    """A 32-bit seed from integer keys (run seed, stream id, counter): independent streams."""
-    return int(np.random.SeedSequence([int(k) for k in keys]).generate_state(1)[0])
 
 
 def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> EpisodeRecord:

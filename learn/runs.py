@@ -26,6 +26,7 @@ import numpy as np
 import torch
 
 from learn.atomic_files import replace_into, write_json_atomic, write_text_atomic
+from learn.train_config import TrainConfig
 
 RUN_FORMAT = "robot-adaptations/run@1"
 CONFIG_FILE, METRICS_FILE, CURVE_FILE, POLICY_FILE = "config.json", "metrics.csv", "curve.png", "policy.pt"
@@ -67,8 +68,6 @@ def save_config(run_dir: Path, cfg) -> None:
 
 def load_config(run_dir: Path):
     """The TrainConfig of a run folder."""
-    from learn.ppo import TrainConfig  # runs is imported by ppo; the class is only needed here
-
     path = Path(run_dir) / CONFIG_FILE
     if not path.is_file():
         raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")

@@ -51,7 +51,8 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
-    from learn.ppo import make_config, train
+    from learn.ppo import train
+    from learn.train_config import make_config
 
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
     try:

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from learn.ppo import make_config, train
+from learn.ppo import train
+from learn.train_config import make_config
 
 TINY = dict(episodes_per_iter=4, minibatch_size=64, update_epochs=2, checkpoint_every=80)
 

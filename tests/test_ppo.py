@@ -18,8 +18,10 @@ import torch
 from _ppo_support import deterministic_metrics, tiny_config
 
 from learn import runs
-from learn.ppo import PRESETS, Agent, compute_gae, make_batch, make_config, ppo_update, train
+from learn.agent import Agent
+from learn.ppo import compute_gae, make_batch, ppo_update, train
 from learn.rollouts import EpisodeRecord
+from learn.train_config import PRESETS, make_config
 
 REPO = Path(__file__).resolve().parent.parent
 

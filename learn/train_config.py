@@ -1,0 +1,127 @@
+"""What defines a training run: `TrainConfig` (environment, method, seed, steps, PPO settings) and
+the PPO presets. This is `config.json` of a run folder (`learn.runs`), read by training, evaluation
+and `fab verify`; it imports neither torch nor the training code.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from learn.design_spaces import DesignError
+from learn.envs import EnvConfig
+from learn.hands import HandError
+from learn.objects import ObjectError
+
+METHODS = ("ours", "random")
+
+
+class ConfigError(ValueError):
+    """A configuration value out of its range or not one of its choices."""
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    policy_hidden: tuple[int, ...] = (128, 128)
+    """hidden layer sizes of the control actor (tanh)"""
+    value_hidden: tuple[int, ...] = (128, 128)
+    """hidden layer sizes of the control critic (tanh)"""
+    init_std: float = 0.3
+    """initial standard deviation of the control Gaussian (state-independent, learned)"""
+    design_init_std: float = 0.3
+    """initial standard deviation of the design Gaussian, in normalised design units"""
+    gamma: float = 0.99
+    """discount factor"""
+    gae_lambda: float = 0.95
+    """GAE lambda"""
+    policy_lr: float = 3e-4
+    """Adam learning rate of the control actor and its log-std"""
+    value_lr: float = 1e-3
+    """Adam learning rate of the control critic and the design baseline"""
+    design_lr: float = 3e-3
+    """Adam learning rate of the design Gaussian's mean and log-std"""
+    clip_coef: float = 0.2
+    """PPO clipping range of the probability ratio (control and design)"""
+    episodes_per_iter: int = 16
+    """whole episodes collected per iteration (one design sample each; ~40 control steps each)"""
+    minibatch_size: int = 160
+    """control steps per minibatch"""
+    update_epochs: int = 10
+    """passes over the iteration's rollouts"""
+    ent_coef: float = 0.0
+    """entropy bonus weight (control)"""
+    max_grad_norm: float = 0.5
+    """gradient norm clip, per network"""
+    reward_scale: float = 0.01
+    """rewards are multiplied by this for values and advantages (success +100 -> 1)"""
+    norm_adv: bool = True
+    """normalise advantages per minibatch (control) and per iteration (design)"""
+    target_kl: float | None = None
+    """stop the epochs of an iteration early once the approximate KL exceeds this (None: never)"""
+    invalid_design_return: float = -50.0
+    """return given to a design the environment refuses (unscaled reward units)"""
+    checkpoint_every: int = 20_000
+    """environment (control) steps between checkpoints"""
+
+
+PRESETS: dict[str, PPOConfig] = {
+    # Faster learner for a 2-core machine: small nets, larger learning rates, wider exploration.
+    "default": PPOConfig(),
+    # Table II of the paper. "Batch size 160" is read as the minibatch; the paper gives no
+    # rollout length, design learning rate or epoch count, which keep the default values
+    # except that the design learns at the policy's rate and its std starts at the paper's.
+    "paper": PPOConfig(policy_hidden=(1024, 1024), value_hidden=(128, 128), init_std=0.08208,
+                       design_init_std=0.08208, gamma=0.99, gae_lambda=0.95, policy_lr=1e-5,
+                       value_lr=1e-4, design_lr=1e-5, clip_coef=0.2, minibatch_size=160),
+}
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything that defines a run; `config.json` of the run folder."""
+
+    env: EnvConfig = field(default_factory=EnvConfig)
+    method: str = "ours"
+    """ours | random"""
+    seed: int = 0
+    total_steps: int = 200_000
+    """environment (control) steps to train for"""
+    num_envs: int = 2
+    """environments, each in its own worker process"""
+    preset: str = "default"
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+
+    def validate(self) -> None:
+        """Raises ConfigError (or the DesignError / ObjectError / HandError of an unknown name)."""
+        validate_env_config(self.env)
+        if self.method not in METHODS:
+            raise ConfigError(f"unknown method {self.method!r}; choose one of {list(METHODS)}")
+        if self.preset not in PRESETS:
+            raise ConfigError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
+        if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
+            raise ConfigError("total_steps, num_envs and episodes_per_iter must be positive")
+
+
+def validate_env_config(config: EnvConfig) -> None:
+    """`EnvConfig.validate`, with its plain ValueErrors (friction, start noise) as ConfigError.
+
+    Unknown names keep their own typed errors; only the range checks raise a bare ValueError there.
+    """
+    try:
+        config.validate()
+    except (DesignError, ObjectError, HandError):
+        raise
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
+
+
+def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
+                steps: int = 200_000, preset: str = "default", num_envs: int = 2,
+                friction: float = 1.0, **ppo_overrides) -> TrainConfig:
+    if preset not in PRESETS:
+        raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
+    ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
+    cfg = TrainConfig(env=EnvConfig(task=task, hand=hand, design_space=design, friction=friction),
+                      method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo)
+    cfg.validate()
+    return cfg

@@ -21,6 +21,7 @@ from pathlib import Path
 from learn import runs
 from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluate
+from learn.metrics import read_metrics
 from learn.ppo import train
 from learn.train_config import make_config
 
@@ -58,7 +59,7 @@ def main() -> None:
                           num_envs=args.num_envs)
         run_dir = args.out / name
         train_or_resume(cfg, run_dir)
-        metrics = runs.read_metrics(run_dir)
+        metrics = read_metrics(run_dir)
         result = evaluate(run_dir, args.episodes, num_envs=args.num_envs)
         rows.append({"run": f"Panda-{task.capitalize()}-{design}", "env_steps": int(metrics[-1]["env_steps"]),
                      "train_minutes": float(metrics[-1]["time/wall_s"]) / 60.0,

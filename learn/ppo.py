@@ -41,6 +41,8 @@ from learn import runs
 from learn.agent import Agent
 from learn.design_spaces import get_design_space, params_to_json
 from learn.envs import AdaptationEnv
+from learn.metrics import plot_curve, write_metrics
+from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
 from learn.train_config import PPOConfig, TrainConfig, make_config  # noqa: F401 (make_config: see below)
@@ -225,7 +227,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     state = TrainState()
     if resume:
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
-    bar = runs.progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
         while state.env_steps < cfg.total_steps:
@@ -241,7 +243,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
                               time.time() - t_start)
             state.metrics.append(row)
-            runs.write_metrics(run_dir, state.metrics)
+            write_metrics(run_dir, state.metrics)
             bar.update(steps, row)
             if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
                     or state.env_steps >= cfg.total_steps):
@@ -249,7 +251,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
                 runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)
                 runs.write_design(run_dir, cfg, action)
-                runs.plot_curve(run_dir, state.metrics)
+                plot_curve(run_dir, state.metrics)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()
     runs.save_policy(run_dir, agent, cfg)

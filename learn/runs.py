@@ -1,22 +1,21 @@
 """Run folders: what `learn train` writes and `learn eval`, `--resume` and `fab` read.
 
     <run>/config.json            TrainConfig (env, method, seed, steps, preset, ppo): rebuilds everything
-    <run>/design.json            the learned design (format robot-adaptations/design@1, `fab.design_file`)
+    <run>/design.json            the learned design (format robot-adaptations/design@1, `learn.design_file`)
     <run>/ckpt_000020000.pt      checkpoints, named by their environment-step count
     <run>/policy.pt              the final agent
-    <run>/metrics.csv            one row per iteration (env steps, return, success rate, design, losses)
-    <run>/curve.png              the learning curve
-    <run>/eval*.json             evaluations
+    <run>/metrics.csv            one row per iteration (`learn.metrics`)
+    <run>/curve.png              the learning curve (`learn.metrics`)
+    <run>/eval*.json             evaluations (`learn.evaluate`)
 
-Every file is written to a temporary name and moved into place (`os.replace`), so a kill leaves
-either the old or the new file. Loading a config rejects unknown and missing keys.
+This module holds the folder's config, checkpoints and final policy. Every file is written through
+`learn.atomic_files`, so a kill leaves either the old or the new file. Loading a config rejects
+unknown and missing keys.
 """
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import json
 import re
 import typing
@@ -25,11 +24,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from learn.atomic_files import replace_into, write_json_atomic, write_text_atomic
+from learn.atomic_files import replace_into, write_json_atomic
 from learn.train_config import TrainConfig
 
 RUN_FORMAT = "robot-adaptations/run@1"
-CONFIG_FILE, METRICS_FILE, CURVE_FILE, POLICY_FILE = "config.json", "metrics.csv", "curve.png", "policy.pt"
+CONFIG_FILE, POLICY_FILE = "config.json", "policy.pt"
 CHECKPOINT_RE = re.compile(r"^ckpt_(\d{9})\.pt$")
 
 
@@ -169,66 +168,3 @@ def write_design(run_dir: Path, cfg, action: np.ndarray) -> Path:
 
     params = get_design_space(cfg.env.design_space).decode(action).params
     return write_design_file(run_dir, cfg.env.task, cfg.env.hand, params, action)
-
-
-# ---------------------------------------------------------------------------------------- metrics
-def write_metrics(run_dir: Path, rows: list[dict]) -> Path:
-    buffer = io.StringIO()
-    if rows:
-        writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(rows)
-    return write_text_atomic(Path(run_dir) / METRICS_FILE, buffer.getvalue())
-
-
-def read_metrics(run_dir: Path) -> list[dict]:
-    with open(Path(run_dir) / METRICS_FILE, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
-def plot_curve(run_dir: Path, rows: list[dict]) -> Path:
-    """curve.png: episode return and success rate against environment steps."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
-
-    steps = [float(r["env_steps"]) for r in rows]
-    fig, (ax_return, ax_success) = plt.subplots(1, 2, figsize=(10, 3.6))
-    ax_return.plot(steps, [float(r["charts/episode_return"]) for r in rows])
-    ax_return.set(xlabel="environment steps", ylabel="episode return", title="return")
-    ax_success.plot(steps, [float(r["charts/success_rate"]) for r in rows])
-    ax_success.set(xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02), title="success")
-    fig.suptitle(Path(run_dir).name)
-    fig.tight_layout()
-    path = replace_into(Path(run_dir) / CURVE_FILE, lambda tmp: fig.savefig(tmp, format="png", dpi=100))
-    plt.close(fig)
-    return path
-
-
-class _NoBar:
-    def update(self, steps: int, row: dict) -> None:
-        return None
-
-    def close(self) -> None:
-        return None
-
-
-class _Bar(_NoBar):
-    def __init__(self, total: int, initial: int):
-        from tqdm import tqdm
-
-        self.bar = tqdm(total=total, initial=initial, unit="step", dynamic_ncols=True)
-
-    def update(self, steps: int, row: dict) -> None:
-        self.bar.set_postfix(success=f"{float(row['charts/success_rate']):.2f}",
-                             ret=f"{float(row['charts/episode_return']):.1f}", sps=f"{row['time/sps']:.0f}")
-        self.bar.update(steps)
-
-    def close(self) -> None:
-        self.bar.close()
-
-
-def progress_bar(total: int, initial: int, enabled: bool):
-    """A tqdm bar of environment steps with success rate and steps per second (or nothing)."""
-    return _Bar(total, initial) if enabled else _NoBar()

@@ -19,6 +19,7 @@ from _ppo_support import deterministic_metrics, tiny_config
 
 from learn import runs
 from learn.agent import Agent
+from learn.metrics import read_metrics
 from learn.ppo import compute_gae, make_batch, ppo_update, train
 from learn.rollouts import EpisodeRecord
 from learn.train_config import PRESETS, make_config
@@ -79,7 +80,7 @@ SMOKE = [("box", "panda", "handle"), ("drawer", "panda", "primitive"), ("bucket"
 def test_ppo_smoke_run_on_every_environment(tmp_path, task, hand, design):
     cfg = tiny_config(task, hand, design, steps=240)
     final = train(cfg, tmp_path / "run", processes=False)
-    rows = runs.read_metrics(tmp_path / "run")
+    rows = read_metrics(tmp_path / "run")
     assert final["env_steps"] >= 240 and len(rows) >= 2
     assert all(np.isfinite(float(r["losses/value_loss"])) for r in rows)
     names = {p.name for p in (tmp_path / "run").iterdir()}
@@ -90,7 +91,7 @@ def test_ppo_smoke_run_on_every_environment(tmp_path, task, hand, design):
 def test_random_method_holds_one_design_and_none_has_no_design_policy(tmp_path):
     cfg = tiny_config("drawer", "panda", "primitive", method="random")
     train(cfg, tmp_path / "random", processes=False)
-    actions = {r["design/action"] for r in runs.read_metrics(tmp_path / "random")}
+    actions = {r["design/action"] for r in read_metrics(tmp_path / "random")}
     assert len(actions) == 1 and json.loads(actions.pop()) != [0.0, 0.0, 0.0]
     assert Agent(tiny_config(design="none"), obs_dim=5).design is None
 

@@ -16,6 +16,7 @@ from learn.design_file import design_from_json, design_to_json, load_design
 from learn.design_spaces import get_design_space, params_from_json
 from learn.evaluate import MeshFileError, evaluate
 from learn.geometry import build_mesh
+from learn.metrics import read_metrics
 from learn.objects import load_object
 
 REPO = Path(__file__).resolve().parent.parent
@@ -29,7 +30,7 @@ def cli(*args, cwd):
 def test_run_folder_holds_every_artefact(tiny_run):  # noqa: F811
     run_dir, cfg = tiny_run
     assert runs.load_config(run_dir) == cfg
-    rows = runs.read_metrics(run_dir)
+    rows = read_metrics(run_dir)
     saved = runs.list_checkpoints(run_dir)
     assert saved[-1][0] == int(rows[-1]["env_steps"])
     assert saved[-1][1].name == f"ckpt_{saved[-1][0]:09d}.pt"
@@ -45,7 +46,7 @@ def test_design_json_validates_and_round_trips(tiny_run):  # noqa: F811
     spec = load_object("box")
     assert data["attach_link"] == spec.attach_link
     assert data["attach_frame"]["xyz_m"] == list(spec.attach_xyz_m)
-    assert data["params"] == json.loads(runs.read_metrics(run_dir)[-1]["design/params"])
+    assert data["params"] == json.loads(read_metrics(run_dir)[-1]["design/params"])
     assert get_design_space("handle").decode(data["action"]).params == params_from_json(data["params"])
     again = design_to_json(design.task, design.hand, design.params, design.action)
     assert again == data and design_from_json(again) == design

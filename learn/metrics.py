@@ -1,0 +1,52 @@
+"""A run's training record: `metrics.csv` (one row per iteration) and its plot `curve.png`.
+
+Columns, CleanRL-style namespaces: iteration, env_steps, episodes; `charts/` (episode return,
+success rate, holding rate, episode length, control std); `design/` (the deterministic design: its
+action and parameters, std of the design Gaussian, refused designs); `losses/`; `time/` (steps per
+second, wall time in seconds: the only columns that differ between two runs of one seed).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+
+from learn.atomic_files import replace_into, write_text_atomic
+
+METRICS_FILE, CURVE_FILE = "metrics.csv", "curve.png"
+
+
+def write_metrics(run_dir: Path, rows: list[dict]) -> Path:
+    buffer = io.StringIO()
+    if rows:
+        writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    return write_text_atomic(Path(run_dir) / METRICS_FILE, buffer.getvalue())
+
+
+def read_metrics(run_dir: Path) -> list[dict]:
+    """The rows of `metrics.csv`, every value as the string written."""
+    with open(Path(run_dir) / METRICS_FILE, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def plot_curve(run_dir: Path, rows: list[dict]) -> Path:
+    """curve.png: episode return and success rate against environment steps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+
+    steps = [float(r["env_steps"]) for r in rows]
+    fig, (ax_return, ax_success) = plt.subplots(1, 2, figsize=(10, 3.6))
+    ax_return.plot(steps, [float(r["charts/episode_return"]) for r in rows])
+    ax_return.set(xlabel="environment steps", ylabel="episode return", title="return")
+    ax_success.plot(steps, [float(r["charts/success_rate"]) for r in rows])
+    ax_success.set(xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02), title="success")
+    fig.suptitle(Path(run_dir).name)
+    fig.tight_layout()
+    path = replace_into(Path(run_dir) / CURVE_FILE, lambda tmp: fig.savefig(tmp, format="png", dpi=100))
+    plt.close(fig)
+    return path

@@ -22,7 +22,7 @@ import yourdfpy
 
 from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.geometry import ConvexPart
-from learn.objects import ObjectSpec
+from learn.objects import ObjectSpec, pose_matrix
 
 ADAPTATION_LINK = "adaptation"
 ADAPTATION_JOINT = "adaptation_mount"
@@ -48,12 +48,6 @@ class Adaptation:
         return np.asarray(mesh.center_mass), np.asarray(mesh.moment_inertia)
 
 
-def _pose(xyz, rpy) -> np.ndarray:
-    transform = trimesh.transformations.euler_matrix(*rpy)
-    transform[:3, 3] = xyz
-    return transform
-
-
 def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
     """Write an OBJ named by its content hash (PyBullet caches meshes by file name)."""
     data = trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_texture=False)
@@ -67,10 +61,10 @@ def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
 def _collision(part: ConvexPart, index: int, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Collision:
     if part.kind == "box":
         geometry = yourdfpy.Geometry(box=yourdfpy.Box(size=np.asarray(part.size_m)))
-        origin = _pose(part.xyz_m, part.rpy_rad)
+        origin = pose_matrix(part.xyz_m, part.rpy_rad)
     elif part.kind == "cylinder":
         geometry = yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(radius=part.size_m[0], length=part.size_m[1]))
-        origin = _pose(part.xyz_m, part.rpy_rad)
+        origin = pose_matrix(part.xyz_m, part.rpy_rad)
     else:
         hull = trimesh.Trimesh(vertices=part.vertices_m).convex_hull
         path = _write_mesh(hull, mesh_dir, f"hull{index}")
@@ -96,7 +90,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
         visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
         link = yourdfpy.Link(
             name=ADAPTATION_LINK,
-            inertial=yourdfpy.Inertial(origin=_pose(com, (0, 0, 0)), mass=adaptation.mass_kg(), inertia=inertia),
+            inertial=yourdfpy.Inertial(origin=pose_matrix(com, (0, 0, 0)), mass=adaptation.mass_kg(), inertia=inertia),
             visuals=[yourdfpy.Visual(
                 name="adaptation_visual",
                 geometry=yourdfpy.Geometry(mesh=yourdfpy.Mesh(filename=os.path.relpath(visual_path, urdf_dir))),

@@ -16,6 +16,7 @@ import numpy as np
 import trimesh
 
 from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.objects import pose_matrix
 
 SITE_KINDS = ("face", "rod")
 HANDLE_ARC_SEGMENTS = 24  # visual/CAD smoothness of the half-torus
@@ -168,8 +169,7 @@ def half_torus_parts(r_major_m: float, r_minor_m: float) -> list[ConvexPart]:
 
 def _primitive_mesh(params: PrimitiveParams, site_kind: str) -> trimesh.Trimesh:
     part = _primitive_part(params, site_kind)
-    transform = trimesh.transformations.euler_matrix(*part.rpy_rad)
-    transform[:3, 3] = part.xyz_m
+    transform = pose_matrix(part.xyz_m, part.rpy_rad)
     if part.kind == "box":
         return trimesh.creation.box(extents=part.size_m, transform=transform)
     radius, length = part.size_m

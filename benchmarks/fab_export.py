@@ -3,8 +3,8 @@
     python benchmarks/fab_export.py [--repeats 3] [--coacd]
 
 For each design space x task at the default design: the CAD stage, the validation (orientation and
-every check on every piece), the convex decomposition (exact pieces; with --coacd also CoACD on the
-exported mesh) and the whole `export_run` (design.json to a renamed folder, URDF included).
+every check on every piece), with --coacd CoACD on the exported mesh (the exact collision pieces
+come with the CAD stage) and the whole `export_run` (design.json to a renamed folder, URDF included).
 Targets: CAD + validation under 1 s per design; the whole export under 10 s for primitives and handles.
 """
 
@@ -55,7 +55,7 @@ def main() -> None:
     args = parser.parse_args()
     options = FabOptions()
     print(f"machine: {_cpu_model()}, {os.cpu_count()} cores, python {platform.python_version()}")
-    header = f"{'space':<10} {'task':<7} {'cad s':>7} {'checks s':>9} {'cad+chk s':>10} {'decomp s':>9}"
+    header = f"{'space':<10} {'task':<7} {'cad s':>7} {'checks s':>9} {'cad+chk s':>10}"
     header += f" {'coacd s':>8} {'hulls':>5}" if args.coacd else ""
     print(header + f" {'export s':>9}")
     with tempfile.TemporaryDirectory() as tmp:
@@ -67,11 +67,9 @@ def main() -> None:
                 timings = [build_and_check(design, options)[1] for _ in range(args.repeats)]
                 cad = statistics.median(t["cad_s"] for t in timings)
                 check = statistics.median(t["validation_s"] for t in timings)
-                checked, _ = build_and_check(design, options)
-                pieces = checked.part.convex_pieces
-                decomp = _median_s(lambda pieces=pieces: urdf.exact_parts(pieces), args.repeats)
-                row = f"{space:<10} {task:<7} {cad:7.3f} {check:9.3f} {cad + check:10.3f} {decomp:9.4f}"
+                row = f"{space:<10} {task:<7} {cad:7.3f} {check:9.3f} {cad + check:10.3f}"
                 if args.coacd:
+                    checked, _ = build_and_check(design, options)
                     mesh = solids.to_trimesh(checked.part.solid)
                     mesh.vertices = mm_to_m(mesh.vertices)
                     t0 = time.perf_counter()

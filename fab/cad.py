@@ -17,26 +17,14 @@ import numpy as np
 from manifold3d import CrossSection, Manifold
 
 from learn.design_spaces import Params
-from learn.geometry import half_torus_parts
+from learn.geometry import ConvexPart, half_torus_parts
 
 from . import mounts, solids
 from .errors import CadError
 from .options import MountDims
-from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, m_to_mm, mm_to_m, params_to_mm
+from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, convex_part_m, mm_to_m, params_to_mm
 
 HANDLE_ARC_SEGMENTS = 96
-
-
-@dataclass(frozen=True)
-class ConvexPieceMM:
-    """A convex collision piece in mm: "box" (size = extents), "cylinder" (size = radius, length;
-    axis = local z) placed by xyz/rpy, or "mesh" (the hull of `vertices_mm`, attachment frame)."""
-
-    kind: str
-    size_mm: tuple[float, ...] = ()
-    xyz_mm: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    rpy_rad: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    vertices_mm: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -50,7 +38,8 @@ class Piece:
 
 @dataclass(frozen=True)
 class Part:
-    """The built adaptation and the named parts it was assembled from (all mm, attachment frame)."""
+    """The built adaptation and the named parts it was assembled from (mm, attachment frame), and its
+    exact convex collision pieces, converted once to metres for the simulation (`fab.units.convex_part_m`)."""
 
     design_space: str
     site_kind: str
@@ -59,7 +48,7 @@ class Part:
     cut: Manifold
     solid: Manifold
     pieces: tuple[Piece, ...]
-    convex_pieces: tuple[ConvexPieceMM, ...]
+    collision_parts_m: tuple[ConvexPart, ...]
     mount_info: dict = field(default_factory=dict)
 
 
@@ -126,7 +115,7 @@ def offset_convex_points(points_mm: np.ndarray, offset_mm: float) -> np.ndarray:
         raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the mesh hull") from None
 
 
-def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifold, list[ConvexPieceMM]]:
+def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifold, list[ConvexPart]]:
     """The learned shape where the parameters put it, and its exact convex pieces."""
     if isinstance(body_mm, PrimitiveMM):
         return build_primitive(body_mm, site_kind, dims.circular_segments)
@@ -137,47 +126,46 @@ def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifo
     raise CadError(f"unknown body {type(body_mm).__name__}")
 
 
-def build_primitive(p: PrimitiveMM, site_kind: str, segments: int) -> tuple[Manifold, list[ConvexPieceMM]]:
+def build_primitive(p: PrimitiveMM, site_kind: str, segments: int) -> tuple[Manifold, list[ConvexPart]]:
     """Face: standing on z = 0 along +z. Rod: a sleeve centred on the rod, its length along x."""
     w, length = p.width_mm, p.length_mm
     if site_kind == "face":
         if p.shape == "cylinder":
             solid = solids.cylinder_z(0.5 * w, 0.0, length, segments)
-            piece = ConvexPieceMM("cylinder", (0.5 * w, length), (0.0, 0.0, 0.5 * length))
+            piece = convex_part_m("cylinder", (0.5 * w, length), (0.0, 0.0, 0.5 * length))
         else:
             solid = solids.box([-0.5 * w, -0.5 * w, 0.0], [0.5 * w, 0.5 * w, length])
-            piece = ConvexPieceMM("box", (w, w, length), (0.0, 0.0, 0.5 * length))
+            piece = convex_part_m("box", (w, w, length), (0.0, 0.0, 0.5 * length))
     elif p.shape == "cylinder":
         solid = solids.cylinder_x(0.5 * w, length, segments)
-        piece = ConvexPieceMM("cylinder", (0.5 * w, length), rpy_rad=(0.0, 0.5 * np.pi, 0.0))
+        piece = convex_part_m("cylinder", (0.5 * w, length), rpy_rad=(0.0, 0.5 * np.pi, 0.0))
     else:
         solid = solids.box([-0.5 * length, -0.5 * w, -0.5 * w], [0.5 * length, 0.5 * w, 0.5 * w])
-        piece = ConvexPieceMM("box", (length, w, w))
+        piece = convex_part_m("box", (length, w, w))
     return solids.checked(solid, "primitive body"), [piece]
 
 
-def build_half_torus(p: HandleMM, segments: int) -> tuple[Manifold, list[ConvexPieceMM]]:
+def build_half_torus(p: HandleMM, segments: int) -> tuple[Manifold, list[ConvexPart]]:
     """The tube revolved through a half turn, turned so its arch bulges along +z, feet at x = +-R."""
     section = CrossSection.circle(p.r_minor_mm, segments).translate([p.r_major_mm, 0.0])
     solid = section.revolve(HANDLE_ARC_SEGMENTS, 180.0).rotate([90.0, 0.0, 0.0])
-    hulls = half_torus_parts(mm_to_m(p.r_major_mm), mm_to_m(p.r_minor_mm))
-    pieces = [ConvexPieceMM("mesh", vertices_mm=m_to_mm(h.vertices_m)) for h in hulls]
+    pieces = half_torus_parts(mm_to_m(p.r_major_mm), mm_to_m(p.r_minor_mm))  # already in metres
     return solids.checked(solid, "half-torus body"), pieces
 
 
-def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPieceMM]]:
+def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPart]]:
     solid = solids.checked(Manifold.hull_points(np.asarray(p.points_mm, dtype=float)), "mesh hull body")
-    return solid, [ConvexPieceMM("mesh", vertices_mm=solids.vertices_mm(solid))]
+    return solid, [convex_part_m("mesh", vertices_mm=solids.vertices_mm(solid))]
 
 
 def _assemble_face(
-    space: str, body_mm: BodyMM, body: Manifold, pieces: list[ConvexPieceMM], site: SiteMM, dims: MountDims
+    space: str, body_mm: BodyMM, body: Manifold, pieces: list[ConvexPart], site: SiteMM, dims: MountDims
 ) -> Part:
     standing = body
     if isinstance(body_mm, MeshMM):
         neck = mounts.build_neck(body, dims)
         standing = solids.union(body, neck, "body + neck")
-        pieces = pieces + [ConvexPieceMM("mesh", vertices_mm=solids.vertices_mm(neck))]
+        pieces = pieces + [convex_part_m("mesh", vertices_mm=solids.vertices_mm(neck))]
     mount = mounts.build_face_mount(standing, site, dims)
     cut = mounts.face_cut()
     solid = solids.union(standing, mount.pad, "body + flange")
@@ -186,7 +174,7 @@ def _assemble_face(
     loops = 1 if isinstance(body_mm, HandleMM) else 0
     solids.check_solid(solid, f"{space} on a face", genus=len(mount.holes_mm) + loops)
     lo, hi, t = np.asarray(mount.pad_lo_mm), np.asarray(mount.pad_hi_mm), dims.flange_thickness_mm
-    flange_piece = ConvexPieceMM("box", tuple(hi - lo) + (t,), tuple(0.5 * (lo + hi)) + (0.5 * t,))
+    flange_piece = convex_part_m("box", tuple(hi - lo) + (t,), tuple(0.5 * (lo + hi)) + (0.5 * t,))
     info = {
         "kind": "flange",
         "flange_mm": [float(v) for v in hi - lo] + [t],
@@ -206,7 +194,7 @@ def _assemble_face(
         cut=cut,
         solid=solid,
         pieces=(Piece("part", solid, (0.0, 0.0, -1.0)),),
-        convex_pieces=tuple(pieces) + (flange_piece,),
+        collision_parts_m=tuple(pieces) + (flange_piece,),
         mount_info=info,
     )
 
@@ -215,14 +203,14 @@ def _assemble_rod(
     space: str,
     body_mm: BodyMM,
     body: Manifold,
-    pieces: list[ConvexPieceMM],
+    pieces: list[ConvexPart],
     site: SiteMM,
     clearance_mm: float,
     min_wall_mm: float,
     dims: MountDims,
 ) -> Part:
     sleeves = None
-    sleeve_pieces: list[ConvexPieceMM] = []
+    sleeve_pieces: list[ConvexPart] = []
     is_handle = isinstance(body_mm, HandleMM)
     if is_handle:
         channel_r = site.rod_radius_mm + clearance_mm
@@ -230,7 +218,7 @@ def _assemble_rod(
         for sleeve in sleeves.decompose():
             b = sleeve.bounding_box()
             sleeve_pieces.append(
-                ConvexPieceMM(
+                convex_part_m(
                     "cylinder",
                     (0.5 * (b[5] - b[2]), b[3] - b[0]),
                     (0.5 * (b[0] + b[3]), 0.0, 0.0),
@@ -269,7 +257,7 @@ def _assemble_rod(
         cut=mount.channel,
         solid=solid,
         pieces=halves,
-        convex_pieces=tuple(pieces) + tuple(sleeve_pieces),
+        collision_parts_m=tuple(pieces) + tuple(sleeve_pieces),
         mount_info=info,
     )
 

@@ -205,7 +205,7 @@ def write_simulation(
     """`folder/sim/`: the adapted URDF with the part's collision pieces, mass and inertia, its meshes,
     and the part in metres. Verification writes perturbed parts the same way into scratch folders."""
     mesh_m = sim_mesh(part)
-    parts = urdf.coacd_parts(mesh_m) if use_coacd else urdf.exact_parts(part.convex_pieces)
+    parts = urdf.coacd_parts(mesh_m) if use_coacd else part.collision_parts_m
     (folder / SIM_DIR).mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(folder / SIM_MESH_FILE, trimesh.exchange.stl.export_stl(mesh_m))
     fraction = urdf.effective_solid_fraction(

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
-from learn.geometry import mesh_hull_points
+from learn.geometry import ConvexPart, mesh_hull_points
 from learn.objects import Site
 
 from .errors import CadError
@@ -60,6 +60,21 @@ class MeshMM:
 
 
 BodyMM = PrimitiveMM | HandleMM | MeshMM
+
+
+def convex_part_m(
+    kind: str, size_mm=(), xyz_mm=(0.0, 0.0, 0.0), rpy_rad=(0.0, 0.0, 0.0), vertices_mm=None
+) -> ConvexPart:
+    """A collision piece the CAD stage measured in mm, as the simulation takes it (`learn.geometry.ConvexPart`,
+    metres): "box" (size = extents), "cylinder" (size = radius, length; axis = local z) placed by xyz/rpy,
+    or "mesh" (the hull of the vertices, attachment frame)."""
+    return ConvexPart(
+        kind=kind,
+        size_m=tuple(float(mm_to_m(v)) for v in size_mm),
+        xyz_m=tuple(float(mm_to_m(v)) for v in xyz_mm),
+        rpy_rad=tuple(rpy_rad),
+        vertices_m=None if vertices_mm is None else mm_to_m(np.asarray(vertices_mm, dtype=float)),
+    )
 
 
 def site_to_mm(site: Site) -> SiteMM:

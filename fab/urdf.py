@@ -1,43 +1,22 @@
 """The adapted URDF of an exported part: thin glue over `learn.adapted_urdf` (the one URDF writer).
 
 Collision geometry is the part's exact convex pieces from the CAD stage (boxes, cylinders, hulls of
-the half-torus segments, the mesh hull, the flange) converted to metres; CoACD decomposes the exported
-mesh instead when asked (or for a mesh the builders did not describe). Fastener holes and the rod
-channel are left out of the collision pieces: they are smaller than a finger and the channel is
-filled by the rod, the parent link. Mass and inertia come from the exported mesh at PLA density.
+the half-torus segments, the mesh hull, the flange: `Part.collision_parts_m`, already in metres);
+CoACD decomposes the exported mesh instead when asked (or for a mesh the builders did not describe).
+Fastener holes and the rod channel are left out of the collision pieces: they are smaller than a
+finger and the channel is filled by the rod, the parent link. Mass and inertia come from the
+exported mesh at PLA density.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import trimesh
 
 from learn.adapted_urdf import Adaptation, write_adapted_urdf
 from learn.geometry import ConvexPart, decompose_convex
 from learn.objects import ObjectSpec
-
-from .cad import ConvexPieceMM
-from .units import mm_to_m
-
-
-def exact_parts(pieces: tuple[ConvexPieceMM, ...]) -> tuple[ConvexPart, ...]:
-    """The CAD stage's convex pieces in metres, as the URDF writer takes them."""
-    parts = []
-    for piece in pieces:
-        if piece.kind == "mesh":
-            parts.append(ConvexPart(kind="mesh", vertices_m=mm_to_m(np.asarray(piece.vertices_mm))))
-        else:
-            parts.append(
-                ConvexPart(
-                    kind=piece.kind,
-                    size_m=tuple(float(mm_to_m(v)) for v in piece.size_mm),
-                    xyz_m=tuple(float(mm_to_m(v)) for v in piece.xyz_mm),
-                    rpy_rad=piece.rpy_rad,
-                )
-            )
-    return tuple(parts)
 
 
 def coacd_parts(mesh_m: trimesh.Trimesh) -> tuple[ConvexPart, ...]:

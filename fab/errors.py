@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import learn.mesh_file
+
 
 class FabError(Exception):
     """Base class: anything that stops a part from being built, checked, exported or sliced."""
@@ -23,8 +25,8 @@ class PrintabilityError(FabError):
         self.report = report
 
 
-class MeshFileError(FabError):
-    """An STL that cannot be read as a triangle mesh."""
+class MeshFileError(FabError, learn.mesh_file.MeshFileError):
+    """An STL that cannot be read as a triangle mesh (`fab check`): fab's kind of learn's mesh error."""
 
 
 class SlicerError(FabError):

@@ -57,7 +57,7 @@ def load_design(run_dir: Path) -> Design:
     if not Path(run_dir).is_dir():
         raise DesignFileError(f"run folder {run_dir} does not exist")
     if not path.is_file():
-        raise DesignFileError(f"{path} is missing: the run folder has no design to export")
+        raise DesignFileError(f"{path} is missing: the run folder holds no learned design (yet)")
     try:
         data = json.loads(path.read_text())
     except (OSError, json.JSONDecodeError) as exc:

@@ -39,7 +39,8 @@ from torch import nn
 
 from learn import runs
 from learn.agent import Agent
-from learn.design_spaces import get_design_space, params_to_json
+from learn.design_file import write_design
+from learn.design_spaces import Params, get_design_space, params_to_json
 from learn.envs import AdaptationEnv
 from learn.metrics import plot_curve, write_metrics
 from learn.progress import progress_bar
@@ -191,11 +192,11 @@ class TrainState:
     metrics: list[dict] = field(default_factory=list)
 
 
-def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, dict]:
-    """The deterministic design (clipped action (d,) and params JSON) of `agent`."""
+def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, Params]:
+    """The deterministic design of `agent`: its clipped action (d,) and its parameters."""
     space = get_design_space(cfg.env.design_space)
     decoded = space.decode(agent.design_mean()[: space.dim])
-    return decoded.action, params_to_json(decoded.params)
+    return decoded.action, decoded.params
 
 
 def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState):
@@ -250,7 +251,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
                 state.last_checkpoint_steps = state.env_steps
                 runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)
-                runs.write_design(run_dir, cfg, action)
+                write_design(run_dir, cfg.env.task, cfg.env.hand, params, action)
                 plot_curve(run_dir, state.metrics)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()
@@ -268,7 +269,7 @@ def metrics_row(agent: Agent, cfg: TrainConfig, state: TrainState, records: list
         "charts/holding_rate": float(np.mean([r.held for r in records])),
         "charts/episode_length": float(np.mean([len(r.rewards) for r in records])),
         "design/action": json.dumps([round(float(a), 6) for a in action]),
-        "design/params": json.dumps(params, sort_keys=True),
+        "design/params": json.dumps(params_to_json(params), sort_keys=True),
         "design/std": agent.design.log_std.exp().mean().item() if agent.learns_design else 0.0,
         "design/refused": int(sum(r.design_error is not None for r in records)),
         "charts/control_std": agent.control.log_std.exp().mean().item(),

@@ -158,13 +158,3 @@ def load_policy(run_dir: Path, agent) -> None:
     if not path.is_file():
         raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with --resume {run_dir}")
     agent.load_state_dict(torch.load(path, weights_only=False)["agent"])
-
-
-# ---------------------------------------------------------------------------------------- design
-def write_design(run_dir: Path, cfg, action: np.ndarray) -> Path:
-    """`design.json` through `learn.design_file`, the one writer of that schema."""
-    from learn.design_file import write_design as write_design_file
-    from learn.design_spaces import get_design_space
-
-    params = get_design_space(cfg.env.design_space).decode(action).params
-    return write_design_file(run_dir, cfg.env.task, cfg.env.hand, params, action)

@@ -87,7 +87,8 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
 @click.option("--num-envs", type=click.IntRange(min=1), help="worker processes [default: the run's]")
 def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
     """Success rate and mean return of the deterministic policy with the learned design."""
-    from learn.evaluate import MeshFileError, evaluate, load_frame
+    from learn.evaluate import evaluate
+    from learn.mesh_file import MeshFileError, load_frame
 
     if frame_json is not None and mesh is None:
         raise click.UsageError("--frame-json only applies with --mesh")

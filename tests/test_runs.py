@@ -14,8 +14,9 @@ from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 from learn import runs
 from learn.design_file import design_from_json, design_to_json, load_design
 from learn.design_spaces import get_design_space, params_from_json
-from learn.evaluate import MeshFileError, evaluate
+from learn.evaluate import evaluate
 from learn.geometry import build_mesh
+from learn.mesh_file import MeshFileError
 from learn.metrics import read_metrics
 from learn.objects import load_object
 

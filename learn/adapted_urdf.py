@@ -50,12 +50,21 @@ class Adaptation:
 
 def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
     """Write an OBJ named by its content hash (PyBullet caches meshes by file name)."""
-    data = trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_texture=False)
+    data = obj_text(mesh)
     digest = hashlib.sha1(data.encode()).hexdigest()[:16]
     path = folder / f"{stem}_{digest}.obj"
     if not path.exists():
         write_text_atomic(path, data)
     return path
+
+
+def obj_text(mesh: trimesh.Trimesh) -> str:
+    """The OBJ text trimesh's exporter writes (vertices and faces only), about three times faster:
+    environments write one per design, and a handle's body has a few thousand faces."""
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64) + 1
+    return ("# https://github.com/mikedh/trimesh\n" + ("v %.8f %.8f %.8f\n" * len(vertices)) % tuple(vertices.ravel())
+            + ("f %d %d %d\n" * len(faces)) % tuple(faces.ravel()) + "\n")
 
 
 def _collision(part: ConvexPart, index: int, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Collision:

@@ -14,17 +14,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from manifold3d import CrossSection, Manifold
+from manifold3d import Manifold
 
 from learn.design_spaces import Params
-from learn.geometry import ConvexPart, half_torus_parts
+from learn.geometry import CYLINDER_SEGMENTS, ConvexPart, half_torus_mesh, half_torus_parts
 
 from . import mounts, solids
 from .errors import CadError
 from .options import MountDims
-from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, convex_part_m, mm_to_m, params_to_mm
-
-HANDLE_ARC_SEGMENTS = 96
+from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, convex_part_m, m_to_mm, mm_to_m, params_to_mm
 
 
 @dataclass(frozen=True)
@@ -67,7 +65,7 @@ def build_part(
     """
     dims = MountDims() if dims is None else dims
     body_mm = offset_body(params_to_mm(params, site.kind), site.kind, body_offset_mm)
-    body, body_pieces = build_body(body_mm, site.kind, dims)
+    body, body_pieces = build_body(body_mm, site.kind)
     if site.kind == "face":
         return _assemble_face(params.space, body_mm, body, body_pieces, site, dims)
     if site.kind == "rod":
@@ -115,12 +113,16 @@ def offset_convex_points(points_mm: np.ndarray, offset_mm: float) -> np.ndarray:
         raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the mesh hull") from None
 
 
-def build_body(body_mm: BodyMM, site_kind: str, dims: MountDims) -> tuple[Manifold, list[ConvexPart]]:
-    """The learned shape where the parameters put it, and its exact convex pieces."""
+def build_body(body_mm: BodyMM, site_kind: str) -> tuple[Manifold, list[ConvexPart]]:
+    """The learned shape where the parameters put it, and its exact convex pieces.
+
+    The surface is the simulation's (`learn.geometry.build_mesh`), tessellated the same way: cylinders
+    with `CYLINDER_SEGMENTS`, the half-torus from `half_torus_mesh` itself.
+    """
     if isinstance(body_mm, PrimitiveMM):
-        return build_primitive(body_mm, site_kind, dims.circular_segments)
+        return build_primitive(body_mm, site_kind, CYLINDER_SEGMENTS)
     if isinstance(body_mm, HandleMM):
-        return build_half_torus(body_mm, dims.circular_segments)
+        return build_half_torus(body_mm)
     if isinstance(body_mm, MeshMM):
         return build_hull(body_mm)
     raise CadError(f"unknown body {type(body_mm).__name__}")
@@ -145,12 +147,12 @@ def build_primitive(p: PrimitiveMM, site_kind: str, segments: int) -> tuple[Mani
     return solids.checked(solid, "primitive body"), [piece]
 
 
-def build_half_torus(p: HandleMM, segments: int) -> tuple[Manifold, list[ConvexPart]]:
-    """The tube revolved through a half turn, turned so its arch bulges along +z, feet at x = +-R."""
-    section = CrossSection.circle(p.r_minor_mm, segments).translate([p.r_major_mm, 0.0])
-    solid = section.revolve(HANDLE_ARC_SEGMENTS, 180.0).rotate([90.0, 0.0, 0.0])
-    pieces = half_torus_parts(mm_to_m(p.r_major_mm), mm_to_m(p.r_minor_mm))  # already in metres
-    return solids.checked(solid, "half-torus body"), pieces
+def build_half_torus(p: HandleMM) -> tuple[Manifold, list[ConvexPart]]:
+    """The simulation's half-torus (arch along +z, feet at x = +-R on z = 0) as a solid in mm."""
+    r_major_m, r_minor_m = mm_to_m(p.r_major_mm), mm_to_m(p.r_minor_mm)
+    mesh_m = half_torus_mesh(r_major_m, r_minor_m)
+    solid = solids.from_vertices_faces(m_to_mm(mesh_m.vertices), mesh_m.faces, "half-torus body")
+    return solid, half_torus_parts(r_major_m, r_minor_m)  # the collision pieces, already in metres
 
 
 def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPart]]:

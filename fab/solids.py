@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import trimesh
-from manifold3d import CrossSection, Error, Manifold, Mesh
+from manifold3d import CrossSection, Error, Manifold, Mesh, Mesh64
 
 from .errors import CadError
 
@@ -99,7 +99,7 @@ def to_trimesh(solid: Manifold) -> trimesh.Trimesh:
 
 
 def from_trimesh(mesh: trimesh.Trimesh) -> Manifold:
-    """A Manifold of a closed trimesh; CadError if manifold3d cannot make one of it."""
+    """A Manifold of a closed trimesh (float32, as an STL holds it); CadError if manifold3d cannot make one of it."""
     solid = Manifold(
         Mesh(
             vert_properties=np.asarray(mesh.vertices, dtype=np.float32),
@@ -107,3 +107,15 @@ def from_trimesh(mesh: trimesh.Trimesh) -> Manifold:
         )
     )
     return checked(solid, "mesh to manifold")
+
+
+def from_vertices_faces(vertices_mm: np.ndarray, faces: np.ndarray, what: str) -> Manifold:
+    """A Manifold of a closed triangle mesh built in double precision (a builder's own surface, not a
+    file): rounding its vertices to float32 would put points meant to touch another part's just off it."""
+    solid = Manifold(
+        Mesh64(
+            vert_properties=np.ascontiguousarray(vertices_mm, dtype=np.float64),
+            tri_verts=np.ascontiguousarray(faces, dtype=np.uint64),
+        )
+    )
+    return checked(solid, what)

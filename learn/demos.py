@@ -103,8 +103,9 @@ def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_ro
 
 def _open_lid(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
-    # orientation and lets the handle's bar roll between the fingers.
-    target, _ = _rotate_about(env, "lid_hinge", 0.5, start_rot)
+    # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.65 rad:
+    # 0.5 lags (the lid is short of 90 deg after 40 steps), from 0.75 the grasp slips.
+    target, _ = _rotate_about(env, "lid_hinge", 0.65, start_rot)
     return target, start_rot
 
 

@@ -6,10 +6,15 @@ All functions are pure. Lengths are metres, in the attachment frame described in
 PyBullet treats a moving mesh as its convex hull, so `collision_parts` returns exact boxes and
 cylinders where the part is one, the swept segments of a half-torus (each the hull of two rings,
 hence convex) for handles, and the hull itself for mesh designs.
+
+`build_mesh` is also the printed body's surface: `fab.cad` builds the half-torus from
+`half_torus_mesh` and cylinders with `CYLINDER_SEGMENTS`, so the body the simulation uses and the
+body that is printed are one tessellation (sim-print parity; tests/test_body_parity.py).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,9 +24,12 @@ from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, Pr
 from learn.objects import pose_matrix
 
 SITE_KINDS = ("face", "rod")
-HANDLE_ARC_SEGMENTS = 24  # visual/CAD smoothness of the half-torus
+CHORD_TOL_M = 5e-5
+"""How far a chord of the half-torus may cut inside the true surface, around the tube and along the
+arc: the tessellated handle is within 2 x 0.05 = 0.1 mm of the true one (half an FDM layer). A finer
+tolerance costs every environment's design step (the body is written and loaded per design)."""
+CYLINDER_SEGMENTS = 64  # cylinder primitives: within 0.04 mm of the true surface at the widest (60 mm)
 HANDLE_COLLISION_SEGMENTS = 8
-TUBE_SEGMENTS = 20
 
 
 @dataclass(frozen=True)
@@ -126,34 +134,56 @@ def _tube_rings(r_major_m: float, r_minor_m: float, n_arc: int, n_tube: int) -> 
     centres, tangents = half_torus_centreline(r_major_m, n_arc)
     y_axis = np.array([0.0, 1.0, 0.0])
     theta = np.linspace(0.0, 2.0 * np.pi, n_tube, endpoint=False)
-    rings = []
-    for c, t in zip(centres, tangents, strict=True):
-        u = np.cross(y_axis, t)  # in the arc's plane, perpendicular to the tangent
-        rings.append(c + r_minor_m * (np.outer(np.cos(theta), u) + np.outer(np.sin(theta), y_axis)))
-    return np.asarray(rings)
+    u = np.cross(y_axis, tangents)  # in the arc's plane, perpendicular to the tangent
+    circle = np.cos(theta)[None, :, None] * u[:, None, :] + np.sin(theta)[None, :, None] * y_axis
+    return centres[:, None, :] + r_minor_m * circle
+
+
+def half_torus_segments(r_major_m: float, r_minor_m: float) -> tuple[int, int]:
+    """(arc, tube) segment counts whose chords stay within CHORD_TOL_M of the true half-torus.
+
+    The arc count is set by the arch's outer edge (radius R + r), the longest. The tube count is a
+    multiple of 4 and the arc count even, so that the feet, the apex and the sides are vertices: the
+    mesh's bounding box is exactly the parameters'.
+    """
+    arc = _chord_segments(np.pi, r_major_m + r_minor_m)
+    tube = _chord_segments(2.0 * np.pi, r_minor_m)
+    return 2 * math.ceil(arc / 2), 4 * math.ceil(tube / 4)
+
+
+def _chord_segments(angle_rad: float, radius_m: float) -> int:
+    """The fewest equal chords over `angle_rad` of a circle whose sagitta is at most CHORD_TOL_M."""
+    max_chord_angle_rad = 2.0 * math.acos(1.0 - min(CHORD_TOL_M / radius_m, 1.0))
+    return max(3, math.ceil(angle_rad / max_chord_angle_rad))
 
 
 def half_torus_mesh(r_major_m: float, r_minor_m: float) -> trimesh.Trimesh:
-    """A closed half-torus: the tube swept over the half circle, its two ends capped flat on z = 0."""
-    rings = _tube_rings(r_major_m, r_minor_m, HANDLE_ARC_SEGMENTS, TUBE_SEGMENTS)
-    n_rings, n_tube, _ = rings.shape
-    vertices = rings.reshape(-1, 3)
-    faces = []
-    for i in range(n_rings - 1):
-        for j in range(n_tube):
-            a, b = i * n_tube + j, i * n_tube + (j + 1) % n_tube
-            c, d = a + n_tube, b + n_tube
-            faces += [[a, c, b], [b, c, d]]
-    # Caps: a fan around each end's centre.
-    start_centre, end_centre = len(vertices), len(vertices) + 1
-    centres, _ = half_torus_centreline(r_major_m, HANDLE_ARC_SEGMENTS)
-    vertices = np.vstack([vertices, centres[0], centres[-1]])
+    """A closed half-torus: the tube swept over the half circle, its two ends capped flat on z = 0.
+
+    The one definition of the handle's shape: the simulation's body and the printed body (`fab.cad`).
+    """
+    n_arc, n_tube = half_torus_segments(r_major_m, r_minor_m)
+    rings = _tube_rings(r_major_m, r_minor_m, n_arc, n_tube)
+    n_rings = rings.shape[0]
+    i, j = np.meshgrid(np.arange(n_rings - 1), np.arange(n_tube), indexing="ij")
+    a = (i * n_tube + j).reshape(-1)
+    b = (i * n_tube + (j + 1) % n_tube).reshape(-1)
+    c, d = a + n_tube, b + n_tube
+    tube_faces = np.stack([np.stack([a, c, b], axis=1), np.stack([b, c, d], axis=1)], axis=1).reshape(-1, 3)
+    # Caps: a fan around each end's centre (the centreline's ends, on z = 0).
+    centres, _ = half_torus_centreline(r_major_m, n_arc)
+    start_centre, end_centre = n_rings * n_tube, n_rings * n_tube + 1
+    j, k = np.arange(n_tube), (np.arange(n_tube) + 1) % n_tube
     last = (n_rings - 1) * n_tube
-    for j in range(n_tube):
-        k = (j + 1) % n_tube
-        faces.append([start_centre, j, k])
-        faces.append([end_centre, last + k, last + j])
-    mesh = trimesh.Trimesh(vertices=vertices, faces=np.asarray(faces), process=False)
+    cap_faces = np.stack([
+        np.stack([np.full(n_tube, start_centre), j, k], axis=1),
+        np.stack([np.full(n_tube, end_centre), last + k, last + j], axis=1),
+    ], axis=1).reshape(-1, 3)
+    vertices = np.vstack([rings.reshape(-1, 3), centres[0], centres[-1]])
+    # sin(pi) and cos(pi / 2) come out as 1e-16, not 0: snap them, so that the vertices meant to lie on
+    # a plane of symmetry lie on it (the feet on z = 0, the rod mount's split plane y = 0).
+    vertices[np.abs(vertices) < 1e-12 * r_major_m] = 0.0
+    mesh = trimesh.Trimesh(vertices=vertices, faces=np.vstack([tube_faces, cap_faces]), process=False)
     if mesh.volume < 0:
         mesh.invert()
     return mesh
@@ -173,7 +203,7 @@ def _primitive_mesh(params: PrimitiveParams, site_kind: str) -> trimesh.Trimesh:
     if part.kind == "box":
         return trimesh.creation.box(extents=part.size_m, transform=transform)
     radius, length = part.size_m
-    return trimesh.creation.cylinder(radius=radius, height=length, sections=48, transform=transform)
+    return trimesh.creation.cylinder(radius=radius, height=length, sections=CYLINDER_SEGMENTS, transform=transform)
 
 
 def _primitive_part(params: PrimitiveParams, site_kind: str) -> ConvexPart:

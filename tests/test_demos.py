@@ -5,7 +5,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 
 SEEDS = range(4)
-# Seeds 0-7 give 8/8 (drawer), 7/8 (box), 8/8 (bucket) (README); leave room for one slip.
+# Seeds 0-7 give 8/8 on each (README); leave room for one slip.
 MIN_WINS = {"drawer": 4, "box": 3, "bucket": 3}
 
 

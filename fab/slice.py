@@ -111,7 +111,12 @@ def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:
     report_path = folder / REPORT_FILE
     if not report_path.is_file():
         raise SlicerError(f"{report_path} is missing: run `fab export` first")
-    report = json.loads(report_path.read_text())
+    try:
+        report = json.loads(report_path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise SlicerError(f"{report_path} is not a readable report: {exc}") from None
+    if not isinstance(report, dict) or not isinstance(report.get("pieces"), list):
+        raise SlicerError(f"{report_path} lists no pieces: re-export the run")
     find_slicer()
     printer = get_printer(printer_name)
     pieces = report["pieces"]

@@ -1,12 +1,13 @@
-"""`learn ...`: the simulation side's command line (render a design, run a scripted demonstration).
+"""`learn ...`: the simulation side's command line (render a design, run a scripted demonstration;
+`train` and `eval` come from `learn.train_cli`).
 
-Library errors (unknown names, bad design vectors) become a one-line message and exit code 2.
+Exit codes, as in `fab`: 0 success, 1 unusable input (a library error: unknown names, a bad design
+vector; the message names the problem), 2 a usage error (click). This module imports no torch.
 """
 
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import click
@@ -18,11 +19,6 @@ from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
 
 
-def _fail(message: str) -> None:
-    click.echo(f"error: {message}", err=True)
-    sys.exit(2)
-
-
 def _save_png(image: np.ndarray, out: Path) -> None:
     """Write atomically so a failed render never leaves a truncated PNG."""
     import matplotlib
@@ -30,7 +26,10 @@ def _save_png(image: np.ndarray, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    replace_into(out, lambda tmp: plt.imsave(tmp, image, format="png"))
+    try:
+        replace_into(out, lambda tmp: plt.imsave(tmp, image, format="png"))
+    except OSError as exc:
+        raise click.ClickException(f"cannot write {out}: {exc}") from None
 
 
 def _parse_vector(text: str) -> list[float]:
@@ -68,8 +67,8 @@ def render(task, hand, design_space, params_text, out):
         _, _, _, _, info = env.step({"design": np.asarray(action) if dim else np.zeros(1)})
         image = env.render(width=640, height=480)
         env.close()
-    except (DesignError, ObjectError, HandError, ValueError) as exc:
-        _fail(str(exc))
+    except (DesignError, ObjectError, HandError) as exc:
+        raise click.ClickException(str(exc)) from None
     _save_png(image, out)
     if info["clipped"]:
         click.echo(f"note: design entries {info['clipped']} were outside [-1, 1] and were clipped")

@@ -59,7 +59,9 @@ def load_design(run_dir: Path) -> Design:
     if not path.is_file():
         raise DesignFileError(f"{path} is missing: the run folder holds no learned design (yet)")
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise DesignFileError(f"{path} is not UTF-8 text: it is not a design.json") from None
     except (OSError, json.JSONDecodeError) as exc:
         raise DesignFileError(f"{path} is not valid JSON: {exc}") from None
     try:

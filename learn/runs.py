@@ -72,9 +72,9 @@ def load_config(run_dir: Path):
         raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")
     try:
         data = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise RunError(f"{path} is not valid JSON: {exc}") from None
-    if data.pop("format", None) != RUN_FORMAT:
+    if not isinstance(data, dict) or data.pop("format", None) != RUN_FORMAT:
         raise RunError(f"{path} is not a {RUN_FORMAT} config")
     try:
         return from_jsonable(TrainConfig, data)
@@ -105,7 +105,10 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
                 raise RunError(f"{run_dir} already holds this run; continue it with --resume {run_dir}")
             raise RunError(f"{run_dir} already holds a different run; choose another --out")
         raise RunError(f"{run_dir} is not empty and not a run folder; choose another --out")
-    save_config(run_dir, cfg)
+    try:
+        save_config(run_dir, cfg)
+    except OSError as exc:
+        raise RunError(f"cannot write the run folder {run_dir}: {exc}") from None
 
 
 # ---------------------------------------------------------------------------------------- checkpoints
@@ -140,7 +143,7 @@ def save_checkpoint(run_dir: Path, env_steps: int, agent, optimizer, state: dict
 
 
 def load_checkpoint(path: Path, agent, optimizer) -> dict:
-    payload = torch.load(path, weights_only=False)
+    payload = _load_torch(path, "agent", "optimizer", "state", "rng")
     agent.load_state_dict(payload["agent"])
     optimizer.load_state_dict(payload["optimizer"])
     torch.set_rng_state(payload["rng"]["torch"])
@@ -157,4 +160,18 @@ def load_policy(run_dir: Path, agent) -> None:
     path = Path(run_dir) / POLICY_FILE
     if not path.is_file():
         raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with --resume {run_dir}")
-    agent.load_state_dict(torch.load(path, weights_only=False)["agent"])
+    try:
+        agent.load_state_dict(_load_torch(path, "agent")["agent"])
+    except RuntimeError as exc:  # weights of another network shape
+        raise RunError(f"{path} does not fit this run's networks: {str(exc).splitlines()[0]}") from None
+
+
+def _load_torch(path: Path, *keys: str) -> dict:
+    """A checkpoint or policy file with `keys`; RunError for a file torch cannot read."""
+    try:
+        payload = torch.load(path, weights_only=False)
+    except Exception as exc:  # torch raises assorted errors on a corrupt or foreign file
+        raise RunError(f"{path} cannot be loaded: {exc}") from None
+    if not isinstance(payload, dict) or not set(keys) <= set(payload):
+        raise RunError(f"{path} is not a checkpoint of this project (it lacks {list(keys)})")
+    return payload

@@ -4,7 +4,10 @@
     learn train --resume runs/box_handle
     learn eval --run runs/box_handle --episodes 50 [--mesh part_m.obj [--frame-json frame.json]]
 
-Library errors and bad option values become a one-line message and exit code 2.
+The project's typed errors (an unusable run folder, design, mesh or configuration) become a
+one-line message and exit code 1, as in `fab`; bad options are click's usage errors, exit code 2.
+Any other exception is a bug and keeps its traceback. The training stack (torch) is imported by
+these commands only, so `learn render` and `learn demo` start without it.
 `python -m learn.train_cli train ...` runs the same commands without the `learn` group.
 """
 
@@ -18,16 +21,16 @@ import click
 from learn.design_spaces import DESIGN_SPACES, DesignError
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
-from learn.rollouts import RolloutError
-from learn.runs import RunError
-
-USER_ERRORS = (RunError, DesignError, HandError, ObjectError, RolloutError, ValueError, OSError)
+from learn.train_config import ConfigError
 
 
-class RunFailed(click.ClickException):
-    """A library error shown as one line; exit code 2, like the other `learn` commands."""
+def library_errors() -> tuple[type[Exception], ...]:
+    """The typed errors a user's input can cause, shown as one line (exit code 1)."""
+    from learn.mesh_file import MeshFileError
+    from learn.rollouts import RolloutError  # with torch: only the commands that train or evaluate
+    from learn.runs import RunError
 
-    exit_code = 2
+    return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction")
@@ -54,6 +57,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
     from learn.ppo import train
     from learn.train_config import make_config
 
+    errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
     try:
         if resume is not None:
@@ -69,8 +73,8 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               friction=1.0 if friction is None else friction)
             run_dir = out
         final = train(cfg, run_dir, resume=resume is not None, progress=True)
-    except USER_ERRORS as exc:
-        raise RunFailed(str(exc)) from None
+    except errors as exc:
+        raise click.ClickException(str(exc)) from None
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
                f"{float(final.get('charts/success_rate', 0.0)):.2f}, "
                f"design {final.get('design/params', '{}')}")
@@ -88,15 +92,16 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
 def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
     """Success rate and mean return of the deterministic policy with the learned design."""
     from learn.evaluate import evaluate
-    from learn.mesh_file import MeshFileError, load_frame
+    from learn.mesh_file import load_frame
 
+    errors = library_errors()
     if frame_json is not None and mesh is None:
         raise click.UsageError("--frame-json only applies with --mesh")
     try:
         frame = load_frame(frame_json) if frame_json is not None else None
         result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs)
-    except (*USER_ERRORS, MeshFileError) as exc:
-        raise RunFailed(str(exc)) from None
+    except errors as exc:
+        raise click.ClickException(str(exc)) from None
     click.echo(json.dumps({k: result[k] for k in ("run", "episodes", "success_rate", "mean_return")}))
 
 

@@ -8,7 +8,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 import trimesh
 from fab_helpers import HAS_PRUSA, params
 
@@ -17,8 +16,9 @@ from learn.design_file import write_design
 REPO = Path(__file__).resolve().parent.parent
 
 
-def fab(*args, cwd):
-    env = {**os.environ, "PYTHONPATH": str(REPO)}
+def fab(*args, cwd, path=None):
+    """Run `python -m fab.cli`; `path` replaces PATH (the programs the CLI can find)."""
+    env = {**os.environ, "PYTHONPATH": str(REPO), **({"PATH": str(path)} if path is not None else {})}
     return subprocess.run(
         [sys.executable, "-m", "fab.cli", *map(str, args)],
         cwd=cwd,
@@ -76,9 +76,34 @@ def test_check_rejects_a_non_manifold_stl(tmp_path):
     assert done.returncode == 1 and "does not exist" in done.stderr
 
 
-@pytest.mark.skipif(HAS_PRUSA, reason="only meaningful where PrusaSlicer is absent")
 def test_slice_without_prusaslicer_says_how_to_install(tmp_path):
     write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
     assert fab("export", "--run", "runs/r", "--out", "printouts", "--no-verify", cwd=tmp_path).returncode == 0
-    done = fab("slice", "printouts/r", cwd=tmp_path)
-    assert done.returncode == 1 and "apt-get install prusa-slicer" in done.stderr
+    before = {p.name: p.read_bytes() for p in (tmp_path / "printouts" / "r").iterdir() if p.is_file()}
+    no_programs = tmp_path / "empty_path"
+    no_programs.mkdir()
+    done = fab("slice", "printouts/r", cwd=tmp_path, path=no_programs)  # PrusaSlicer cannot be found
+    assert done.returncode == 1 and "apt-get install prusa-slicer" in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr
+    after = {p.name: p.read_bytes() for p in (tmp_path / "printouts" / "r").iterdir() if p.is_file()}
+    assert after == before  # no G-code, report.json untouched
+
+
+def test_export_of_a_design_that_is_not_text_fails_cleanly(tmp_path):
+    run = tmp_path / "runs" / "r"
+    run.mkdir(parents=True)
+    (run / "design.json").write_bytes(b"\xff\xfe\x00\x81 not a design")
+    done = fab("export", "--run", "runs/r", "--out", "printouts", "--no-verify", cwd=tmp_path)
+    assert done.returncode == 1 and "error: runs/r/design.json is not UTF-8 text" in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr and "nothing was written" in done.stderr
+    assert not (tmp_path / "printouts").exists()
+
+
+def test_export_into_a_file_fails_cleanly(tmp_path):
+    write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
+    (tmp_path / "printouts").write_text("a file, not a folder")
+    done = fab("export", "--run", "runs/r", "--out", "printouts", "--no-verify", cwd=tmp_path)
+    assert done.returncode == 1 and "is a file" in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr
+    assert (tmp_path / "printouts").read_text() == "a file, not a folder"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["printouts", "runs"]

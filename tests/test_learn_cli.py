@@ -1,27 +1,59 @@
+"""The real `learn` CLI in a subprocess: render and demo, their errors, and what they import."""
+
 import subprocess
 import sys
 
+import numpy as np
 from PIL import Image
+
+from learn.adapted_urdf import ADAPTATION_RGBA
+
+NO_TORCH = ("import sys; from learn.cli import main; main(sys.argv[1:], standalone_mode=False); "
+            "assert 'torch' not in sys.modules, 'torch was imported'")
 
 
 def run(*args, cwd):
     return subprocess.run([sys.executable, "-m", "learn.cli", *args], cwd=cwd, capture_output=True, text=True)
 
 
-def test_render_writes_a_png(tmp_path):
+def adaptation_pixels(path) -> int:
+    """Pixels near the adaptation's colour (its shaded sides are darker than the colour itself)."""
+    rgb = np.asarray(Image.open(path).convert("RGB"), dtype=float) / 255.0
+    return int((np.linalg.norm(rgb - np.asarray(ADAPTATION_RGBA[:3]), axis=2) < 0.3).sum())
+
+
+def test_render_shows_the_adaptation(tmp_path):
     out = tmp_path / "box.png"
-    result = run("render", "--task", "box", "--design", "handle", "--params", "[0.2, -0.4]", "--out", str(out),
+    result = run("render", "--task", "box", "--design", "handle", "--params", "[0.8, 0.8]", "--out", str(out),
                  cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert Image.open(out).size == (640, 480)
+    assert adaptation_pixels(out) > 500
+    bare = tmp_path / "bare.png"
+    result = run("render", "--task", "box", "--design", "none", "--out", str(bare), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert adaptation_pixels(bare) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bare.png", "box.png"]  # no temporary left
 
 
 def test_render_refuses_a_wrong_design_vector_and_writes_nothing(tmp_path):
     out = tmp_path / "bad.png"
     result = run("render", "--task", "drawer", "--design", "mesh", "--params", "[1, 2]", "--out", str(out),
                  cwd=tmp_path)
-    assert result.returncode == 2 and "takes 37 values" in result.stderr
-    assert not out.exists()
+    assert result.returncode == 1 and "takes 37 values" in result.stderr
+    assert "Traceback" not in result.stderr and not out.exists()
     result = run("render", "--design", "handle", "--params", "[NaN, 0]", "--out", str(out), cwd=tmp_path)
-    assert result.returncode == 2 and "NaN" in result.stderr
+    assert result.returncode == 1 and "NaN" in result.stderr
     assert not out.exists()
+    result = run("render", "--design", "knob", "--out", str(out), cwd=tmp_path)
+    assert result.returncode == 2 and "Invalid value" in result.stderr  # a usage error
+    assert not out.exists()
+
+
+def test_render_and_demo_do_not_import_torch(tmp_path):
+    for args in (["render", "--task", "drawer", "--design", "primitive", "--out", str(tmp_path / "a.png")],
+                 ["demo", "--task", "drawer", "--episodes", "1"]):
+        done = subprocess.run([sys.executable, "-c", NO_TORCH, *args], cwd=tmp_path, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr[-2000:]
+    listed = run("--help", cwd=tmp_path)
+    assert "train" in listed.stdout and "eval" in listed.stdout

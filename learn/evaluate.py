@@ -62,7 +62,8 @@ def learned_design_action(run_dir: Path, cfg: TrainConfig) -> np.ndarray:
 
 def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame: Frame | None = None,
              num_envs: int | None = None, processes: bool = True) -> dict:
-    """Success rate and mean return of the deterministic policy.
+    """Success rate and mean return of the deterministic policy, and each episode's success and return
+    (episode i starts from seed derive_seed(run seed, STREAM_EVAL, i)).
 
     Writes eval.json, or eval_mesh_<stem>.json for an external mesh.
     """
@@ -86,10 +87,12 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
     with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
         records = pool.run(agent.control, jobs)
     returns = np.array([r.rewards.sum() for r in records], dtype=float)
+    successes = [bool(r.success) for r in records]
     result = {
         "format": EVAL_FORMAT, "run": run_dir.name, "episodes": episodes,
-        "success_rate": float(np.mean([r.success for r in records])),
+        "success_rate": float(np.mean(successes)),
         "mean_return": float(returns.mean()), "std_return": float(returns.std()),
+        "episode_successes": successes, "episode_returns": returns.tolist(),
         "mean_length": float(np.mean([len(r.rewards) for r in records])),
         "design_action": action.tolist(), "design": records[0].design,
         "adaptation": "learned" if mesh is None else {

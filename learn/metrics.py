@@ -1,9 +1,14 @@
 """A run's training record: `metrics.csv` (one row per iteration) and its plot `curve.png`.
 
 Columns, CleanRL-style namespaces: iteration, env_steps, episodes; `charts/` (episode return,
-success rate, holding rate, episode length, control std); `design/` (the deterministic design: its
-action and parameters, std of the design Gaussian, refused designs); `losses/`; `time/` (steps per
-second, wall time in seconds: the only columns that differ between two runs of one seed).
+success rate, holding rate, episode length, control std); `design/` (the deterministic design, std
+of the design Gaussian, refused designs); `losses/`; `time/` (steps per second, wall time in
+seconds: the only columns that differ between two runs of one seed).
+
+The design is one column per parameter, named as in `design.json` with its unit: `design/width_m`,
+`design/length_m` and `design/shape` (cylinder | cuboid) for primitives, `design/r_major_m` and
+`design/r_minor_m` for handles, `design/scale_m` and `design/deltas_<vertex>_<x|y|z>` for meshes
+(none for the `none` space); `design/action` is the normalised vector as a JSON list.
 """
 
 from __future__ import annotations
@@ -13,8 +18,23 @@ import io
 from pathlib import Path
 
 from learn.atomic_files import replace_into, write_text_atomic
+from learn.design_spaces import Params, params_to_json
 
 METRICS_FILE, CURVE_FILE = "metrics.csv", "curve.png"
+
+
+def design_columns(params: Params) -> dict:
+    """The design's parameters as metrics columns, one value each (see the module docstring)."""
+    columns = {}
+    for key, value in params_to_json(params).items():
+        if key == "space":
+            continue
+        if key == "deltas":
+            for i, row in enumerate(value):
+                columns.update({f"design/deltas_{i:02d}_{axis}": float(v) for axis, v in zip("xyz", row, strict=True)})
+        else:
+            columns[f"design/{key}"] = value if isinstance(value, str) else float(value)
+    return columns
 
 
 def write_metrics(run_dir: Path, rows: list[dict]) -> Path:

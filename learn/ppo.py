@@ -40,9 +40,9 @@ from torch import nn
 from learn import runs
 from learn.agent import Agent
 from learn.design_file import write_design
-from learn.design_spaces import Params, get_design_space, params_to_json
+from learn.design_spaces import Params, get_design_space
 from learn.envs import AdaptationEnv
-from learn.metrics import plot_curve, write_metrics
+from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
@@ -269,7 +269,7 @@ def metrics_row(agent: Agent, cfg: TrainConfig, state: TrainState, records: list
         "charts/holding_rate": float(np.mean([r.held for r in records])),
         "charts/episode_length": float(np.mean([len(r.rewards) for r in records])),
         "design/action": json.dumps([round(float(a), 6) for a in action]),
-        "design/params": json.dumps(params_to_json(params), sort_keys=True),
+        **design_columns(params),
         "design/std": agent.design.log_std.exp().mean().item() if agent.learns_design else 0.0,
         "design/refused": int(sum(r.design_error is not None for r in records)),
         "charts/control_std": agent.control.log_std.exp().mean().item(),

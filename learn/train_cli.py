@@ -75,9 +75,11 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
         final = train(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
+    design = {k.removeprefix("design/"): v for k, v in final.items()
+              if k.startswith("design/") and k not in ("design/action", "design/std", "design/refused")}
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
                f"{float(final.get('charts/success_rate', 0.0)):.2f}, "
-               f"design {final.get('design/params', '{}')}")
+               f"design {json.dumps(design) if design else 'none'}")
 
 
 @click.command("eval")

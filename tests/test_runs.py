@@ -12,13 +12,17 @@ import pytest
 from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 
 from learn import runs
+from learn.agent import Agent
 from learn.design_file import design_from_json, design_to_json, load_design
 from learn.design_spaces import get_design_space, params_from_json
+from learn.envs import AdaptationEnv
 from learn.evaluate import evaluate
 from learn.geometry import build_mesh
 from learn.mesh_file import MeshFileError
 from learn.metrics import read_metrics
 from learn.objects import load_object
+from learn.rollouts import EpisodeJob, run_episode
+from learn.seeds import STREAM_EVAL, derive_seed
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -35,8 +39,10 @@ def test_run_folder_holds_every_artefact(tiny_run):  # noqa: F811
     saved = runs.list_checkpoints(run_dir)
     assert saved[-1][0] == int(rows[-1]["env_steps"])
     assert saved[-1][1].name == f"ckpt_{saved[-1][0]:09d}.pt"
-    wanted = {"env_steps", "charts/episode_return", "charts/success_rate", "design/action", "design/params"}
-    assert wanted <= set(rows[0])
+    wanted = {"env_steps", "charts/episode_return", "charts/success_rate", "design/action", "design/r_major_m",
+              "design/r_minor_m"}
+    assert wanted <= set(rows[0]) and not [k for k in rows[0] if k.startswith("design/params")]
+    assert all(float(r["design/r_minor_m"]) > 0 for r in rows)  # numbers, not JSON
     assert not [p for p in run_dir.iterdir() if ".tmp" in p.name]
 
 
@@ -47,7 +53,9 @@ def test_design_json_validates_and_round_trips(tiny_run):  # noqa: F811
     spec = load_object("box")
     assert data["attach_link"] == spec.attach_link
     assert data["attach_frame"]["xyz_m"] == list(spec.attach_xyz_m)
-    assert data["params"] == json.loads(read_metrics(run_dir)[-1]["design/params"])
+    last = read_metrics(run_dir)[-1]
+    assert {k: float(last[f"design/{k}"]) for k in ("r_major_m", "r_minor_m")} == {
+        k: v for k, v in data["params"].items() if k != "space"}
     assert get_design_space("handle").decode(data["action"]).params == params_from_json(data["params"])
     again = design_to_json(design.task, design.hand, design.params, design.action)
     assert again == data and design_from_json(again) == design
@@ -63,11 +71,24 @@ def test_config_loading_rejects_unknown_keys(tiny_run, tmp_path):  # noqa: F811
 
 
 def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811
-    run_dir, _ = tiny_run
+    run_dir, cfg = tiny_run
     a = evaluate(run_dir, episodes=2, processes=False)
     b = json.loads((run_dir / "eval.json").read_text())
-    assert a == b and 0.0 <= a["success_rate"] <= 1.0 and a["adaptation"] == "learned"
-    assert evaluate(run_dir, episodes=2, processes=False)["mean_return"] == a["mean_return"]
+    assert a == b and a["adaptation"] == "learned" and a["episodes"] == 2
+    assert len(a["episode_successes"]) == len(a["episode_returns"]) == 2
+    assert a["success_rate"] == np.mean(a["episode_successes"])
+    assert a["mean_return"] == pytest.approx(np.mean(a["episode_returns"]), rel=1e-12)
+    again = evaluate(run_dir, episodes=2, processes=False)
+    assert {k: v for k, v in again.items() if k != "wall_s"} == {k: v for k, v in a.items() if k != "wall_s"}
+    # Episode 0 by hand: the final policy, deterministic, on the learned design, from the evaluation seed.
+    env = AdaptationEnv(cfg.env)
+    agent = Agent(cfg, env.obs_dim)
+    runs.load_policy(run_dir, agent)
+    job = EpisodeJob(np.asarray(load_design(run_dir).action), derive_seed(cfg.seed, STREAM_EVAL, 0), 0, True)
+    record = run_episode(env, agent.control, job)
+    env.close()
+    assert float(record.rewards.sum()) == a["episode_returns"][0]
+    assert record.success == a["episode_successes"][0]
 
 
 def test_eval_accepts_an_external_adaptation_mesh(tiny_run, tmp_path):  # noqa: F811
@@ -95,10 +116,18 @@ def test_cli_refuses_bad_input_and_overwrites_nothing(tiny_run, tmp_path):  # no
     empty = tmp_path / "empty"
     empty.mkdir()
     result = cli("train", "--resume", str(empty), cwd=tmp_path)
-    assert result.returncode == 2 and "config.json is missing" in result.stderr
+    assert result.returncode == 1 and "config.json is missing" in result.stderr
+    slippery = tmp_path / "slippery"
+    slippery.mkdir()
+    data = json.loads((run_dir / "config.json").read_text())
+    data["env"]["friction"] = 9.0  # outside EnvConfig's range: a typed ConfigError, not a traceback
+    (slippery / "config.json").write_text(json.dumps(data))
+    result = cli("train", "--resume", str(slippery), cwd=tmp_path)
+    assert result.returncode == 1 and "friction must be in [0, 5]" in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr
     before = {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()}
     result = cli("train", "--task", "drawer", "--design", "primitive", "--out", str(run_dir), cwd=tmp_path)
-    assert result.returncode == 2 and "different run" in result.stderr
+    assert result.returncode == 1 and "different run" in result.stderr and "Traceback" not in result.stderr
     assert {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()} == before
 
 

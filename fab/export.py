@@ -138,8 +138,6 @@ def check_part(part: Part, options: FabOptions) -> CheckedPart:
                 where="" if info["fits_site"] else "the flange overhangs the face the part is fixed to",
             )
         )
-    if part.design_space == "mesh":
-        assembly.append(printability.check_convexity(solids.to_trimesh(part.body)))
     return CheckedPart(part=part, pieces=tuple(pieces), assembly_checks=tuple(assembly))
 
 

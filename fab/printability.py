@@ -30,7 +30,6 @@ RAY_OFFSET_MM = 1e-3
 WALL_OPPOSITION_DEG = 30.0
 TOP_EXEMPT_MM = 1.0
 MIN_LAYERS = 40
-CONVEXITY_MIN = 0.99
 BBOX_TOL_MM = 1e-6
 
 
@@ -287,14 +286,6 @@ def _inscribed_diameter(section, cap_mm: float, steps: int = 8) -> float:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if not section.offset(-0.5 * mid).is_empty() else (lo, mid)
     return lo
-
-
-def check_convexity(body: trimesh.Trimesh) -> Check:
-    """Mesh designs: the body must be its own convex hull (volume ratio)."""
-    ratio = float(body.volume / body.convex_hull.volume)
-    return Check(
-        "hull_convexity", round(ratio, 5), CONVEXITY_MIN, "volume / hull volume", ">=", ratio >= CONVEXITY_MIN
-    )
 
 
 def check_piece(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from fab_helpers import SPACES, TASKS, params
@@ -19,8 +21,9 @@ from learn.design_spaces import NoneParams, get_design_space
 from learn.objects import load_object
 
 TOL_MM = 0.05
-# What a failing design may fail on: each is a named check or a named mount error.
-KNOWN_FAILURES = {"fits_site", "min_wall", "min_feature", "build_volume", "one_shell", "hull_convexity"}
+# The one way a design of the spaces' ranges fails with the default options: a mesh hull on the box
+# lid whose flange is wider than the lid (70 mm across). Every other design builds and passes.
+KNOWN_FAILURES = {("box", "mesh"): {"fits_site"}}
 
 
 def _part(task, space, point, clearance_mm=0.3):
@@ -102,20 +105,44 @@ def test_none_space_has_nothing_to_print():
         build_part(NoneParams(), site_to_mm(load_object("box").site), 0.3, 0.8)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(task=st.sampled_from(TASKS), space=st.sampled_from(SPACES), seed=st.integers(0, 2**31 - 1))
-def test_random_designs_pass_or_fail_with_a_named_reason(task, space, seed):
+def _failures(task, space, a) -> set[str]:
+    """Names of the failed error checks of the design `a` (CadError and MountError propagate)."""
     ds = get_design_space(space)
-    a = np.random.default_rng(seed).uniform(-1, 1, ds.dim)
     design = Design(task, "panda", space, tuple(a), ds.decode(a).params, load_object(task))
-    try:
-        checked, _ = build_and_check(design, FabOptions())
-    except CadError as exc:  # includes MountError: a named reason
-        assert str(exc)
-        return
+    checked, _ = build_and_check(design, FabOptions())
     if checked.passed:
         for piece in checked.pieces:
             assert piece.mesh_mm.is_volume
-            assert piece.mesh_mm.bounds[0][2] == pytest.approx(0.0, abs=1e-4)
-    else:
-        assert {c.name for _, c in checked.failures()} <= KNOWN_FAILURES
+            assert piece.mesh_mm.bounds[0][2] == pytest.approx(0.0, abs=1e-4)  # on the bed
+    return {c.name for _, c in checked.failures()}
+
+
+def _grid(space):
+    """Corners, centre and mid-range points of the design space."""
+    dim = get_design_space(space).dim
+    if space == "mesh":
+        rng = np.random.default_rng(0)
+        return [np.zeros(dim), -np.ones(dim), -0.5 * np.ones(dim), *rng.uniform(-0.5, 0.5, (4, dim))]
+    values = (-1.0, 0.0, 1.0) if dim == 3 else (-1.0, -0.5, 0.0, 0.5, 1.0)
+    points = [np.array(a) for a in itertools.product(values, repeat=dim)]
+    return points + [np.array(a) for a in itertools.product((-0.5, 0.5), repeat=dim)] if dim == 3 else points
+
+
+@pytest.mark.parametrize("space", SPACES)
+@pytest.mark.parametrize("task", TASKS)
+def test_designs_across_the_space_pass_every_check(task, space):
+    for a in _grid(space):
+        assert _failures(task, space, a) == set(), (task, space, a.tolist())
+
+
+@pytest.mark.parametrize("point", [1.0, 0.5])
+def test_a_wide_mesh_hull_on_the_box_lid_fails_on_the_flange_only(point):
+    assert _failures("box", "mesh", point * np.ones(get_design_space("mesh").dim)) == {"fits_site"}
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(task=st.sampled_from(TASKS), space=st.sampled_from(SPACES), seed=st.integers(0, 2**31 - 1))
+def test_random_designs_pass_or_fail_only_as_known(task, space, seed):
+    a = np.random.default_rng(seed).uniform(-1, 1, get_design_space(space).dim)
+    failures = _failures(task, space, a)
+    assert failures in (set(), KNOWN_FAILURES.get((task, space), set())), (task, space, failures)

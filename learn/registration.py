@@ -1,0 +1,50 @@
+"""Gymnasium ids of the paper's six environments: `RobotAdaptations/<Task>-<Hand>-v0`.
+
+    import gymnasium as gym
+    import learn.registration  # registers the ids (or: gym.make("learn.registration:RobotAdaptations/..."))
+
+    env = gym.make("RobotAdaptations/Box-Panda-v0", design_space="handle", friction=0.3)
+
+Tasks Bucket, Drawer, Box; hands Panda, Barrett. The id fixes the task and the hand; every other
+`EnvConfig` field (design_space, friction, init_noise_m, control_steps, episode_s, physics) and
+`render_mode` are keyword arguments of `gym.make`. The environment ends its own episodes (one design
+step and 40 control steps), so the ids set no step limit.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import gymnasium as gym
+
+from learn.envs import AdaptationEnv, EnvConfig
+from learn.hands import HANDS
+from learn.objects import TASKS
+from learn.train_config import ConfigError, validate_env_config
+
+NAMESPACE = "RobotAdaptations"
+VERSION = 0
+ENV_IDS: dict[str, tuple[str, str]] = {
+    f"{NAMESPACE}/{task.capitalize()}-{hand.capitalize()}-v{VERSION}": (task, hand) for task in TASKS for hand in HANDS
+}
+
+
+def make_env(task: str, hand: str, render_mode: str | None = None, **config) -> AdaptationEnv:
+    """The entry point of the ids: an `AdaptationEnv` of `EnvConfig(task, hand, **config)`."""
+    fields = {f.name for f in dataclasses.fields(EnvConfig)} - {"task", "hand"}
+    unknown = sorted(set(config) - fields)
+    if unknown:
+        raise ConfigError(f"unknown environment options {unknown}; the options are {sorted(fields)}")
+    env_config = EnvConfig(task=task, hand=hand, **config)
+    validate_env_config(env_config)
+    return AdaptationEnv(env_config, render_mode=render_mode)
+
+
+def register_envs() -> None:
+    """Register the six ids (again: a no-op)."""
+    for env_id, (task, hand) in ENV_IDS.items():
+        if env_id not in gym.registry:
+            gym.register(id=env_id, entry_point=make_env, kwargs={"task": task, "hand": hand})
+
+
+register_envs()

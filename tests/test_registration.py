@@ -1,0 +1,48 @@
+"""The six Gymnasium ids: gym.make with EnvConfig options as keyword arguments."""
+
+from __future__ import annotations
+
+import copy
+import pickle
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from learn.envs import EnvConfig
+from learn.registration import ENV_IDS
+from learn.train_config import ConfigError
+
+IDS = ["RobotAdaptations/Bucket-Panda-v0", "RobotAdaptations/Bucket-Barrett-v0", "RobotAdaptations/Drawer-Panda-v0",
+       "RobotAdaptations/Drawer-Barrett-v0", "RobotAdaptations/Box-Panda-v0", "RobotAdaptations/Box-Barrett-v0"]
+
+
+def test_the_six_ids_are_registered():
+    assert sorted(ENV_IDS) == sorted(IDS)
+    assert all(env_id in gym.registry for env_id in IDS)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_make_reset_step_and_the_config_round_trips(env_id):
+    env = gym.make(env_id, design_space="primitive", friction=0.3)
+    task, hand = ENV_IDS[env_id]
+    config = env.unwrapped.config
+    assert config == EnvConfig(task=task, hand=hand, design_space="primitive", friction=0.3)
+    obs, _ = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step({"design": np.zeros(3), "control": np.zeros(7)})
+    assert obs.shape == env.observation_space.shape and info["design"]["space"] == "primitive"
+    obs, reward, terminated, truncated, info = env.step({"design": np.zeros(3), "control": np.zeros(7)})
+    assert np.isfinite(reward) and not terminated and not truncated
+    env.close()
+    assert pickle.loads(pickle.dumps(config)) == config and copy.deepcopy(config) == config
+    spec = pickle.loads(pickle.dumps(env.spec))  # the recipe, not the simulator
+    again = gym.make(spec)
+    assert again.unwrapped.config == config
+    again.close()
+
+
+def test_unknown_and_out_of_range_options_are_refused():
+    with pytest.raises(ConfigError, match="unknown environment options"):
+        gym.make("RobotAdaptations/Box-Panda-v0", desing_space="handle")
+    with pytest.raises(ConfigError, match="friction"):
+        gym.make("RobotAdaptations/Box-Panda-v0", friction=9.0)

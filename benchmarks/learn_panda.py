@@ -19,8 +19,11 @@ import platform
 from pathlib import Path
 
 from learn import runs
+from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluate
-from learn.ppo import make_config, train
+from learn.metrics import read_metrics
+from learn.ppo import train
+from learn.train_config import make_config
 
 RUNS = [("box", "handle"), ("drawer", "primitive"), ("bucket", "primitive"),
         ("box", "none"), ("drawer", "none"), ("bucket", "none")]
@@ -56,7 +59,7 @@ def main() -> None:
                           num_envs=args.num_envs)
         run_dir = args.out / name
         train_or_resume(cfg, run_dir)
-        metrics = runs.read_metrics(run_dir)
+        metrics = read_metrics(run_dir)
         result = evaluate(run_dir, args.episodes, num_envs=args.num_envs)
         rows.append({"run": f"Panda-{task.capitalize()}-{design}", "env_steps": int(metrics[-1]["env_steps"]),
                      "train_minutes": float(metrics[-1]["time/wall_s"]) / 60.0,
@@ -74,7 +77,7 @@ def main() -> None:
         print(f"{row['run']:<26}{row['env_steps']:>9}{row['train_minutes']:>11.1f}{row['eval_success']:>14.2f}"
               f"{row['eval_return']:>13.1f}  {verdict}")
     summary = {"preset": args.preset, "seed": args.seed, "rows": rows}
-    runs.write_json_atomic(args.out / "summary.json", summary)
+    write_json_atomic(args.out / "summary.json", summary)
 
 
 if __name__ == "__main__":

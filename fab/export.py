@@ -138,8 +138,6 @@ def check_part(part: Part, options: FabOptions) -> CheckedPart:
                 where="" if info["fits_site"] else "the flange overhangs the face the part is fixed to",
             )
         )
-    if part.design_space == "mesh":
-        assembly.append(printability.check_convexity(solids.to_trimesh(part.body)))
     return CheckedPart(part=part, pieces=tuple(pieces), assembly_checks=tuple(assembly))
 
 
@@ -205,7 +203,7 @@ def write_simulation(
     """`folder/sim/`: the adapted URDF with the part's collision pieces, mass and inertia, its meshes,
     and the part in metres. Verification writes perturbed parts the same way into scratch folders."""
     mesh_m = sim_mesh(part)
-    parts = urdf.coacd_parts(mesh_m) if use_coacd else urdf.exact_parts(part.convex_pieces)
+    parts = urdf.coacd_parts(mesh_m) if use_coacd else part.collision_parts_m
     (folder / SIM_DIR).mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(folder / SIM_MESH_FILE, trimesh.exchange.stl.export_stl(mesh_m))
     fraction = urdf.effective_solid_fraction(

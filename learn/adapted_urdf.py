@@ -20,8 +20,9 @@ import numpy as np
 import trimesh
 import yourdfpy
 
+from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.geometry import ConvexPart
-from learn.objects import ObjectSpec
+from learn.objects import ObjectSpec, pose_matrix
 
 ADAPTATION_LINK = "adaptation"
 ADAPTATION_JOINT = "adaptation_mount"
@@ -47,31 +48,32 @@ class Adaptation:
         return np.asarray(mesh.center_mass), np.asarray(mesh.moment_inertia)
 
 
-def _pose(xyz, rpy) -> np.ndarray:
-    transform = trimesh.transformations.euler_matrix(*rpy)
-    transform[:3, 3] = xyz
-    return transform
-
-
 def _write_mesh(mesh: trimesh.Trimesh, folder: Path, stem: str) -> Path:
     """Write an OBJ named by its content hash (PyBullet caches meshes by file name)."""
-    data = trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_texture=False)
+    data = obj_text(mesh)
     digest = hashlib.sha1(data.encode()).hexdigest()[:16]
     path = folder / f"{stem}_{digest}.obj"
     if not path.exists():
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(data)
-        tmp.replace(path)
+        write_text_atomic(path, data)
     return path
+
+
+def obj_text(mesh: trimesh.Trimesh) -> str:
+    """The OBJ text trimesh's exporter writes (vertices and faces only), about three times faster:
+    environments write one per design, and a handle's body has a few thousand faces."""
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64) + 1
+    return ("# https://github.com/mikedh/trimesh\n" + ("v %.8f %.8f %.8f\n" * len(vertices)) % tuple(vertices.ravel())
+            + ("f %d %d %d\n" * len(faces)) % tuple(faces.ravel()) + "\n")
 
 
 def _collision(part: ConvexPart, index: int, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Collision:
     if part.kind == "box":
         geometry = yourdfpy.Geometry(box=yourdfpy.Box(size=np.asarray(part.size_m)))
-        origin = _pose(part.xyz_m, part.rpy_rad)
+        origin = pose_matrix(part.xyz_m, part.rpy_rad)
     elif part.kind == "cylinder":
         geometry = yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(radius=part.size_m[0], length=part.size_m[1]))
-        origin = _pose(part.xyz_m, part.rpy_rad)
+        origin = pose_matrix(part.xyz_m, part.rpy_rad)
     else:
         hull = trimesh.Trimesh(vertices=part.vertices_m).convex_hull
         path = _write_mesh(hull, mesh_dir, f"hull{index}")
@@ -97,7 +99,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
         visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
         link = yourdfpy.Link(
             name=ADAPTATION_LINK,
-            inertial=yourdfpy.Inertial(origin=_pose(com, (0, 0, 0)), mass=adaptation.mass_kg(), inertia=inertia),
+            inertial=yourdfpy.Inertial(origin=pose_matrix(com, (0, 0, 0)), mass=adaptation.mass_kg(), inertia=inertia),
             visuals=[yourdfpy.Visual(
                 name="adaptation_visual",
                 geometry=yourdfpy.Geometry(mesh=yourdfpy.Mesh(filename=os.path.relpath(visual_path, urdf_dir))),
@@ -112,10 +114,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
         ))
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_bytes(_origins_first(text))
-    tmp.replace(out_path)
-    return out_path
+    return write_bytes_atomic(out_path, _origins_first(text))
 
 
 def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -> Path:
@@ -137,11 +136,7 @@ def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -
                 mesh.filename = os.path.relpath(absolute, out_path.parent.resolve())
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_bytes(_origins_first(text))
-    tmp.replace(out_path)
-    return out_path
+    return write_bytes_atomic(out_path, _origins_first(text))
 
 
 @functools.lru_cache(maxsize=8)

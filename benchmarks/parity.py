@@ -24,7 +24,8 @@ from fab.export import export_run
 from fab.handoff import verify_export
 from fab.verify import VerifyOptions
 from learn import runs
-from learn.ppo import make_config, train
+from learn.ppo import train
+from learn.train_config import make_config
 
 DEFAULT_NAMES = ("box_handle", "drawer_primitive", "bucket_primitive", "box_mesh")
 

@@ -43,7 +43,7 @@ from learn.design_spaces import DesignError
 from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
 from learn.hands import HandCommand
 from learn.objects import pose_matrix
-from learn.rollouts import derive_seed
+from learn.seeds import STREAM_VERIFY, derive_seed
 
 from .cad import build_part
 from .errors import CadError, FabError
@@ -51,7 +51,6 @@ from .export import REPORT_FILE, SIM_MESH_FILE, URDF_FILE, load_stl_bytes, write
 from .options import FabOptions, get_printer
 from .units import m_to_mm, site_to_mm
 
-STREAM_VERIFY = 1001  # evaluation seeds of verification: disjoint from training's streams and learn eval's
 PARITY_PICTURE_FILE = "parity.png"
 
 
@@ -289,7 +288,7 @@ def read_report(folder: Path) -> dict:
 
 def load_run(run_dir: Path, report: dict) -> VerifiedRun:
     """The trained run, checked to be the one the export came from."""
-    from learn.ppo import Agent
+    from learn.agent import Agent
 
     run_dir = Path(run_dir)
     try:

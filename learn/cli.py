@@ -118,7 +118,7 @@ def plot(results, out):
     try:
         written = plot_results(results, out)
     except (PlotError, OSError, KeyError) as exc:
-        _fail(f"cannot plot {results}: {exc}")
+        raise click.ClickException(f"cannot plot {results}: {exc}") from None
     for name, path in written.items():
         click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")
 

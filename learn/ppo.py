@@ -46,10 +46,7 @@ from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
-from learn.train_config import PPOConfig, TrainConfig, make_config  # noqa: F401 (make_config: see below)
-
-# `from learn.ppo import make_config, train` (benchmarks/parity.py) and `from learn.ppo import Agent`
-# (fab.verify) stay valid; new code imports them from learn.train_config and learn.agent.
+from learn.train_config import PPOConfig, TrainConfig
 
 log = logging.getLogger(__name__)
 

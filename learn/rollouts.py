@@ -22,7 +22,6 @@ import torch
 from learn.agent import CONTROL_DIM, ControlPolicy, NetSpec
 from learn.design_spaces import DesignError
 from learn.envs import AdaptationEnv, EnvConfig
-from learn.seeds import derive_seed  # noqa: F401 (fab.verify imports it from here)
 
 
 class RolloutError(RuntimeError):

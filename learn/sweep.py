@@ -37,6 +37,7 @@ from learn import runs
 from learn.atomic_files import write_text_atomic
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
+from learn.metrics import read_metrics
 from learn.objects import TASKS
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
@@ -118,7 +119,8 @@ def load_spec(path: Path) -> SweepSpec:
 def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
     from learn.evaluate import evaluate
-    from learn.ppo import make_config, train
+    from learn.ppo import train
+    from learn.train_config import make_config
 
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
@@ -137,7 +139,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
 
 
 def summary_row(cell: Cell, run_dir: Path, result: dict) -> dict:
-    metrics = runs.read_metrics(run_dir)
+    metrics = read_metrics(run_dir)
     success = [float(r["charts/success_rate"]) for r in metrics]
     reached = next((int(r["env_steps"]) for r in metrics if float(r["charts/success_rate"]) >= SUCCESS_MARK), None)
     return {"run": cell.name, "task": cell.task, "hand": cell.hand, "design": cell.design, "method": cell.method,

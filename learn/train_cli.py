@@ -131,8 +131,8 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address):
                 click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
             return
         rows = run_sweep(spec, out, report=click.echo, backend=backend, jobs=jobs, address=address)
-    except (*USER_ERRORS, SweepError) as exc:
-        raise RunFailed(str(exc)) from None
+    except (*library_errors(), SweepError) as exc:
+        raise click.ClickException(str(exc)) from None
     click.echo(f"{len(rows)} runs; summary: {out / 'summary.csv'}")
 
 

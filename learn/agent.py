@@ -116,7 +116,10 @@ class DesignPolicy(nn.Module):
 
 
 class Agent(nn.Module):
-    """The control actor-critic and, for method "ours" with a design space, the design Gaussian."""
+    """The control actor-critic and, for method "ours" with a design space, the design Gaussian.
+
+    "random" keeps one uniform design drawn from the seed; "control-up" draws a new uniform design
+    for every episode (a universal control policy; its `design_mean` is the space's centre)."""
 
     def __init__(self, cfg: TrainConfig, obs_dim: int):
         super().__init__()
@@ -125,6 +128,9 @@ class Agent(nn.Module):
         self.control = ControlPolicy(self.spec)
         dim = get_design_space(cfg.env.design_space).dim
         self.learns_design = cfg.method == "ours" and dim > 0
+        # Control UP (the paper's universal policy): a new uniform design every episode, none learned.
+        self.universal = cfg.method == "control-up" and dim > 0
+        self.design_dim = dim
         self.design = DesignPolicy(dim, cfg.ppo.design_init_std) if self.learns_design else None
         fixed = np.zeros(max(dim, 1))
         if cfg.method == "random" and dim > 0:
@@ -140,6 +146,9 @@ class Agent(nn.Module):
     def sample_designs(self, n: int, generator: torch.Generator) -> tuple[np.ndarray, np.ndarray]:
         if self.learns_design:
             return self.design.sample(n, generator)
+        if self.universal:
+            uniform = 2.0 * torch.rand((n, self.design_dim), generator=generator, dtype=torch.float64) - 1.0
+            return uniform.numpy(), np.zeros(n)
         return np.repeat(self.fixed_design.numpy()[None], n, axis=0), np.zeros(n)
 
     def make_optimizer(self, cfg: PPOConfig) -> torch.optim.Adam:

@@ -60,6 +60,15 @@ def learned_design_action(run_dir: Path, cfg: TrainConfig) -> np.ndarray:
     return np.asarray(design.action, dtype=float)
 
 
+def evaluation_designs(cfg: TrainConfig, action: np.ndarray, episodes: int) -> np.ndarray:
+    """(episodes, max(d, 1)) design actions: the learned one for every episode, or for a universal
+    (control-up) policy a uniform design per episode from the evaluation stream, as it was trained."""
+    if cfg.method == "control-up" and action.size:
+        rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_EVAL, episodes, action.size))
+        return rng.uniform(-1.0, 1.0, (episodes, action.size))
+    return np.repeat((np.zeros(1) if action.size == 0 else action)[None], episodes, axis=0)
+
+
 def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame: Frame | None = None,
              num_envs: int | None = None, processes: bool = True) -> dict:
     """Success rate and mean return of the deterministic policy, and each episode's success and return
@@ -81,8 +90,8 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
     agent = Agent(cfg, obs_dim)
     runs.load_policy(run_dir, agent)
     action = learned_design_action(run_dir, cfg)
-    design = np.zeros(1) if action.size == 0 else action
-    jobs = [EpisodeJob(design, derive_seed(cfg.seed, STREAM_EVAL, i), 0, True) for i in range(episodes)]
+    designs = evaluation_designs(cfg, action, episodes)
+    jobs = [EpisodeJob(designs[i], derive_seed(cfg.seed, STREAM_EVAL, i), 0, True) for i in range(episodes)]
     t0 = time.time()
     with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
         records = pool.run(agent.control, jobs)
@@ -95,6 +104,7 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
         "episode_successes": successes, "episode_returns": returns.tolist(),
         "mean_length": float(np.mean([len(r.rewards) for r in records])),
         "design_action": action.tolist(), "design": records[0].design,
+        "designs": "uniform per episode (control-up)" if cfg.method == "control-up" else "learned",
         "adaptation": "learned" if mesh is None else {
             "mesh": str(mesh), "frame": None if frame is None else {"xyz_m": list(frame.xyz_m),
                                                                    "rpy_rad": list(frame.rpy_rad)}},

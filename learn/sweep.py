@@ -39,6 +39,7 @@ from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
+from learn.train_config import METHODS
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo"}
@@ -107,7 +108,7 @@ def load_spec(path: Path) -> SweepSpec:
     spec = SweepSpec(**{**data, **listed})
     for values, allowed, what in ((spec.tasks, TASKS, "task"), (spec.hands, HANDS, "hand"),
                                   (spec.designs, tuple(DESIGN_SPACES), "design"),
-                                  (spec.methods, ("ours", "random"), "method")):
+                                  (spec.methods, METHODS, "method")):
         bad = [v for v in values if v not in allowed]
         if bad:
             raise SweepError(f"{path}: unknown {what} {bad}; choose from {list(allowed)}")

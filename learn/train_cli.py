@@ -40,8 +40,9 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
 @click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: handle]")
-@click.option("--method", type=click.Choice(["ours", "random"]),
-              help="ours: learn the design; random: one uniform design, fixed  [default: ours]")
+@click.option("--method", type=click.Choice(["ours", "random", "control-up"]),
+              help="ours: learn the design; random: one uniform design, fixed; control-up: a universal "
+                   "control policy over uniform designs, one per episode  [default: ours]")
 @click.option("--seed", type=int, help="run seed  [default: 0]")
 @click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")

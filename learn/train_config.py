@@ -13,7 +13,7 @@ from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError
 
-METHODS = ("ours", "random")
+METHODS = ("ours", "random", "control-up")
 
 
 class ConfigError(ValueError):

@@ -1,0 +1,32 @@
+"""Baselines as training methods: Control UP (a universal control policy over uniform designs)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import torch
+from _ppo_support import tiny_config
+
+from learn.agent import Agent
+from learn.evaluate import evaluate
+from learn.ppo import train
+
+
+def test_control_up_draws_a_uniform_design_per_episode_and_learns_none():
+    cfg = tiny_config(method="control-up")
+    agent = Agent(cfg, obs_dim=40)
+    designs, logprobs = agent.sample_designs(64, torch.Generator().manual_seed(0))
+    assert designs.shape == (64, 2) and np.all(np.abs(designs) <= 1.0) and np.all(logprobs == 0)
+    assert designs.std(axis=0).min() > 0.4  # uniform on [-1, 1] has std 0.58
+    assert agent.design is None and not agent.learns_design
+
+
+def test_control_up_run_folder_and_evaluation_over_random_designs(tmp_path):
+    run = tmp_path / "up"
+    train(tiny_config(method="control-up"), run, processes=False)
+    for name in ("config.json", "design.json", "metrics.csv", "policy.pt"):
+        assert (run / name).is_file(), name
+    assert json.loads((run / "config.json").read_text())["method"] == "control-up"
+    result = evaluate(run, episodes=3, processes=False, num_envs=1)
+    assert result["designs"].startswith("uniform") and result["episodes"] == 3

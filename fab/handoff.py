@@ -196,9 +196,8 @@ def replay_in_sim(folder: Path, run, seed: int, plan: trajectory.JointTrajectory
 def _rollout_frames(folder: Path, run, seed: int) -> list[np.ndarray]:
     import torch
 
-    from learn.agent import ControlPolicy
 
-    policy = ControlPolicy(run.net_spec)
+    policy = run.net_spec.build()
     policy.load_state_dict({k: torch.from_numpy(v) for k, v in run.weights.items()})
     env = make_env(run.config.env, Condition("exported", "closed", exported_adaptation(folder)))
     frames: list[np.ndarray] = []

@@ -247,7 +247,7 @@ def _outcome(success, total, commands, joints, widths) -> EpisodeOutcome:
 def run_condition(job: ConditionJob) -> ConditionResult:
     """A condition's episodes in one fresh environment (what a worker process runs)."""
     torch.set_num_threads(1)
-    policy = ControlPolicy(job.net_spec)
+    policy = job.net_spec.build()
     policy.load_state_dict({k: torch.from_numpy(v) for k, v in job.weights.items()})
     env = make_env(job.env_config, job.condition)
     try:

@@ -42,6 +42,19 @@ class NetSpec:
     value_hidden: tuple[int, ...]
     init_std: float
 
+    def build(self) -> ControlPolicy:
+        return ControlPolicy(self)
+
+
+@dataclass(frozen=True)
+class OpenLoopSpec:
+    """An open-loop control sequence of `steps` actions (the CMA-ES baseline's policy)."""
+
+    steps: int
+
+    def build(self) -> OpenLoopPolicy:
+        return OpenLoopPolicy(self)
+
 
 def mlp(sizes: list[int], out_gain: float) -> nn.Sequential:
     """tanh MLP with orthogonal init (gain sqrt(2) inside, `out_gain` on the output layer)."""
@@ -89,6 +102,21 @@ class ControlPolicy(nn.Module):
         return action[0].numpy(), float(dist.log_prob(action).sum()), float(self.value(x)[0])
 
 
+class OpenLoopPolicy(nn.Module):
+    """The same `act` as `ControlPolicy`, but the action is a fixed sequence indexed by the episode's
+    time, read from the observation (entry 1 is t / episode length): no feedback at all."""
+
+    def __init__(self, spec: OpenLoopSpec):
+        super().__init__()
+        self.spec = spec
+        self.register_buffer("actions", torch.zeros((spec.steps, CONTROL_DIM), dtype=torch.float64))
+
+    @torch.no_grad()
+    def act(self, obs: np.ndarray, generator: torch.Generator | None, deterministic: bool):
+        step = min(int(round(float(obs[1]) * self.spec.steps)), self.spec.steps - 1)
+        return self.actions[step].numpy().astype(np.float32), 0.0, 0.0
+
+
 class DesignPolicy(nn.Module):
     """N(mean, exp(log_std)^2) over a_D, plus the baseline b = V(s_D) (a scalar, scaled reward units)."""
 
@@ -119,14 +147,18 @@ class Agent(nn.Module):
     """The control actor-critic and, for method "ours" with a design space, the design Gaussian.
 
     "random" keeps one uniform design drawn from the seed; "control-up" draws a new uniform design
-    for every episode (a universal control policy; its `design_mean` is the space's centre)."""
+    for every episode (a universal control policy; its `design_mean` is the space's centre);
+    "cmaes" holds the design and the open-loop actions CMA-ES found (`learn.cmaes`)."""
 
     def __init__(self, cfg: TrainConfig, obs_dim: int):
         super().__init__()
-        self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
-                            cfg.ppo.init_std)
-        self.control = ControlPolicy(self.spec)
         dim = get_design_space(cfg.env.design_space).dim
+        if cfg.method == "cmaes":  # CMA-ES searches a design and an open-loop action sequence
+            self.spec = OpenLoopSpec(cfg.env.control_steps)
+        else:
+            self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
+                                cfg.ppo.init_std)
+        self.control = self.spec.build()
         self.learns_design = cfg.method == "ours" and dim > 0
         # Control UP (the paper's universal policy): a new uniform design every episode, none learned.
         self.universal = cfg.method == "control-up" and dim > 0

@@ -110,7 +110,7 @@ def _worker_main(conn, factory: EnvFactory, spec: NetSpec) -> None:
     env = None
     try:
         env = factory.make()
-        policy = ControlPolicy(spec)
+        policy = spec.build()
         while True:
             command, payload = conn.recv()
             if command == "run":
@@ -152,7 +152,7 @@ class EpisodePool:
                 self._procs.append(proc)
         else:
             self._envs = [factory.make() for _ in range(n)]
-            self._policy = ControlPolicy(spec)
+            self._policy = spec.build()
 
     def run(self, policy: ControlPolicy, jobs: list[EpisodeJob]) -> list[EpisodeRecord]:
         """Run `jobs` (job j on env j % n, in order) and return their records in job order."""

@@ -42,16 +42,20 @@ def to_jsonable(config) -> dict:
 
 
 def from_jsonable(cls, data: dict):
-    """Rebuild a (nested) frozen dataclass from `to_jsonable` output; unknown or missing keys fail."""
+    """Rebuild a (nested) frozen dataclass from `to_jsonable` output; unknown keys fail, and so do missing
+    ones, except a whole section added since the file was written (a dataclass field with a default:
+    older run folders keep loading, with that section at its defaults)."""
     if not isinstance(data, dict):
         raise RunError(f"{cls.__name__} must be a JSON object, got {type(data).__name__}")
     hints = typing.get_type_hints(cls)
-    names = {f.name for f in dataclasses.fields(cls)}
-    if set(data) != names:
-        raise RunError(f"{cls.__name__}: missing keys {sorted(names - set(data))}, "
-                       f"unknown keys {sorted(set(data) - names)}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    addable = {n for n, f in fields.items() if dataclasses.is_dataclass(hints[n])
+               and f.default_factory is not dataclasses.MISSING}
+    missing, unknown = set(fields) - set(data) - addable, set(data) - set(fields)
+    if missing or unknown:
+        raise RunError(f"{cls.__name__}: missing keys {sorted(missing)}, unknown keys {sorted(unknown)}")
     values = {}
-    for name in names:
+    for name in set(fields) & set(data):
         hint, value = hints[name], data[name]
         if dataclasses.is_dataclass(hint):
             value = from_jsonable(hint, value)

@@ -120,7 +120,7 @@ def load_spec(path: Path) -> SweepSpec:
 def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
     from learn.evaluate import evaluate
-    from learn.ppo import train
+    from learn.methods import train_run
     from learn.train_config import make_config
 
     try:
@@ -129,7 +129,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     if not (run_dir / runs.POLICY_FILE).is_file():
-        train(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
+        train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
     elif runs.load_config(run_dir) != cfg:
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
     eval_path = run_dir / "eval.json"

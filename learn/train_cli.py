@@ -40,9 +40,10 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
 @click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: handle]")
-@click.option("--method", type=click.Choice(["ours", "random", "control-up"]),
+@click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes"]),
               help="ours: learn the design; random: one uniform design, fixed; control-up: a universal "
-                   "control policy over uniform designs, one per episode  [default: ours]")
+                   "control policy over uniform designs, one per episode; cmaes: CMA-ES over the design and "
+                   "an open-loop action sequence  [default: ours]")
 @click.option("--seed", type=int, help="run seed  [default: 0]")
 @click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
@@ -55,7 +56,7 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
-    from learn.ppo import train
+    from learn.methods import train_run
     from learn.train_config import make_config
 
     errors = library_errors()
@@ -73,7 +74,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction)
             run_dir = out
-        final = train(cfg, run_dir, resume=resume is not None, progress=True)
+        final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
     design = {k.removeprefix("design/"): v for k, v in final.items()

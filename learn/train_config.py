@@ -13,7 +13,7 @@ from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError
 
-METHODS = ("ours", "random", "control-up")
+METHODS = ("ours", "random", "control-up", "cmaes")
 
 
 class ConfigError(ValueError):
@@ -77,12 +77,24 @@ PRESETS: dict[str, PPOConfig] = {
 
 
 @dataclass(frozen=True)
+class CmaesConfig:
+    """The CMA-ES baseline (`learn.cmaes`): design and open-loop actions searched together."""
+
+    sigma0: float = 0.3
+    """initial step size, in normalised units (every coordinate lives in [-1, 1])"""
+    popsize: int = 0
+    """candidates per generation (0: cma's default, 4 + 3 ln n)"""
+    episodes_per_candidate: int = 2
+    """episode seeds averaged into a candidate's fitness (its mean return)"""
+
+
+@dataclass(frozen=True)
 class TrainConfig:
     """Everything that defines a run; `config.json` of the run folder."""
 
     env: EnvConfig = field(default_factory=EnvConfig)
     method: str = "ours"
-    """ours | random"""
+    """ours | random | control-up | cmaes"""
     seed: int = 0
     total_steps: int = 200_000
     """environment (control) steps to train for"""
@@ -90,6 +102,8 @@ class TrainConfig:
     """environments, each in its own worker process"""
     preset: str = "default"
     ppo: PPOConfig = field(default_factory=PPOConfig)
+    cmaes: CmaesConfig = field(default_factory=CmaesConfig)
+    """method "cmaes" only"""
 
     def validate(self) -> None:
         """Raises ConfigError (or the DesignError / ObjectError / HandError of an unknown name)."""

@@ -30,3 +30,39 @@ def test_control_up_run_folder_and_evaluation_over_random_designs(tmp_path):
     assert json.loads((run / "config.json").read_text())["method"] == "control-up"
     result = evaluate(run, episodes=3, processes=False, num_envs=1)
     assert result["designs"].startswith("uniform") and result["episodes"] == 3
+
+
+def test_cmaes_run_folder_resume_and_open_loop_evaluation(tmp_path):
+    """CMA-ES writes a normal run folder; a resumed run ends exactly as an uninterrupted one; its
+    policy is the open-loop sequence, which `learn eval` replays."""
+    from _ppo_support import deterministic_metrics
+
+    from learn import runs
+    from learn.cmaes import train_cmaes
+
+    import dataclasses
+
+    from learn.train_config import CmaesConfig
+
+    small = CmaesConfig(popsize=4, episodes_per_candidate=1)
+    cfg = dataclasses.replace(tiny_config(method="cmaes", steps=400, checkpoint_every=150), cmaes=small)
+    whole = tmp_path / "whole"
+    train_cmaes(cfg, whole, processes=False)
+    for name in ("config.json", "design.json", "metrics.csv", "policy.pt", "curve.png"):
+        assert (whole / name).is_file(), name
+    rows = deterministic_metrics(whole)
+    assert int(rows[-1]["env_steps"]) >= 400 and len(rows) >= 2
+
+    cut = tmp_path / "cut"
+    train_cmaes(cfg, cut, processes=False)
+    first = runs.list_checkpoints(cut)[0][1]
+    for path in cut.iterdir():  # as if killed right after the first checkpoint
+        if path.name.startswith("ckpt_") and path != first or path.name == "policy.pt":
+            path.unlink()
+    train_cmaes(cfg, cut, resume=True, processes=False)
+    assert deterministic_metrics(cut) == rows
+    assert (cut / "policy.pt").read_bytes() == (whole / "policy.pt").read_bytes()
+
+    result = evaluate(whole, episodes=2, processes=False, num_envs=1)
+    again = evaluate(whole, episodes=2, processes=False, num_envs=1)
+    assert result["episode_returns"] == again["episode_returns"]

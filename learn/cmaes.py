@@ -1,0 +1,146 @@
+"""The CMA-ES baseline of the paper: one search over the design and an open-loop control sequence.
+
+x = [a_D (d), a_C for every control step (40 x 7)] in [-1, 1]^(d + 280), searched with the `cma`
+package (bounds at -1 and 1, start at the centre, step size `sigma0`). A candidate's fitness is the
+mean return of `episodes_per_candidate` episodes, each from its own seed of the training stream, so
+environment steps are counted exactly as PPO counts them and both share one x-axis. Every
+generation adds a `metrics.csv` row; checkpoints hold the pickled optimiser and the global numpy
+RNG state it samples from, so a resumed run ends where an uninterrupted one ends. The learned
+result is CMA-ES's mean (its best estimate), written as `design.json` and as `policy.pt` (an
+`Agent` whose control is the open-loop sequence), so `learn eval`, `fab export` and `fab verify`
+read it like any run.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import pickle
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from learn import runs
+from learn.agent import CONTROL_DIM, Agent
+from learn.atomic_files import replace_into
+from learn.design_file import write_design
+from learn.design_spaces import get_design_space
+from learn.envs import AdaptationEnv
+from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.progress import progress_bar
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
+from learn.seeds import STREAM_ENV, STREAM_INIT, derive_seed
+from learn.train_config import TrainConfig
+
+
+@dataclass
+class CmaesState:
+    generation: int = 0
+    env_steps: int = 0
+    episodes: int = 0
+    last_checkpoint_steps: int = 0
+    metrics: list[dict] = field(default_factory=list)
+
+
+def split(x: np.ndarray, dim: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """A search vector as (design action (max(d, 1),), control actions (steps, 7))."""
+    design = x[:dim] if dim else np.zeros(1)
+    return design, np.asarray(x[dim:], dtype=float).reshape(steps, CONTROL_DIM)
+
+
+def _new_optimizer(cfg: TrainConfig, n: int):
+    import cma
+
+    options = {"bounds": [-1.0, 1.0], "seed": derive_seed(cfg.seed, STREAM_INIT) % (2**31 - 1) + 1,
+               "verbose": -9, "verb_log": 0, "verb_disp": 0}
+    if cfg.cmaes.popsize:
+        options["popsize"] = cfg.cmaes.popsize
+    return cma.CMAEvolutionStrategy(np.zeros(n), cfg.cmaes.sigma0, options)
+
+
+def _set_agent(agent: Agent, design: np.ndarray, actions: np.ndarray) -> None:
+    agent.control.actions.copy_(torch.as_tensor(actions, dtype=torch.float64))
+    agent.fixed_design.copy_(torch.as_tensor(design, dtype=torch.float64))
+
+
+def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
+                processes: bool = True) -> dict:
+    """Run (or continue) the search in `run_dir`; returns the final metrics row."""
+    cfg.validate()
+    run_dir = Path(run_dir)
+    runs.prepare_run_dir(run_dir, cfg, resume)
+    space = get_design_space(cfg.env.design_space)
+    steps, dim = cfg.env.control_steps, space.dim
+    probe = AdaptationEnv(cfg.env)
+    agent = Agent(cfg, probe.obs_dim)
+    probe.close()
+    state = CmaesState()
+    if resume:
+        payload = torch.load(runs.latest_checkpoint(run_dir), weights_only=False)
+        es = pickle.loads(payload["es"])
+        np.random.set_state(payload["numpy_rng"])
+        state = CmaesState(**payload["state"])
+    else:
+        es = _new_optimizer(cfg, dim + steps * CONTROL_DIM)
+    bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
+        while state.env_steps < cfg.total_steps:
+            t_gen = time.time()
+            candidates = es.ask()
+            fitness, returns, successes, gen_steps = [], [], [], 0
+            for x in candidates:
+                design, actions = split(np.asarray(x), dim, steps)
+                _set_agent(agent, design, actions)
+                jobs = [EpisodeJob(design, derive_seed(cfg.seed, STREAM_ENV, state.episodes + k), 0, True)
+                        for k in range(cfg.cmaes.episodes_per_candidate)]
+                records = pool.run(agent.control, jobs)
+                state.episodes += len(jobs)
+                episode_returns = [float(r.rewards.sum()) if r.design_error is None
+                                   else cfg.ppo.invalid_design_return for r in records]
+                gen_steps += sum(len(r.rewards) for r in records)
+                returns += episode_returns
+                successes += [r.success for r in records]
+                fitness.append(-float(np.mean(episode_returns)))  # cma minimises
+            es.tell(candidates, fitness)
+            state.generation += 1
+            state.env_steps += gen_steps
+            row = _metrics_row(cfg, es, state, returns, successes, gen_steps / (time.time() - t_gen),
+                               time.time() - t_start)
+            state.metrics.append(row)
+            write_metrics(run_dir, state.metrics)
+            bar.update(gen_steps, row)
+            if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
+                    or state.env_steps >= cfg.total_steps):
+                state.last_checkpoint_steps = state.env_steps
+                _checkpoint(run_dir, es, state, agent, cfg)
+                pool.rebuild()  # the next segment starts from fresh envs, as after a resume
+    bar.close()
+    _set_agent(agent, *split(np.asarray(es.mean), dim, steps))
+    runs.save_policy(run_dir, agent, cfg)
+    return state.metrics[-1] if state.metrics else {}
+
+
+def _checkpoint(run_dir: Path, es, state: CmaesState, agent: Agent, cfg: TrainConfig) -> None:
+    payload = {"es": pickle.dumps(es), "numpy_rng": np.random.get_state(), "state": dataclasses.asdict(state)}
+    replace_into(runs.checkpoint_path(run_dir, state.env_steps), lambda tmp: torch.save(payload, tmp))
+    space = get_design_space(cfg.env.design_space)
+    decoded = space.decode(np.asarray(es.mean)[: space.dim])
+    write_design(run_dir, cfg.env.task, cfg.env.hand, decoded.params, decoded.action)
+    plot_curve(run_dir, state.metrics)
+
+
+def _metrics_row(cfg: TrainConfig, es, state: CmaesState, returns, successes, sps: float, wall_s: float) -> dict:
+    space = get_design_space(cfg.env.design_space)
+    decoded = space.decode(np.asarray(es.mean)[: space.dim])
+    return {
+        "iteration": state.generation, "env_steps": state.env_steps, "episodes": state.episodes,
+        "charts/episode_return": float(np.mean(returns)), "charts/success_rate": float(np.mean(successes)),
+        "charts/best_return": float(np.max(returns)),
+        "design/action": json.dumps([round(float(a), 6) for a in decoded.action]),
+        **design_columns(decoded.params),
+        "design/std": float(es.sigma), "time/sps": round(sps, 2), "time/wall_s": round(wall_s, 2),
+    }

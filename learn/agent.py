@@ -148,12 +148,14 @@ class Agent(nn.Module):
 
     "random" keeps one uniform design drawn from the seed; "control-up" draws a new uniform design
     for every episode (a universal control policy; its `design_mean` is the space's centre);
-    "cmaes" holds the design and the open-loop actions CMA-ES found (`learn.cmaes`)."""
+    "cmaes" holds the design and the open-loop actions CMA-ES found, "up-cmaes" the design CMA-ES
+    found for a Control UP policy (`learn.cmaes`)."""
 
     def __init__(self, cfg: TrainConfig, obs_dim: int):
         super().__init__()
         dim = get_design_space(cfg.env.design_space).dim
         if cfg.method == "cmaes":  # CMA-ES searches a design and an open-loop action sequence
+            # ("up-cmaes" searches a design only, for a pre-trained Control UP policy: a NetSpec)
             self.spec = OpenLoopSpec(cfg.env.control_steps)
         else:
             self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),

@@ -1,4 +1,5 @@
-"""The CMA-ES baseline of the paper: one search over the design and an open-loop control sequence.
+"""The CMA-ES baselines of the paper: "cmaes" searches the design and an open-loop control sequence;
+"up-cmaes" searches the design only, scored by a pre-trained Control UP policy.
 
 x = [a_D (d), a_C for every control step (40 x 7)] in [-1, 1]^(d + 280), searched with the `cma`
 package (bounds at -1 and 1, start at the centre, step size `sigma0`). A candidate's fitness is the
@@ -8,7 +9,8 @@ generation adds a `metrics.csv` row; checkpoints hold the pickled optimiser and 
 RNG state it samples from, so a resumed run ends where an uninterrupted one ends. The learned
 result is CMA-ES's mean (its best estimate), written as `design.json` and as `policy.pt` (an
 `Agent` whose control is the open-loop sequence), so `learn eval`, `fab export` and `fab verify`
-read it like any run.
+read it like any run. For "up-cmaes" x is the design alone, the control is the Control UP run's
+policy (deterministic), and the step count starts at that run's, which the design search builds on.
 """
 
 from __future__ import annotations
@@ -45,10 +47,12 @@ class CmaesState:
     metrics: list[dict] = field(default_factory=list)
 
 
-def split(x: np.ndarray, dim: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    """A search vector as (design action (max(d, 1),), control actions (steps, 7))."""
+def split(x: np.ndarray, dim: int, steps: int) -> tuple[np.ndarray, np.ndarray | None]:
+    """A search vector as (design action (max(d, 1),), control actions (steps, 7) or None when the
+    vector holds the design alone)."""
     design = x[:dim] if dim else np.zeros(1)
-    return design, np.asarray(x[dim:], dtype=float).reshape(steps, CONTROL_DIM)
+    rest = np.asarray(x[dim:], dtype=float)
+    return design, (rest.reshape(steps, CONTROL_DIM) if rest.size else None)
 
 
 def _new_optimizer(cfg: TrainConfig, n: int):
@@ -61,9 +65,28 @@ def _new_optimizer(cfg: TrainConfig, n: int):
     return cma.CMAEvolutionStrategy(np.zeros(n), cfg.cmaes.sigma0, options)
 
 
-def _set_agent(agent: Agent, design: np.ndarray, actions: np.ndarray) -> None:
-    agent.control.actions.copy_(torch.as_tensor(actions, dtype=torch.float64))
+def _set_agent(agent: Agent, design: np.ndarray, actions: np.ndarray | None) -> None:
+    if actions is not None:
+        agent.control.actions.copy_(torch.as_tensor(actions, dtype=torch.float64))
     agent.fixed_design.copy_(torch.as_tensor(design, dtype=torch.float64))
+
+
+def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
+    """Put the Control UP run's control policy into `agent`; returns that run's environment steps."""
+    from learn.metrics import read_metrics
+
+    up_dir = Path(cfg.cmaes.up_run)
+    up_cfg = runs.load_config(up_dir)
+    if up_cfg.method != "control-up" or up_cfg.env != cfg.env:
+        raise runs.RunError(f"{up_dir} is not a Control UP run of this environment ({up_cfg.method}, "
+                            f"{up_cfg.env.task}/{up_cfg.env.hand}/{up_cfg.env.design_space})")
+    up_agent = Agent(up_cfg, agent.spec.obs_dim)
+    runs.load_policy(up_dir, up_agent)
+    try:
+        agent.control.load_state_dict(up_agent.control.state_dict())
+    except RuntimeError:
+        raise runs.RunError(f"{up_dir}: its policy network differs from this run's preset") from None
+    return int(read_metrics(up_dir)[-1]["env_steps"])
 
 
 def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
@@ -77,18 +100,20 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     probe = AdaptationEnv(cfg.env)
     agent = Agent(cfg, probe.obs_dim)
     probe.close()
-    state = CmaesState()
+    up_steps = load_up_policy(cfg, agent) if cfg.method == "up-cmaes" else 0
+    state = CmaesState(env_steps=up_steps, last_checkpoint_steps=up_steps)
     if resume:
         payload = torch.load(runs.latest_checkpoint(run_dir), weights_only=False)
         es = pickle.loads(payload["es"])
         np.random.set_state(payload["numpy_rng"])
         state = CmaesState(**payload["state"])
     else:
-        es = _new_optimizer(cfg, dim + steps * CONTROL_DIM)
-    bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+        es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
+    total = cfg.total_steps + up_steps  # up-cmaes: its own budget on top of the Control UP run's
+    bar = progress_bar(total, state.env_steps, enabled=progress)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
-        while state.env_steps < cfg.total_steps:
+        while state.env_steps < total:
             t_gen = time.time()
             candidates = es.ask()
             fitness, returns, successes, gen_steps = [], [], [], 0
@@ -114,7 +139,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
             write_metrics(run_dir, state.metrics)
             bar.update(gen_steps, row)
             if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
-                    or state.env_steps >= cfg.total_steps):
+                    or state.env_steps >= total):
                 state.last_checkpoint_steps = state.env_steps
                 _checkpoint(run_dir, es, state, agent, cfg)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume

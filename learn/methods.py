@@ -1,4 +1,4 @@
-"""One entry point for every training method: PPO (ours, random, control-up) or CMA-ES (cmaes)."""
+"""One entry point for every training method: PPO (ours, random, control-up) or CMA-ES (cmaes, up-cmaes)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from learn.train_config import TrainConfig
 def train_run(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
               processes: bool = True) -> dict:
     """Train (or resume) `cfg` in `run_dir` with its method's optimiser; returns the last metrics row."""
-    if cfg.method == "cmaes":
+    if cfg.method in ("cmaes", "up-cmaes"):
         from learn.cmaes import train_cmaes
 
         return train_cmaes(cfg, run_dir, resume=resume, progress=progress, processes=processes)

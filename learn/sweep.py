@@ -25,6 +25,7 @@ and best training success, steps to 80 % training success, evaluation success an
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import itertools
 import json
@@ -112,6 +113,9 @@ def load_spec(path: Path) -> SweepSpec:
         bad = [v for v in values if v not in allowed]
         if bad:
             raise SweepError(f"{path}: unknown {what} {bad}; choose from {list(allowed)}")
+    if "up-cmaes" in spec.methods and ("control-up" not in spec.methods
+                                       or spec.methods.index("control-up") > spec.methods.index("up-cmaes")):
+        raise SweepError(f"{path}: method up-cmaes needs control-up listed before it (it uses that run's policy)")
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -121,11 +125,14 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
     from learn.evaluate import evaluate
     from learn.methods import train_run
-    from learn.train_config import make_config
+    from learn.train_config import CmaesConfig, make_config
 
+    # up-cmaes builds on the same cell's Control UP run (earlier in the grid's order).
+    up_run = str(run_dir.parent / dataclasses.replace(cell, method="control-up").name) \
+        if cell.method == "up-cmaes" else ""
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
-                          preset=spec.preset, friction=cell.friction, **spec.ppo)
+                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run), **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     if not (run_dir / runs.POLICY_FILE).is_file():

@@ -33,17 +33,20 @@ def library_errors() -> tuple[type[Exception], ...]:
     return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 
 
-RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction")
+RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run")
 
 
 @click.command("train")
 @click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
 @click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: handle]")
-@click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes"]),
+@click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes", "up-cmaes"]),
               help="ours: learn the design; random: one uniform design, fixed; control-up: a universal "
                    "control policy over uniform designs, one per episode; cmaes: CMA-ES over the design and "
-                   "an open-loop action sequence  [default: ours]")
+                   "an open-loop action sequence; up-cmaes: CMA-ES over the design for the Control UP policy of "
+                   "--up-run  [default: ours]")
+@click.option("--up-run", type=click.Path(path_type=Path, file_okay=False),
+              help="up-cmaes: the trained Control UP run folder")
 @click.option("--seed", type=int, help="run seed  [default: 0]")
 @click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
@@ -53,11 +56,11 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
 @click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
-def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction):
+def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
-    from learn.train_config import make_config
+    from learn.train_config import CmaesConfig, make_config
 
     errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
@@ -72,7 +75,8 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
             cfg = make_config(task or "box", hand or "panda", design or "handle", method=method or "ours",
                               seed=0 if seed is None else seed, steps=steps or 200_000,
                               preset=preset or "default", num_envs=num_envs or 2,
-                              friction=1.0 if friction is None else friction)
+                              friction=1.0 if friction is None else friction,
+                              cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""))
             run_dir = out
         final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:

@@ -13,7 +13,7 @@ from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError
 
-METHODS = ("ours", "random", "control-up", "cmaes")
+METHODS = ("ours", "random", "control-up", "cmaes", "up-cmaes")
 
 
 class ConfigError(ValueError):
@@ -86,6 +86,8 @@ class CmaesConfig:
     """candidates per generation (0: cma's default, 4 + 3 ln n)"""
     episodes_per_candidate: int = 2
     """episode seeds averaged into a candidate's fitness (its mean return)"""
+    up_run: str = ""
+    """method "up-cmaes": the Control UP run folder whose policy scores the candidate designs"""
 
 
 @dataclass(frozen=True)
@@ -94,7 +96,7 @@ class TrainConfig:
 
     env: EnvConfig = field(default_factory=EnvConfig)
     method: str = "ours"
-    """ours | random | control-up | cmaes"""
+    """ours | random | control-up | cmaes | up-cmaes"""
     seed: int = 0
     total_steps: int = 200_000
     """environment (control) steps to train for"""
@@ -112,6 +114,8 @@ class TrainConfig:
             raise ConfigError(f"unknown method {self.method!r}; choose one of {list(METHODS)}")
         if self.preset not in PRESETS:
             raise ConfigError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
+        if (self.method == "up-cmaes") != bool(self.cmaes.up_run):
+            raise ConfigError("method up-cmaes needs the Control UP run (--up-run), and only it takes one")
         if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
             raise ConfigError("total_steps, num_envs and episodes_per_iter must be positive")
 
@@ -131,11 +135,12 @@ def validate_env_config(config: EnvConfig) -> None:
 
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
-                friction: float = 1.0, **ppo_overrides) -> TrainConfig:
+                friction: float = 1.0, cmaes: CmaesConfig | None = None, **ppo_overrides) -> TrainConfig:
     if preset not in PRESETS:
         raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
     ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
     cfg = TrainConfig(env=EnvConfig(task=task, hand=hand, design_space=design, friction=friction),
-                      method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo)
+                      method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
+                      cmaes=CmaesConfig() if cmaes is None else cmaes)
     cfg.validate()
     return cfg

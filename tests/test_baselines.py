@@ -35,13 +35,12 @@ def test_control_up_run_folder_and_evaluation_over_random_designs(tmp_path):
 def test_cmaes_run_folder_resume_and_open_loop_evaluation(tmp_path):
     """CMA-ES writes a normal run folder; a resumed run ends exactly as an uninterrupted one; its
     policy is the open-loop sequence, which `learn eval` replays."""
+    import dataclasses
+
     from _ppo_support import deterministic_metrics
 
     from learn import runs
     from learn.cmaes import train_cmaes
-
-    import dataclasses
-
     from learn.train_config import CmaesConfig
 
     small = CmaesConfig(popsize=4, episodes_per_candidate=1)
@@ -66,3 +65,34 @@ def test_cmaes_run_folder_resume_and_open_loop_evaluation(tmp_path):
     result = evaluate(whole, episodes=2, processes=False, num_envs=1)
     again = evaluate(whole, episodes=2, processes=False, num_envs=1)
     assert result["episode_returns"] == again["episode_returns"]
+
+
+def test_up_cmaes_searches_a_design_for_the_control_up_policy(tmp_path):
+    import dataclasses
+
+    from _ppo_support import deterministic_metrics
+
+    from learn.cmaes import train_cmaes
+    from learn.train_config import CmaesConfig, ConfigError
+
+    up = tmp_path / "up"
+    train(tiny_config(method="control-up"), up, processes=False)
+    up_steps = int(deterministic_metrics(up)[-1]["env_steps"])
+    small = CmaesConfig(popsize=4, episodes_per_candidate=1, up_run=str(up))
+    cfg = tiny_config(method="up-cmaes", steps=200, cmaes=small)
+    run = tmp_path / "up_cmaes"
+    train_cmaes(cfg, run, processes=False)
+    rows = deterministic_metrics(run)
+    assert int(rows[0]["env_steps"]) > up_steps  # the step count includes the Control UP run's
+    assert int(rows[-1]["env_steps"]) >= up_steps + 200
+    up_policy = torch.load(up / "policy.pt", weights_only=False)["agent"]
+    policy = torch.load(run / "policy.pt", weights_only=False)["agent"]
+    assert all(torch.equal(policy[k], v) for k, v in up_policy.items() if k.startswith("control."))
+    result = evaluate(run, episodes=2, processes=False, num_envs=1)
+    assert result["design_action"] == json.loads((run / "design.json").read_text())["action"]
+    try:
+        dataclasses.replace(cfg, cmaes=CmaesConfig()).validate()
+    except ConfigError as exc:
+        assert "--up-run" in str(exc)
+    else:
+        raise AssertionError("up-cmaes without a Control UP run must be refused")

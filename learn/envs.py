@@ -54,6 +54,8 @@ from learn.design_spaces import DesignError, Params, get_design_space, params_to
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, make_hand
 from learn.objects import ObjectSpec, load_object
+from learn.print_cost import PrintCostConfig
+from learn.print_cost import estimate as estimate_print_cost
 from learn.sim import PhysicsConfig, Sim
 
 MAX_DP_M = 0.04
@@ -111,6 +113,8 @@ class EnvConfig:
     control_steps: int = 40
     episode_s: float = 5.0
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    cost: PrintCostConfig = field(default_factory=PrintCostConfig)
+    """what the design step charges for the print (learn.print_cost); free by default"""
 
     def validate(self) -> None:
         load_object(self.task)
@@ -121,6 +125,7 @@ class EnvConfig:
             raise ValueError(f"friction must be in [0, 5], got {self.friction}")
         if self.init_noise_m < 0:
             raise ValueError("init_noise_m must be >= 0")
+        self.cost.validate()
 
     @property
     def substeps(self) -> int:
@@ -210,6 +215,7 @@ class AdaptationEnv(gym.Env):
         raw = _entry(action, "design")
         # "none" has no design vector: its one-element placeholder is ignored.
         decoded = self.space.decode(raw if self.space.dim else np.zeros(0))
+        reward, cost = self._price(decoded.params)
         self.params = decoded.params
         self._design_action = decoded.action
         self._load_object(decoded.params)
@@ -219,7 +225,21 @@ class AdaptationEnv(gym.Env):
         self._distance = self._task_distance()
         info = {"phase": "control", "design": params_to_json(decoded.params),
                 "clipped": list(decoded.clipped_indices), "task_state": self.task_state()}
-        return self._obs(), 0.0, False, False, info
+        if cost is not None:
+            info["print_cost"] = {"grams": cost.grams, "minutes": cost.minutes}
+        return self._obs(), reward, False, False, info
+
+    def _price(self, params: Params):
+        """The design step's reward (minus the material weight times the estimated grams) and the
+        estimate; a design over the print-time budget is refused (DesignError)."""
+        cost_config = self.config.cost
+        if not cost_config.active:
+            return 0.0, None
+        cost = estimate_print_cost(params, self.spec_obj.site.kind)
+        if cost_config.max_print_min > 0.0 and cost.minutes > cost_config.max_print_min:
+            raise DesignError(f"the design prints in about {cost.minutes:.0f} min, over the "
+                              f"{cost_config.max_print_min:g} min budget")
+        return -cost_config.material_weight_per_g * cost.grams, cost
 
     def replay_step(self, command: HandCommand):
         """A control step that re-sends a recorded low-level hand command instead of a policy action

@@ -3,13 +3,14 @@
 Order: rollout batch -> GAE -> losses and update -> `train`. The configuration and its presets
 are `learn.train_config`, the networks `learn.agent`.
 
-Each episode is one design step (a_D ~ N(mu_D, sigma_D), reward 0) followed by up to 40 control
+Each episode is one design step (a_D ~ N(mu_D, sigma_D), reward r_D: 0, or minus the print's
+price when the environment's `cost` is set) followed by up to 40 control
 steps (a_C ~ pi_C(. | s), s includes a_D). One iteration collects `episodes_per_iter` whole
 episodes with the current policies; then, from the same rollouts,
 - the control actor-critic is updated with the clipped surrogate and GAE advantages;
 - the design Gaussian is updated with the clipped surrogate too, on one sample per episode whose
-  advantage is the episode's return (the design reward is 0, so its return is the discounted sum
-  of the control rewards, gamma^0 for the first) minus a learned scalar baseline.
+  advantage is the episode's return (r_D plus the discounted sum of the control rewards, gamma^0
+  for the first) minus a learned scalar baseline.
 Episodes end at the 40-step limit; the observation carries t / 5 s, so the limit is part of the
 MDP and the value after the last step is 0 (no bootstrap). Rewards are multiplied by
 `reward_scale` for the values and advantages; reported returns are unscaled.
@@ -84,8 +85,8 @@ def make_batch(records: list[EpisodeRecord], design_actions: np.ndarray, design_
         rewards[:t, i] = rec.rewards * cfg.reward_scale
         dones[: max(t - 1, 0), i] = 0.0
         mask[:t, i] = 1.0
-        design_returns[i] = (float(np.sum(discounts[:t] * rec.rewards)) if rec.design_error is None
-                             else cfg.invalid_design_return) * cfg.reward_scale
+        design_returns[i] = (rec.design_reward + float(np.sum(discounts[:t] * rec.rewards))
+                             if rec.design_error is None else cfg.invalid_design_return) * cfg.reward_scale
     as_t = torch.as_tensor
     return Batch(as_t(obs), as_t(actions), as_t(logprobs), as_t(values), as_t(rewards), as_t(dones),
                  as_t(mask), as_t(design_actions, dtype=torch.float32),

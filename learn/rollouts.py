@@ -62,13 +62,14 @@ class EpisodeRecord(NamedTuple):
     held: bool  # every finger touched the link or adaptation at some step (manipulation phase)
     design: dict | None  # params_to_json of the design used; None if refused
     design_error: str | None
+    design_reward: float = 0.0  # the design step's own reward (the print's cost, when priced)
 
 
 def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> EpisodeRecord:
     obs, _ = env.reset(seed=job.env_seed)
     generator = torch.Generator().manual_seed(job.noise_seed)
     try:
-        obs, _, _, _, info = env.step({"design": np.asarray(job.design_action, dtype=np.float64)})
+        obs, design_reward, _, _, info = env.step({"design": np.asarray(job.design_action, dtype=np.float64)})
     except DesignError as exc:
         empty = np.zeros(0, dtype=np.float32)
         return EpisodeRecord(np.zeros((0, env.obs_dim), np.float32), np.zeros((0, CONTROL_DIM), np.float32),
@@ -94,6 +95,7 @@ def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> E
         values=np.asarray(steps["values"], dtype=np.float32),
         rewards=np.asarray(steps["rewards"], dtype=np.float32),
         terminated=bool(terminated), success=success, held=held, design=design, design_error=None,
+        design_reward=float(design_reward),
     )
 
 

@@ -33,7 +33,8 @@ def library_errors() -> tuple[type[Exception], ...]:
     return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 
 
-RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run")
+RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
+               "material_weight", "max_print_min")
 
 
 @click.command("train")
@@ -47,6 +48,10 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
                    "--up-run  [default: ours]")
 @click.option("--up-run", type=click.Path(path_type=Path, file_okay=False),
               help="up-cmaes: the trained Control UP run folder")
+@click.option("--material-weight", type=click.FloatRange(min=0.0),
+              help="design-step penalty per gram of PLA (estimated, learn.print_cost)  [default: 0]")
+@click.option("--max-print-min", type=click.FloatRange(min=0.0),
+              help="refuse designs estimated to print longer than this (minutes)  [default: no budget]")
 @click.option("--seed", type=int, help="run seed  [default: 0]")
 @click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
@@ -56,10 +61,12 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
 @click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
-def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run):
+def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run,
+                  material_weight, max_print_min):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
+    from learn.print_cost import PrintCostConfig
     from learn.train_config import CmaesConfig, make_config
 
     errors = library_errors()
@@ -76,7 +83,9 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               seed=0 if seed is None else seed, steps=steps or 200_000,
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
-                              cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""))
+                              cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
+                              cost=PrintCostConfig(material_weight_per_g=material_weight or 0.0,
+                                                   max_print_min=max_print_min or 0.0))
             run_dir = out
         final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:

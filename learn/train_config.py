@@ -12,6 +12,7 @@ from learn.design_spaces import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError
+from learn.print_cost import PrintCostConfig
 
 METHODS = ("ours", "random", "control-up", "cmaes", "up-cmaes")
 
@@ -135,11 +136,14 @@ def validate_env_config(config: EnvConfig) -> None:
 
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
-                friction: float = 1.0, cmaes: CmaesConfig | None = None, **ppo_overrides) -> TrainConfig:
+                friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,
+                **ppo_overrides) -> TrainConfig:
     if preset not in PRESETS:
         raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
     ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
-    cfg = TrainConfig(env=EnvConfig(task=task, hand=hand, design_space=design, friction=friction),
+    env = EnvConfig(task=task, hand=hand, design_space=design, friction=friction,
+                    cost=PrintCostConfig() if cost is None else cost)
+    cfg = TrainConfig(env=env,
                       method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
                       cmaes=CmaesConfig() if cmaes is None else cmaes)
     cfg.validate()

@@ -1,0 +1,67 @@
+"""The print-cost estimator against PrusaSlicer's figures, and the design step that uses it."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _ppo_support import tiny_config
+
+from learn import print_cost
+from learn.design_file import load_design
+from learn.design_spaces import DesignError, get_design_space
+from learn.envs import AdaptationEnv, EnvConfig
+from learn.ppo import train
+from learn.print_cost import PrintCostConfig
+
+SAMPLES = json.loads((Path(__file__).parent / "data" / "print_cost_samples.json").read_text())["samples"]
+SITES = {"box": "face", "drawer": "face", "bucket": "rod"}
+
+
+def _relative_errors(key: str, target: str) -> np.ndarray:
+    errors = []
+    for s in SAMPLES:
+        params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
+        got = getattr(print_cost.estimate(params, SITES[s["task"]]), key)
+        errors.append(abs(got - s[target]) / s[target])
+    return np.asarray(errors)
+
+
+def test_estimator_meets_its_error_targets_on_the_slicer_samples():
+    assert len(SAMPLES) >= 40 and {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh"}
+    assert np.median(_relative_errors("grams", "slicer_g")) <= 0.05
+    assert np.median(_relative_errors("minutes", "slicer_min")) <= 0.15
+
+
+@pytest.mark.parametrize("site", ["face", "rod"])
+def test_coefficients_are_the_fit_of_the_samples(site):
+    samples = [s for s in SAMPLES if SITES[s["task"]] == site]
+    assert print_cost.fit(samples, site) == pytest.approx(print_cost.COEFFICIENTS[site], rel=1e-4)
+
+
+def test_the_design_step_charges_and_refuses():
+    cheap = EnvConfig(task="drawer", design_space="primitive", cost=PrintCostConfig(material_weight_per_g=0.5))
+    env = AdaptationEnv(cheap)
+    env.reset(seed=0)
+    _, reward, _, _, info = env.step({"design": np.zeros(3)})
+    assert reward == pytest.approx(-0.5 * info["print_cost"]["grams"]) and reward < 0
+    env.close()
+    budget = EnvConfig(task="drawer", design_space="primitive", cost=PrintCostConfig(max_print_min=30.0))
+    env = AdaptationEnv(budget)
+    env.reset(seed=0)
+    with pytest.raises(DesignError, match="budget"):
+        env.step({"design": np.ones(3)})  # the largest cuboid prints for hours
+    env.close()
+
+
+def test_the_material_weight_lowers_the_learned_design_mass(tmp_path):
+    grams = {}
+    for weight in (0.0, 2.0):
+        cfg = tiny_config(task="drawer", design="primitive", steps=1200, design_lr=0.05,
+                          cost=PrintCostConfig(material_weight_per_g=weight))
+        train(cfg, tmp_path / f"w{weight}", processes=False)
+        design = load_design(tmp_path / f"w{weight}")
+        grams[weight] = print_cost.estimate(design.params, "face").grams
+    assert grams[2.0] < grams[0.0]

@@ -108,7 +108,7 @@ def test_eval_accepts_an_external_adaptation_mesh(tiny_run, tmp_path):  # noqa: 
 
 def test_cli_refuses_bad_input_and_overwrites_nothing(tiny_run, tmp_path):  # noqa: F811
     run_dir, _ = tiny_run
-    bad = (("--method", "cmaes"), ("--task", "door"), ("--hand", "shadow"), ("--design", "knob"))
+    bad = (("--method", "evolution"), ("--task", "door"), ("--hand", "shadow"), ("--design", "knob"))
     for option, value in bad:
         result = cli("train", option, value, "--out", str(tmp_path / "x"), cwd=tmp_path)
         assert result.returncode == 2 and "Invalid value" in result.stderr, result.stderr

@@ -161,7 +161,7 @@ class BucketDims:
     pivot_height_m: float = 0.235
     bail_radius_m: float = 0.131  # pivot lugs stand 6 mm off the wall
     wire_radius_m: float = 0.002
-    bail_segments: int = 14
+    bail_segments: int = 9  # odd: a piece's middle at the apex
     bail_mass_kg: float = 0.05
     lift_m: float = 0.10  # success: bail apex this far above its upright height
 
@@ -170,11 +170,13 @@ def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
     parts = [Part("cylinder", (d.radius_m, d.bottom_m), (0, 0, d.bottom_m / 2))]
     seg_width = 2 * math.pi * d.radius_m / d.wall_segments * 1.08
     r_mid = d.radius_m - d.wall_m / 2
+    # The wall stands on the bottom, not on the ground: only the bottom disk touches the floor.
+    wall_h = d.height_m - d.bottom_m
     for k in range(d.wall_segments):
         a = 2 * math.pi * k / d.wall_segments
         parts.append(Part(
-            "box", (d.wall_m, seg_width, d.height_m),
-            (r_mid * math.cos(a), r_mid * math.sin(a), d.height_m / 2), (0, 0, a),
+            "box", (d.wall_m, seg_width, wall_h),
+            (r_mid * math.cos(a), r_mid * math.sin(a), d.bottom_m + wall_h / 2), (0, 0, a),
         ))
     for side in (-1, 1):  # pivot lugs, visual only so the bail's ends never rub on them
         parts.append(Part("box", (0.02, 0.006, 0.02), (0, side * (d.radius_m + 0.003), d.pivot_height_m),
@@ -183,14 +185,17 @@ def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
 
     # The bail in its upright position lies in the link's y-z plane, pivots at y = +-R_b.
     bail_parts = []
+    # Straight pieces tangent to the arc at their middles: the wire never lies inside its arc, so the
+    # dropped bail rests on the wall where the round wire would (10 chords, inside the arc, started it
+    # 0.6 rad higher), and with an odd count the apex (the attachment site) is exact. Each piece costs
+    # narrow-phase pairs against the wall: 9 pieces instead of 14 chords.
     seg_angle = math.pi / d.bail_segments
-    seg_len = 2 * d.bail_radius_m * math.sin(seg_angle / 2) + 2 * d.wire_radius_m
+    seg_len = 2 * d.bail_radius_m * math.tan(seg_angle / 2) + 2 * d.wire_radius_m
     for k in range(d.bail_segments):
         phi = (k + 0.5) * seg_angle
-        centre = d.bail_radius_m * math.cos(seg_angle / 2)
         bail_parts.append(Part(
             "cylinder", (d.wire_radius_m, seg_len),
-            (0.0, centre * math.cos(phi), centre * math.sin(phi)), (phi, 0.0, 0.0),
+            (0.0, d.bail_radius_m * math.cos(phi), d.bail_radius_m * math.sin(phi)), (phi, 0.0, 0.0),
         ))
     bail = Link("bail", d.bail_mass_kg, bail_parts, (0.6, 0.6, 0.6, 1.0))
     joint = Joint("bail_pivot", "revolute", "bucket", "bail", (0, 0, d.pivot_height_m), (0, 1, 0),

@@ -52,7 +52,7 @@ from scipy.spatial.transform import Rotation
 from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, write_adapted_urdf
 from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
 from learn.geometry import build_mesh, collision_parts
-from learn.hands import HANDS, HandError, make_hand
+from learn.hands import HANDS, HandError, HandState, make_hand
 from learn.objects import ObjectSpec, load_object
 from learn.sim import PhysicsConfig, Sim
 
@@ -236,8 +236,9 @@ class AdaptationEnv(gym.Env):
 
     def _evaluate(self):
         contacts = self.finger_contacts()
+        hand = self.hand.state()  # read once: reward and observation see the same state
         holding = bool(contacts.all())
-        r_obj = -self.distance_to_link()
+        r_obj = -self.distance_to_link(hand.position_m)
         r_holding = 0.0
         if holding and not self._manipulating:
             r_holding = HOLDING_REWARD
@@ -254,7 +255,7 @@ class AdaptationEnv(gym.Env):
             "holding": holding, "manipulating": self._manipulating, "success": bool(success),
             "task_state": self.task_state(), "distance": distance,
         }
-        return self._obs(contacts), float(reward), bool(success), bool(truncated), info
+        return self._obs(contacts, hand), float(reward), bool(success), bool(truncated), info
 
     # ------------------------------------------------------------------ object and robot
     def _prepared_object(self, params: Params) -> tuple[Path, np.ndarray]:
@@ -326,9 +327,9 @@ class AdaptationEnv(gym.Env):
         """Start the joint at the first angle from `from_rad` toward `to_rad` with no self-penetration."""
         p = self.sim.p
         moving = {joint} | ({self.adaptation_index} if self.adaptation_index is not None else set())
+        # getClosestPoints runs its own narrow phase on the current poses: no collision pass needed.
         for angle in np.linspace(from_rad, to_rad, 200):
             p.resetJointState(self.object_body, joint, float(angle), 0.0)
-            p.performCollisionDetection()
             worst = min((c[8] for m in moving
                          for c in p.getClosestPoints(self.object_body, self.object_body, 0.0, -1, m)), default=1.0)
             if worst > -1e-4:
@@ -365,10 +366,15 @@ class AdaptationEnv(gym.Env):
         link[:3, :3], link[:3, 3] = rot, pos
         return link @ self.spec_obj.attach_transform()
 
-    def distance_to_link(self) -> float:
+    def distance_to_link(self, position_m: np.ndarray | None = None) -> float:
+        """Distance (m) from `position_m` (default: the end effector) to the nearest sampled point of
+        the link and its adaptation."""
+        if position_m is None:
+            position_m = self.hand.state().position_m
         pos, rot = self.link_pose(self.attach_index)
-        world = self._all_points @ rot.T + pos
-        return float(np.min(np.linalg.norm(world - self.hand.state().position_m, axis=1)))
+        # One point into the link frame instead of every sample point into the world (same distances).
+        offsets = self._all_points - rot.T @ (np.asarray(position_m) - pos)
+        return float(np.sqrt(np.min(np.einsum("ij,ij->i", offsets, offsets))))
 
     def task_state(self) -> float:
         state = self.spec_obj.state
@@ -389,9 +395,10 @@ class AdaptationEnv(gym.Env):
         return max(self.spec_obj.state.target - self.task_state(), 0.0)
 
     # ------------------------------------------------------------------ observations
-    def _obs(self, contacts: np.ndarray | None = None) -> np.ndarray:
+    def _obs(self, contacts: np.ndarray | None = None, hand: HandState | None = None) -> np.ndarray:
         p = self.sim.p
-        hand = self.hand.state()
+        if hand is None:
+            hand = self.hand.state()
         if contacts is None:
             contacts = self.finger_contacts()
         base_pos, base_orn = p.getBasePositionAndOrientation(self.object_body)

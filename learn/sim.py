@@ -27,7 +27,8 @@ class PhysicsConfig:
 
 
 @contextlib.contextmanager
-def _quiet_stdout():
+def quiet_stdout():
+    """Silence the C library's prints (it writes to file descriptor 1, below Python's sys.stdout)."""
     sys.stdout.flush()
     saved = os.dup(1)
     devnull = os.open(os.devnull, os.O_WRONLY)
@@ -62,7 +63,7 @@ class Sim:
     def __init__(self, physics: PhysicsConfig = PhysicsConfig()):
         self.physics = physics
         self.physics_time_s = 0.0  # wall time spent inside stepSimulation (for the benchmark)
-        with _quiet_stdout():  # the C library prints its argv on connect
+        with quiet_stdout():  # the C library prints its argv on connect
             self.p = Client(pybullet.connect(pybullet.DIRECT))  # noqa: TID251 (the one place)
         self.p.setAdditionalSearchPath(pybullet_data.getDataPath())
         # Adaptation meshes change between episodes under content-hashed names; no stale cache.

@@ -161,9 +161,43 @@ class BucketDims:
     pivot_height_m: float = 0.235
     bail_radius_m: float = 0.131  # pivot lugs stand 6 mm off the wall
     wire_radius_m: float = 0.002
-    bail_segments: int = 9  # odd: a piece's middle at the apex
+    bail_fine_divisions: int = 13  # apex pieces are pi / this wide
+    bail_apex_pieces: int = 3  # odd: a piece's middle at the apex
+    bail_flank_pieces: int = 3  # per side, from pivot to the apex pieces
     bail_mass_kg: float = 0.05
     lift_m: float = 0.10  # success: bail apex this far above its upright height
+
+
+def bail_piece_angles(d: BucketDims) -> list[tuple[float, float]]:
+    """(from, to) angles (rad, 0 and pi at the pivots) of the bail's straight pieces: `bail_apex_pieces`
+    fine ones of pi / `bail_fine_divisions` each around the apex, the rest of each side in
+    `bail_flank_pieces` equal ones."""
+    fine = math.pi / d.bail_fine_divisions
+    apex_from = math.pi / 2 - d.bail_apex_pieces * fine / 2
+    flank = apex_from / d.bail_flank_pieces if d.bail_flank_pieces else 0.0
+    edges = [k * flank for k in range(d.bail_flank_pieces)]
+    edges += [apex_from + k * fine for k in range(d.bail_apex_pieces + 1)]
+    edges += [math.pi - e for e in reversed(edges[:d.bail_flank_pieces])]
+    return list(zip(edges[:-1], edges[1:], strict=True))
+
+
+def _tangent_piece(d: BucketDims, phi_from: float, phi_to: float) -> Part:
+    """A straight wire piece tangent to the bail's arc in the middle of [phi_from, phi_to], reaching
+    to where its neighbours' tangents cross it (to the pivot's ray at the ends), plus one wire radius
+    at each end so that the joints stay closed."""
+    middle = (phi_from + phi_to) / 2
+    r = d.bail_radius_m
+    # Along the tangent, the crossing with the tangent at angle m lies r tan((m - middle) / 2) away;
+    # at a pivot the piece runs to the ray phi = 0 (or pi): r tan(middle - 0).
+    neighbour_before = 2 * phi_from - middle if phi_from > 1e-9 else None
+    neighbour_after = 2 * phi_to - middle if phi_to < math.pi - 1e-9 else None
+    back = r * math.tan((middle - neighbour_before) / 2) if neighbour_before is not None else r * math.tan(middle)
+    ahead = (r * math.tan((neighbour_after - middle) / 2) if neighbour_after is not None
+             else r * math.tan(math.pi - middle))
+    tangent = np.array([-math.sin(middle), math.cos(middle)])  # (y, z) direction of growing phi
+    centre = r * np.array([math.cos(middle), math.sin(middle)]) + tangent * (ahead - back) / 2
+    return Part("cylinder", (d.wire_radius_m, back + ahead + 2 * d.wire_radius_m),
+                (0.0, float(centre[0]), float(centre[1])), (middle, 0.0, 0.0))
 
 
 def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
@@ -184,19 +218,14 @@ def build_bucket(d: BucketDims) -> tuple[list[Link], list[Joint], dict]:
     body = Link("bucket", d.mass_kg, parts, (0.25, 0.45, 0.8, 1.0))
 
     # The bail in its upright position lies in the link's y-z plane, pivots at y = +-R_b.
+    # Straight pieces tangent to the arc: the wire never lies inside its arc (chords do, and hit the
+    # wall early), and with an odd number of apex pieces the apex, the attachment site, is exact. Near
+    # the apex, where a bare bail is grasped, pieces as short as 13 per half circle; coarser toward
+    # the pivots, where the dropped bail only lies against the wall and each piece costs narrow-phase
+    # pairs. Checked against a 60-piece wire (README): start angle and scripted grasps agree.
     bail_parts = []
-    # Straight pieces tangent to the arc at their middles: the wire never lies inside its arc, so the
-    # dropped bail rests on the wall where the round wire would (10 chords, inside the arc, started it
-    # 0.6 rad higher), and with an odd count the apex (the attachment site) is exact. Each piece costs
-    # narrow-phase pairs against the wall: 9 pieces instead of 14 chords.
-    seg_angle = math.pi / d.bail_segments
-    seg_len = 2 * d.bail_radius_m * math.tan(seg_angle / 2) + 2 * d.wire_radius_m
-    for k in range(d.bail_segments):
-        phi = (k + 0.5) * seg_angle
-        bail_parts.append(Part(
-            "cylinder", (d.wire_radius_m, seg_len),
-            (0.0, d.bail_radius_m * math.cos(phi), d.bail_radius_m * math.sin(phi)), (phi, 0.0, 0.0),
-        ))
+    for phi_from, phi_to in bail_piece_angles(d):
+        bail_parts.append(_tangent_piece(d, phi_from, phi_to))
     bail = Link("bail", d.bail_mass_kg, bail_parts, (0.6, 0.6, 0.6, 1.0))
     joint = Joint("bail_pivot", "revolute", "bucket", "bail", (0, 0, d.pivot_height_m), (0, 1, 0),
                   (-1.92, 1.92), damping=0.01)

@@ -342,143 +342,143 @@
   </link>
   <link name="bail">
     <inertial>
-      <origin xyz="0 0 0.0838221" rpy="0 0 0" />
+      <origin xyz="0 2.1684e-18 0.0842255" rpy="0 0 0" />
       <mass value="0.05" />
-      <inertia ixx="0.000517292" ixy="0" ixz="0" iyy="8.30423e-05" iyz="4.06576e-20" izz="0.00043435" />
+      <inertia ixx="0.000515172" ixy="0" ixz="0" iyy="8.3057e-05" iyz="2.03288e-20" izz="0.000432215" />
     </inertial>
     <visual>
-      <origin xyz="0 0.12901 0.0227479" rpy="0.174533 0 0" />
+      <origin xyz="0 0.128353 0.0262034" rpy="0.201384 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0.12901 0.0227479" rpy="0.174533 0 0" />
+      <origin xyz="0 0.128353 0.0262034" rpy="0.201384 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0.113449 0.0655" rpy="0.523599 0 0" />
+      <origin xyz="0 0.107811 0.0744165" rpy="0.604152 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0.113449 0.0655" rpy="0.523599 0 0" />
+      <origin xyz="0 0.107811 0.0744165" rpy="0.604152 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0.0842052 0.100352" rpy="0.872665 0 0" />
+      <origin xyz="0 0.070015 0.11072" rpy="1.00692 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0.0842052 0.100352" rpy="0.872665 0 0" />
+      <origin xyz="0 0.070015 0.11072" rpy="1.00692 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 0.0448046 0.1231" rpy="1.22173 0 0" />
+      <origin xyz="0 0.0313504 0.127193" rpy="1.32914 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0.0448046 0.1231" rpy="1.22173 0 0" />
+      <origin xyz="0 0.0313504 0.127193" rpy="1.32914 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 8.02144e-18 0.131" rpy="1.5708 0 0" />
+      <origin xyz="0 -7.59107e-18 0.131" rpy="1.5708 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 8.02144e-18 0.131" rpy="1.5708 0 0" />
+      <origin xyz="0 -7.59107e-18 0.131" rpy="1.5708 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.0448046 0.1231" rpy="1.91986 0 0" />
+      <origin xyz="0 -0.0313504 0.127193" rpy="1.81246 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 -0.0448046 0.1231" rpy="1.91986 0 0" />
+      <origin xyz="0 -0.0313504 0.127193" rpy="1.81246 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0358126" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.0842052 0.100352" rpy="2.26893 0 0" />
+      <origin xyz="0 -0.070015 0.11072" rpy="2.13467 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 -0.0842052 0.100352" rpy="2.26893 0 0" />
+      <origin xyz="0 -0.070015 0.11072" rpy="2.13467 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.113449 0.0655" rpy="2.61799 0 0" />
+      <origin xyz="0 -0.107811 0.0744165" rpy="2.53744 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 -0.113449 0.0655" rpy="2.61799 0 0" />
+      <origin xyz="0 -0.107811 0.0744165" rpy="2.53744 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
     <visual>
-      <origin xyz="0 -0.12901 0.0227479" rpy="2.96706 0 0" />
+      <origin xyz="0 -0.128353 0.0262034" rpy="2.94021 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
       <material name="bail_colour">
         <color rgba="0.6 0.6 0.6 1" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 -0.12901 0.0227479" rpy="2.96706 0 0" />
+      <origin xyz="0 -0.128353 0.0262034" rpy="2.94021 0 0" />
       <geometry>
-        <cylinder radius="0.002" length="0.0501977" />
+        <cylinder radius="0.002" length="0.0574877" />
       </geometry>
     </collision>
   </link>

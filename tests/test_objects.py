@@ -35,3 +35,36 @@ def test_unknown_task_names_the_choices():
     from learn.objects import ObjectError
     with pytest.raises(ObjectError, match="choose one of"):
         load_object("fridge")
+
+
+def test_bucket_bail_is_nine_straight_pieces_outside_its_arc_with_the_apex_on_it():
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
+    from objects.build_objects import BucketDims, build_bucket
+
+    dims = BucketDims()
+    (body, bail), _, _ = build_bucket(dims)
+    pieces = [part for part in bail.parts if part.collide]
+    assert len(pieces) == 9  # the collision cost of the bucket is mostly bail pieces against the wall
+    assert sum(part.collide for part in body.parts) == 21
+    radii = []
+    for part in pieces:
+        axis = Rotation.from_euler("xyz", part.rpy).apply([0.0, 0.0, 1.0])
+        core = part.size[1] / 2 - dims.wire_radius_m  # the wire-radius overlap at each end aside
+        for s in np.linspace(-core, core, 21):
+            radii.append(np.linalg.norm((np.asarray(part.xyz) + s * axis)[1:]))
+    # Never inside the arc (a chord would meet the wall early), at most 3 mm outside it.
+    assert min(radii) >= dims.bail_radius_m - 1e-9
+    assert max(radii) <= dims.bail_radius_m + 0.003
+    apex = [part for part in pieces if abs(part.xyz[1]) < 1e-9]
+    assert len(apex) == 1 and apex[0].xyz[2] == pytest.approx(dims.bail_radius_m)  # the site is on the wire
+
+
+def test_bucket_loads_with_its_collision_shapes():
+    spec = load_object("bucket")
+    sim = Sim()
+    body = sim.p.loadURDF(str(spec.urdf_path), flags=sim.p.URDF_USE_SELF_COLLISION)
+    shapes = [len(sim.p.getCollisionShapeData(body, link)) for link in range(-1, sim.p.getNumJoints(body))]
+    assert shapes == [21, 9]
+    sim.close()

@@ -1,8 +1,9 @@
 """Environment overhead against raw physics, for the six environments; optionally old code vs new.
 
-For each task x hand (random primitive designs, random actions) it times the environment's control
-steps, episode resets and design steps included, and the `stepSimulation` calls inside those same
-steps (same scenes, same 30 substeps), and prints control steps per second for both and their ratio
+For each task x hand (random designs, primitive unless --design says otherwise; random actions) it
+times the environment's control steps, episode resets and design steps included, and the
+`stepSimulation` calls inside those same steps (same scenes, same 30 substeps), and prints control
+steps per second for both and their ratio
 (target: ratio >= 0.9, i.e. the environment adds at most about 10 % to the physics).
 
     python benchmarks/env_throughput.py [--steps 600] [--rounds 3]
@@ -31,20 +32,20 @@ TASKS = ("bucket", "drawer", "box")
 HANDS = ("panda", "barrett")
 
 
-def measure(task: str, hand: str, steps: int, seed: int = 0) -> tuple[float, float]:
+def measure(task: str, hand: str, steps: int, seed: int = 0, design: str = "primitive") -> tuple[float, float]:
     """(wall s, stepSimulation s) of `steps` control steps with the resets and design steps they need."""
     from learn.envs import AdaptationEnv, EnvConfig
 
-    env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space="primitive"))
+    env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design))
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
-    env.step({"design": rng.uniform(-1, 1, 3)})
+    env.step({"design": rng.uniform(-1, 1, max(env.space.dim, 1))})
     done, n = False, 0
     physics_before, start = env.sim.physics_time_s, time.perf_counter()
     while n < steps:
         if done:
             env.reset()
-            env.step({"design": rng.uniform(-1, 1, 3)})
+            env.step({"design": rng.uniform(-1, 1, max(env.space.dim, 1))})
         _, _, terminated, truncated, _ = env.step({"control": rng.uniform(-1, 1, 7)})
         done = terminated or truncated
         n += 1
@@ -54,11 +55,11 @@ def measure(task: str, hand: str, steps: int, seed: int = 0) -> tuple[float, flo
     return wall_s, physics_s
 
 
-def measure_in_subprocess(tree: Path, task: str, hand: str, steps: int, seed: int) -> tuple[float, float]:
+def measure_in_subprocess(tree: Path, task: str, hand: str, steps: int, seed: int, design: str) -> tuple[float, float]:
     """`measure` with `learn` imported from `tree` (its working directory and PYTHONPATH)."""
     env = dict(os.environ, PYTHONPATH=str(tree))
     out = subprocess.run(
-        [sys.executable, str(Path(__file__).resolve()), "--worker", task, hand, str(steps), str(seed)],
+        [sys.executable, str(Path(__file__).resolve()), "--worker", task, hand, str(steps), str(seed), design],
         cwd=tree, env=env, check=True, capture_output=True, text=True,
     ).stdout
     result = json.loads(out.strip().splitlines()[-1])
@@ -67,10 +68,10 @@ def measure_in_subprocess(tree: Path, task: str, hand: str, steps: int, seed: in
     return result["wall_s"], result["physics_s"]
 
 
-def worker(task: str, hand: str, steps: int, seed: int) -> None:
+def worker(task: str, hand: str, steps: int, seed: int, design: str) -> None:
     import learn
 
-    wall_s, physics_s = measure(task, hand, steps, seed)
+    wall_s, physics_s = measure(task, hand, steps, seed, design)
     print(json.dumps({"wall_s": wall_s, "physics_s": physics_s, "learn": learn.__file__}))
 
 
@@ -91,7 +92,7 @@ def load_average() -> str:
         return "n/a"
 
 
-def compare(baseline: Path, steps: int, rounds: int, envs: list[tuple[str, str]]) -> None:
+def compare(baseline: Path, steps: int, rounds: int, envs: list[tuple[str, str]], design: str) -> None:
     chunk = max(1, steps // rounds)
     print(f"old: {baseline.resolve()}  new: {REPO}  ({rounds} x {chunk} steps each, alternating)")
     print(f"{'environment':<16}{'old env/s':>10}{'new env/s':>10}{'speed-up':>9}"
@@ -101,7 +102,7 @@ def compare(baseline: Path, steps: int, rounds: int, envs: list[tuple[str, str]]
         for r in range(rounds):
             order = [("old", baseline), ("new", REPO)] if r % 2 == 0 else [("new", REPO), ("old", baseline)]
             for label, tree in order:
-                wall_s, physics_s = measure_in_subprocess(tree, task, hand, chunk, seed=r)
+                wall_s, physics_s = measure_in_subprocess(tree, task, hand, chunk, r, design)
                 totals[label][0] += wall_s
                 totals[label][1] += physics_s
         n = chunk * rounds
@@ -112,24 +113,25 @@ def compare(baseline: Path, steps: int, rounds: int, envs: list[tuple[str, str]]
 
 def main() -> None:
     if len(sys.argv) > 1 and sys.argv[1] == "--worker":
-        task, hand, steps, seed = sys.argv[2:6]
-        worker(task, hand, int(steps), int(seed))
+        task, hand, steps, seed, design = sys.argv[2:7]
+        worker(task, hand, int(steps), int(seed), design)
         return
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=600, help="control steps per environment (and version)")
     parser.add_argument("--rounds", type=int, default=3, help="chunks per version, alternating old/new")
     parser.add_argument("--baseline", type=Path, default=None, help="a checkout of the old code to compare")
+    parser.add_argument("--design", default="primitive", help="design space of the random designs")
     parser.add_argument("--only", nargs="*", default=None, help="environments, e.g. bucket-panda")
     args = parser.parse_args()
     envs = [(t, h) for t in TASKS for h in HANDS if not args.only or f"{t}-{h}" in args.only]
     print(f"machine: {cpu_name()}, {os.cpu_count()} cores, "
           f"python {platform.python_version()}, load average before: {load_average()}")
     if args.baseline is not None:
-        compare(args.baseline, args.steps, args.rounds, envs)
+        compare(args.baseline, args.steps, args.rounds, envs, args.design)
     else:
         print(f"{'environment':<18}{'env steps/s':>12}{'physics steps/s':>17}{'ratio':>8}")
         for task, hand in envs:
-            wall_s, physics_s = measure(task, hand, args.steps)
+            wall_s, physics_s = measure(task, hand, args.steps, design=args.design)
             print(f"{task + '-' + hand:<18}{args.steps / wall_s:>12.1f}{args.steps / physics_s:>17.1f}"
                   f"{physics_s / wall_s:>8.2f}", flush=True)
     print(f"load average after: {load_average()}")

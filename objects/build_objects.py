@@ -182,17 +182,16 @@ def bail_piece_angles(d: BucketDims) -> list[tuple[float, float]]:
 
 
 def _tangent_piece(d: BucketDims, phi_from: float, phi_to: float) -> Part:
-    """A straight wire piece tangent to the bail's arc in the middle of [phi_from, phi_to], reaching
-    to where its neighbours' tangents cross it (to the pivot's ray at the ends), plus one wire radius
-    at each end so that the joints stay closed."""
+    """A straight wire piece tangent to the bail's arc in the middle of [phi_from, phi_to], running to
+    the rays at phi_from and phi_to, plus one wire radius at each end. Where pieces of different widths
+    meet, their ends lie on the same ray at most 1.8 mm apart radially, well inside the 4 mm wire, so
+    the wire stays closed."""
     middle = (phi_from + phi_to) / 2
     r = d.bail_radius_m
-    # Along the tangent, the crossing with the tangent at angle m lies r tan((m - middle) / 2) away;
-    # at a pivot the piece runs to the ray phi = 0 (or pi): r tan(middle - 0).
-    neighbour_before = 2 * phi_from - middle if phi_from > 1e-9 else None
-    neighbour_after = 2 * phi_to - middle if phi_to < math.pi - 1e-9 else None
-    back = r * math.tan((middle - neighbour_before) / 2) if neighbour_before is not None else r * math.tan(middle)
-    ahead = (r * math.tan((neighbour_after - middle) / 2) if neighbour_after is not None
+    # back = r tan(middle - phi_from), ahead = r tan(phi_to - middle); this longer form is the one the
+    # committed URDF (and its training runs) came from, and keeps its last bits.
+    back = r * math.tan((middle - (2 * phi_from - middle)) / 2) if phi_from > 1e-9 else r * math.tan(middle)
+    ahead = (r * math.tan(((2 * phi_to - middle) - middle) / 2) if phi_to < math.pi - 1e-9
              else r * math.tan(math.pi - middle))
     tangent = np.array([-math.sin(middle), math.cos(middle)])  # (y, z) direction of growing phi
     centre = r * np.array([math.cos(middle), math.sin(middle)]) + tangent * (ahead - back) / 2

@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from machine import cpu_name  # benchmarks/machine.py (the script folder is on sys.path)
 
 REPO = Path(__file__).resolve().parent.parent
 TASKS = ("bucket", "drawer", "box")
@@ -73,16 +74,6 @@ def worker(task: str, hand: str, steps: int, seed: int, design: str) -> None:
 
     wall_s, physics_s = measure(task, hand, steps, seed, design)
     print(json.dumps({"wall_s": wall_s, "physics_s": physics_s, "learn": learn.__file__}))
-
-
-def cpu_name() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def load_average() -> str:

@@ -11,12 +11,12 @@ Targets: CAD + validation under 1 s per design; the whole export under 10 s for 
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import tempfile
 import time
 from pathlib import Path
+
+from machine import describe  # benchmarks/machine.py (the script folder is on sys.path)
 
 from fab import solids, urdf
 from fab.export import build_and_check, export_run
@@ -38,23 +38,13 @@ def _median_s(fn, repeats: int) -> float:
     return statistics.median(times)
 
 
-def _cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--coacd", action="store_true", help="also time CoACD on each exported mesh")
     args = parser.parse_args()
     options = FabOptions()
-    print(f"machine: {_cpu_model()}, {os.cpu_count()} cores, python {platform.python_version()}")
+    print(f"machine: {describe()}")
     header = f"{'space':<10} {'task':<7} {'cad s':>7} {'checks s':>9} {'cad+chk s':>10}"
     header += f" {'coacd s':>8} {'hulls':>5}" if args.coacd else ""
     print(header + f" {'export s':>9}")

@@ -15,10 +15,10 @@ conditions in <= 90 s for the drawer and the box on a 2-core machine.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import time
 from pathlib import Path
+
+from machine import describe  # benchmarks/machine.py (the script folder is on sys.path)
 
 from fab.export import export_run
 from fab.handoff import verify_export
@@ -47,8 +47,7 @@ def main() -> None:
     parser.add_argument("--train-steps", type=int, default=160_000, help="for runs that are missing")
     args = parser.parse_args()
 
-    print(f"{platform.node()}: {os.cpu_count()} cores, {platform.processor() or platform.machine()}, "
-          f"{args.episodes} episodes per condition")
+    print(f"machine: {describe()}; {args.episodes} episodes per condition")
     for name in args.names:
         run_dir = args.runs / name
         ensure_trained(run_dir, args.train_steps)

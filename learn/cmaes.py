@@ -19,7 +19,6 @@ import dataclasses
 import json
 import pickle
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -32,19 +31,11 @@ from learn.design_file import write_design
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
 from learn.seeds import STREAM_ENV, STREAM_INIT, derive_seed
 from learn.train_config import TrainConfig
-
-
-@dataclass
-class CmaesState:
-    generation: int = 0
-    env_steps: int = 0
-    episodes: int = 0
-    last_checkpoint_steps: int = 0
-    metrics: list[dict] = field(default_factory=list)
 
 
 def split(x: np.ndarray, dim: int, steps: int) -> tuple[np.ndarray, np.ndarray | None]:
@@ -101,12 +92,12 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     agent = Agent(cfg, probe.obs_dim)
     probe.close()
     up_steps = load_up_policy(cfg, agent) if cfg.method == "up-cmaes" else 0
-    state = CmaesState(env_steps=up_steps, last_checkpoint_steps=up_steps)
+    state = TrainState(env_steps=up_steps, last_checkpoint_steps=up_steps)
     if resume:
         payload = torch.load(runs.latest_checkpoint(run_dir), weights_only=False)
         es = pickle.loads(payload["es"])
         np.random.set_state(payload["numpy_rng"])
-        state = CmaesState(**payload["state"])
+        state = TrainState(**payload["state"])
     else:
         es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
     total = cfg.total_steps + up_steps  # up-cmaes: its own budget on top of the Control UP run's
@@ -131,7 +122,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
                 successes += [r.success for r in records]
                 fitness.append(-float(np.mean(episode_returns)))  # cma minimises
             es.tell(candidates, fitness)
-            state.generation += 1
+            state.iteration += 1
             state.env_steps += gen_steps
             row = _metrics_row(cfg, es, state, returns, successes, gen_steps / (time.time() - t_gen),
                                time.time() - t_start)
@@ -149,7 +140,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     return state.metrics[-1] if state.metrics else {}
 
 
-def _checkpoint(run_dir: Path, es, state: CmaesState, agent: Agent, cfg: TrainConfig) -> None:
+def _checkpoint(run_dir: Path, es, state: TrainState, agent: Agent, cfg: TrainConfig) -> None:
     payload = {"es": pickle.dumps(es), "numpy_rng": np.random.get_state(), "state": dataclasses.asdict(state)}
     replace_into(runs.checkpoint_path(run_dir, state.env_steps), lambda tmp: torch.save(payload, tmp))
     space = get_design_space(cfg.env.design_space)
@@ -158,11 +149,11 @@ def _checkpoint(run_dir: Path, es, state: CmaesState, agent: Agent, cfg: TrainCo
     plot_curve(run_dir, state.metrics)
 
 
-def _metrics_row(cfg: TrainConfig, es, state: CmaesState, returns, successes, sps: float, wall_s: float) -> dict:
+def _metrics_row(cfg: TrainConfig, es, state: TrainState, returns, successes, sps: float, wall_s: float) -> dict:
     space = get_design_space(cfg.env.design_space)
     decoded = space.decode(np.asarray(es.mean)[: space.dim])
     return {
-        "iteration": state.generation, "env_steps": state.env_steps, "episodes": state.episodes,
+        "iteration": state.iteration, "env_steps": state.env_steps, "episodes": state.episodes,
         "charts/episode_return": float(np.mean(returns)), "charts/success_rate": float(np.mean(successes)),
         "charts/best_return": float(np.max(returns)),
         "design/action": json.dumps([round(float(a), 6) for a in decoded.action]),

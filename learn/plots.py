@@ -25,6 +25,7 @@ import numpy as np
 from learn.atomic_files import write_bytes_atomic
 from learn.hands import HANDS
 from learn.objects import TASKS
+from learn.sweep import Cell
 
 LOW_FRICTION = 0.3
 GRID_POINTS = 60
@@ -41,12 +42,7 @@ class PlotError(ValueError):
 
 @dataclass(frozen=True)
 class RunCurve:
-    task: str
-    hand: str
-    design: str
-    method: str
-    seed: int
-    friction: float
+    cell: Cell  # the run's place in the grid
     steps: np.ndarray
     success: np.ndarray
     run_dir: Path
@@ -63,8 +59,9 @@ def load_curves(results: Path) -> list[RunCurve]:
             run_dir = Path(results) / "runs" / row["run"]
             with (run_dir / "metrics.csv").open(newline="") as metrics:
                 rows = list(csv.DictReader(metrics))
-            curves.append(RunCurve(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
-                                   float(row["friction"]), np.array([float(r["env_steps"]) for r in rows]),
+            cell = Cell(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
+                        float(row["friction"]), int(row["steps"]))
+            curves.append(RunCurve(cell, np.array([float(r["env_steps"]) for r in rows]),
                                    np.array([float(r["charts/success_rate"]) for r in rows]), run_dir))
     return curves
 
@@ -97,7 +94,7 @@ def _save(fig, path: Path) -> Path:
 def _panel(ax, curves: list[RunCurve], title: str) -> int:
     groups: dict[tuple[str, str], list[RunCurve]] = defaultdict(list)
     for c in curves:
-        groups[(c.method, c.design)].append(c)
+        groups[(c.cell.method, c.cell.design)].append(c)
     for (method, design), members in sorted(groups.items()):
         grid, mean, error = mean_and_error(members)
         label = "no adaptation" if design == "none" else f"{method} / {design}"
@@ -111,27 +108,27 @@ def _panel(ax, curves: list[RunCurve], title: str) -> int:
 
 
 def plot_figure3(curves: list[RunCurve], path: Path) -> Path | None:
-    chosen = [c for c in curves if c.friction != LOW_FRICTION and c.method in ("ours", "random", "cmaes")]
+    chosen = [c for c in curves if c.cell.friction != LOW_FRICTION and c.cell.method in ("ours", "random", "cmaes")]
     if not chosen:
         return None
     plt = _pyplot()
     fig, axes = plt.subplots(len(HANDS), len(TASKS), figsize=(15, 8), squeeze=False)
     for i, hand in enumerate(HANDS):
         for j, task in enumerate(TASKS):
-            _panel(axes[i][j], [c for c in chosen if c.task == task and c.hand == hand], f"{hand} / {task}")
+            _panel(axes[i][j], [c for c in chosen if c.cell.task == task and c.cell.hand == hand], f"{hand} / {task}")
     fig.suptitle("Figure 3: success over training (mean +- s.e. over seeds)")
     fig.tight_layout()
     return _save(fig, path)
 
 
 def plot_figure4(curves: list[RunCurve], path: Path) -> Path | None:
-    chosen = [c for c in curves if c.friction == LOW_FRICTION and c.hand == "panda"]
+    chosen = [c for c in curves if c.cell.friction == LOW_FRICTION and c.cell.hand == "panda"]
     if not chosen:
         return None
     plt = _pyplot()
     fig, axes = plt.subplots(1, len(TASKS), figsize=(15, 4.2), squeeze=False)
     for j, task in enumerate(TASKS):
-        _panel(axes[0][j], [c for c in chosen if c.task == task], f"panda / {task}, friction {LOW_FRICTION}")
+        _panel(axes[0][j], [c for c in chosen if c.cell.task == task], f"panda / {task}, friction {LOW_FRICTION}")
     fig.suptitle("Figure 4: low friction (mean +- s.e. over seeds)")
     fig.tight_layout()
     return _save(fig, path)
@@ -142,9 +139,9 @@ def plot_gallery(curves: list[RunCurve], space: str, path: Path) -> Path | None:
     from learn.envs import AdaptationEnv, EnvConfig
 
     chosen = {}
-    for c in sorted(curves, key=lambda c: c.seed):
-        if c.design == space and c.method == "ours" and c.friction != LOW_FRICTION:
-            chosen.setdefault((c.hand, c.task), c)
+    for c in sorted(curves, key=lambda c: c.cell.seed):
+        if c.cell.design == space and c.cell.method == "ours" and c.cell.friction != LOW_FRICTION:
+            chosen.setdefault((c.cell.hand, c.cell.task), c)
     if not chosen:
         return None
     plt = _pyplot()
@@ -167,7 +164,7 @@ def plot_gallery(curves: list[RunCurve], space: str, path: Path) -> Path | None:
                 ax.imshow(image[top:top + GALLERY_PX[1], left:left + GALLERY_PX[0]])
             finally:
                 env.close()
-            ax.set_title(f"{hand} / {task} (seed {run.seed})", fontsize=9)
+            ax.set_title(f"{hand} / {task} (seed {run.cell.seed})", fontsize=9)
     fig.suptitle(f"Figure 5: learned {space} designs")
     fig.tight_layout()
     return _save(fig, path)

@@ -21,7 +21,8 @@ from learn.geometry import build_mesh
 
 FEATURES = ("volume_cm3", "area_cm2", "footprint_cm2", "height_cm", "one")
 # Fitted by `fit` on tests/data/print_cost_samples.json (see the module docstring).
-# 53 designs; median absolute error in sample 4.5 % (grams), 4.3 % (minutes); leave-one-out 5.1 %, 5.4 %.
+# 53 designs; median absolute error in sample 4.5 % (grams), 4.3 % (minutes); leave-one-out 5.0 %, 5.4 %
+# (benchmarks/print_cost_fit.py).
 COEFFICIENTS: dict[str, dict[str, tuple[float, ...]]] = {
     "face": {"grams": (0.247546, 0.14734, 0.853641, 0.935714, -5.5978),
              "minutes": (2.042761, 0.478313, 6.209017, 10.592842, -37.506865)},

@@ -199,7 +199,7 @@ def _print_parity(result) -> None:
     section = result.report.get("strength") or {}
     if section.get("load"):
         load = section["load"]
-        click.echo(f"strength under the peak finger load {load['magnitude_n']:.1f} N (safety factor "
+        click.echo(f"strength under the design finger load {load['magnitude_n']:.1f} N (95th percentile; safety factor "
                    f">= {section['safety_factor']:g}):")
         click.echo("\n".join(_check_rows(section["checks"])))
     if parity.verdict == "undefined":

@@ -38,7 +38,7 @@ import trimesh
 from learn import runs
 from learn.adapted_urdf import write_moved_adaptation
 from learn.agent import ControlPolicy, NetSpec
-from learn.design_file import DesignFileError, load_design
+from learn.design_file import Design, DesignFileError, load_design
 from learn.design_spaces import DesignError
 from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
 from learn.hands import HandCommand
@@ -142,10 +142,11 @@ class VerifiedRun:
     """The run behind an export: its config, policy weights and learned design action."""
 
     run_dir: Path
-    config: object  # learn.ppo.TrainConfig
+    config: object  # learn.train_config.TrainConfig
     net_spec: NetSpec
     weights: dict
     design_action: np.ndarray
+    design: Design  # its validated design.json: the parameters the error conditions rebuild
 
 
 # ---------------------------------------------------------------------------------------- episodes
@@ -314,7 +315,7 @@ def load_run(run_dir: Path, report: dict) -> VerifiedRun:
         raise VerifyError(f"{run_dir / runs.POLICY_FILE} cannot be loaded: {exc}") from None
     weights = {k: v.detach().cpu().numpy().copy() for k, v in agent.control.state_dict().items()}
     action = np.asarray(design.action, dtype=float)
-    return VerifiedRun(run_dir, cfg, agent.spec, weights, action if action.size else np.zeros(1))
+    return VerifiedRun(run_dir, cfg, agent.spec, weights, action if action.size else np.zeros(1), design)
 
 
 def exported_adaptation(folder: Path) -> AdaptedObjectFile:
@@ -344,11 +345,11 @@ def check_loads(config: EnvConfig, adaptation: AdaptedObjectFile, design_action)
 
 
 # ---------------------------------------------------------------------------------------- conditions
-def error_conditions(folder: Path, report: dict, run: VerifiedRun, exported: AdaptedObjectFile,
+def error_conditions(report: dict, run: VerifiedRun, exported: AdaptedObjectFile,
                      scratch: Path, options: VerifyOptions) -> list[Condition]:
     """The print and mounting errors, each as the adapted object it leads to (closed loop)."""
     conditions = []
-    design = load_design(run.run_dir)
+    design = run.design
     fab = FabOptions(printer=get_printer(report["options"]["printer"]),
                      clearance_mm=float(report["options"]["clearance_mm"]),
                      nozzle_mm=float(report["options"]["nozzle_mm"]))
@@ -462,7 +463,7 @@ def measure_parity(folder: Path, report: dict, run: VerifiedRun, options: Verify
         return ConditionJob(condition, run.config.env, run.net_spec, run.weights, run.design_action, seeds, replay)
 
     with tempfile.TemporaryDirectory(prefix="fab-verify-") as scratch:
-        errors = error_conditions(folder, report, run, exported, Path(scratch), options)
+        errors = error_conditions(report, run, exported, Path(scratch), options)
         closed = [Condition("ideal", "closed", None), Condition("exported", "closed", exported), *errors]
         closed_results = run_jobs([job(c) for c in closed], options.workers)
         replay = tuple(o.commands for o in closed_results[0].outcomes)

@@ -139,7 +139,7 @@ def test_error_conditions_change_the_simulation(export, run_copy, tmp_path):
     report = read_report(export)
     run = load_run(run_copy, report)
     exported = exported_adaptation(export)
-    conditions = {c.name: c for c in error_conditions(export, report, run, exported, tmp_path, VerifyOptions())}
+    conditions = {c.name: c for c in error_conditions(report, run, exported, tmp_path, VerifyOptions())}
     nominal = _adaptation_state(run, Condition("exported", "closed", exported))
     # Friction: read back from PyBullet.
     assert _adaptation_state(run, conditions["friction x0.7"])["friction"] == pytest.approx(0.7 * nominal["friction"])

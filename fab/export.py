@@ -206,9 +206,7 @@ def write_simulation(
     parts = urdf.coacd_parts(mesh_m) if use_coacd else part.collision_parts_m
     (folder / SIM_DIR).mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(folder / SIM_MESH_FILE, trimesh.exchange.stl.export_stl(mesh_m))
-    fraction = urdf.effective_solid_fraction(
-        solids.to_trimesh(part.solid), options.min_wall_mm, options.infill_fraction
-    )
+    fraction = options.printed_mass.solid_fraction(mesh_m)
     urdf_path = urdf.write_part_urdf(spec, mesh_m, parts, folder / URDF_FILE, folder / SIM_DIR / "meshes", fraction)
     return SimFiles(urdf_path, mesh_m, "coacd" if use_coacd else "exact convex pieces", len(parts), fraction)
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from learn.adapted_urdf import PrintedMass
+
 from .errors import FabError
 
 
@@ -55,7 +57,7 @@ class FabOptions:
     clearance_mm: float = 0.3  # sliding fit on the rod; 0.1 press fit .. 0.5 loose
     nozzle_mm: float = 0.4
     layer_height_mm: float = 0.2
-    infill_fraction: float = 0.4  # the profiles' fill_density
+    infill_fraction: float = PrintedMass().infill_fraction  # the profiles' fill_density
     mount: MountDims = field(default_factory=MountDims)
 
     CLEARANCE_RANGE_MM = (0.05, 0.6)
@@ -65,6 +67,11 @@ class FabOptions:
     def min_wall_mm(self) -> float:
         """Two perimeters."""
         return 2.0 * self.nozzle_mm
+
+    @property
+    def printed_mass(self) -> PrintedMass:
+        """The shell and infill the slicer profile prints, as training simulates them."""
+        return PrintedMass(shell_mm=self.min_wall_mm, infill_fraction=self.infill_fraction)
 
     @property
     def min_feature_mm(self) -> float:

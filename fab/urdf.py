@@ -5,7 +5,8 @@ the half-torus segments, the mesh hull, the flange: `Part.collision_parts_m`, al
 CoACD decomposes the exported mesh instead when asked (or for a mesh the builders did not describe).
 Fastener holes and the rod channel are left out of the collision pieces: they are smaller than a
 finger and the channel is filled by the rod, the parent link. Mass and inertia come from the
-exported mesh at PLA density.
+exported mesh at PLA density and the print's solid fraction (`learn.adapted_urdf.PrintedMass`,
+the model training simulates).
 """
 
 from __future__ import annotations
@@ -30,15 +31,8 @@ def write_part_urdf(
     parts: tuple[ConvexPart, ...],
     out_path: Path,
     mesh_dir: Path,
-    infill_fraction: float,
+    solid_fraction: float,
 ) -> Path:
     """`object_adapted.urdf`: the object plus the exported part on a fixed joint, mesh paths relative."""
-    adaptation = Adaptation(visual=mesh_m, parts=parts, infill_fraction=infill_fraction)
+    adaptation = Adaptation(visual=mesh_m, parts=parts, solid_fraction=solid_fraction)
     return write_adapted_urdf(spec, adaptation, Path(out_path), Path(mesh_dir))
-
-
-def effective_solid_fraction(mesh_mm: trimesh.Trimesh, shell_mm: float, infill_fraction: float) -> float:
-    """Fraction of the volume that is plastic: a solid shell `shell_mm` thick around a sparse infill."""
-    volume = float(mesh_mm.volume)
-    shell = min(volume, float(mesh_mm.area) * shell_mm)
-    return float((shell + infill_fraction * (volume - shell)) / volume)

@@ -31,20 +31,45 @@ ADAPTATION_RGBA = (0.95, 0.75, 0.1, 1.0)
 
 
 @dataclass(frozen=True)
+class PrintedMass:
+    """How much of a printed part's volume is plastic: a solid shell of `shell_mm` (the perimeters)
+    around a sparse infill. Simulation and export use the same model, so the part the robot learns
+    with weighs what the printed one will (a solid body would be about twice as heavy). Defaults: the
+    project's Ender-3 profile, 2 perimeters of a 0.4 mm nozzle, 40 % infill."""
+
+    shell_mm: float = 0.8
+    infill_fraction: float = 0.4
+
+    def validate(self) -> None:
+        if not (0.0 < self.infill_fraction <= 1.0):
+            raise ValueError(f"infill_fraction must be in (0, 1], got {self.infill_fraction}")
+        if not (0.0 <= self.shell_mm <= 10.0):
+            raise ValueError(f"shell_mm must be in [0, 10], got {self.shell_mm}")
+
+    def solid_fraction(self, mesh_m: trimesh.Trimesh) -> float:
+        volume = max(float(mesh_m.volume), 1e-12)
+        shell = min(volume, float(mesh_m.area) * self.shell_mm / 1000.0)
+        return float((shell + self.infill_fraction * (volume - shell)) / volume)
+
+
+SOLID = PrintedMass(shell_mm=0.0, infill_fraction=1.0)  # what run folders written before PrintedMass simulated
+
+
+@dataclass(frozen=True)
 class Adaptation:
     """What the URDF needs of an adaptation: its visual mesh, its convex parts and its mass properties."""
 
     visual: trimesh.Trimesh  # attachment frame, metres
     parts: tuple[ConvexPart, ...]
-    infill_fraction: float = 1.0  # solid in simulation; an export may pass the print's infill
+    solid_fraction: float  # of the volume, PrintedMass.solid_fraction of the print
 
     def mass_kg(self) -> float:
-        return max(float(self.visual.volume), 1e-9) * PLA_DENSITY_KG_M3 * self.infill_fraction
+        return max(float(self.visual.volume), 1e-9) * PLA_DENSITY_KG_M3 * self.solid_fraction
 
     def inertia(self) -> tuple[np.ndarray, np.ndarray]:
-        """Centre of mass (3,) and inertia tensor (3, 3) about it, for a uniform solid."""
+        """Centre of mass (3,) and inertia tensor (3, 3) about it, the plastic spread evenly."""
         mesh = self.visual.copy()
-        mesh.density = PLA_DENSITY_KG_M3 * self.infill_fraction
+        mesh.density = PLA_DENSITY_KG_M3 * self.solid_fraction
         return np.asarray(mesh.center_mass), np.asarray(mesh.moment_inertia)
 
 

@@ -49,7 +49,7 @@ import trimesh
 import yourdfpy
 from scipy.spatial.transform import Rotation
 
-from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, write_adapted_urdf
+from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, PrintedMass, write_adapted_urdf
 from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
@@ -115,6 +115,8 @@ class EnvConfig:
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     cost: PrintCostConfig = field(default_factory=PrintCostConfig)
     """what the design step charges for the print (learn.print_cost); free by default"""
+    mass: PrintedMass = field(default_factory=PrintedMass)
+    """the part's mass as printed (shell and infill), the same model `fab export` writes"""
 
     def validate(self) -> None:
         load_object(self.task)
@@ -126,6 +128,7 @@ class EnvConfig:
         if self.init_noise_m < 0:
             raise ValueError("init_noise_m must be >= 0")
         self.cost.validate()
+        self.mass.validate()
 
     @property
     def substeps(self) -> int:
@@ -313,7 +316,8 @@ class AdaptationEnv(gym.Env):
                 if adaptation is None:
                     site = self.spec_obj.site.kind
                     mesh = build_mesh(params, site)
-                    adaptation = None if mesh is None else Adaptation(mesh, tuple(collision_parts(params, site)))
+                    adaptation = None if mesh is None else Adaptation(
+                        mesh, tuple(collision_parts(params, site)), self.config.mass.solid_fraction(mesh))
                 path = write_adapted_urdf(self.spec_obj, adaptation, self._cache_dir / f"object_{key}.urdf")
                 mesh = None if adaptation is None else adaptation.visual
             points = np.zeros((0, 3))

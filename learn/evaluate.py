@@ -37,7 +37,7 @@ def load_external_adaptation(config: EnvConfig, mesh_path: Path, frame: Frame | 
     if frame is not None:  # re-express the mesh in the object's attachment frame
         attach = load_object(config.task).attach_transform()
         mesh.apply_transform(np.linalg.inv(attach) @ frame.transform())
-    return Adaptation(mesh, decompose_convex(mesh))
+    return Adaptation(mesh, decompose_convex(mesh), config.mass.solid_fraction(mesh))
 
 
 @dataclass(frozen=True)

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from learn.adapted_urdf import SOLID
 from learn.atomic_files import replace_into, write_json_atomic
 from learn.train_config import TrainConfig
 
@@ -80,6 +81,9 @@ def load_config(run_dir: Path):
         raise RunError(f"{path} is not valid JSON: {exc}") from None
     if not isinstance(data, dict) or data.pop("format", None) != RUN_FORMAT:
         raise RunError(f"{path} is not a {RUN_FORMAT} config")
+    env = data.get("env")
+    if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
+        env["mass"] = to_jsonable(SOLID)
     try:
         return from_jsonable(TrainConfig, data)
     except (TypeError, ValueError) as exc:

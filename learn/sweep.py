@@ -87,10 +87,11 @@ class SweepSpec:
     ppo: dict = field(default_factory=dict)
 
     def cells(self) -> list[Cell]:
-        """The grid in a fixed order; design "none" has no design to learn, so one method."""
+        """The grid in a fixed order, seed-major (a sweep stopped early has every cell's first seeds
+        rather than every seed of its first cells); design "none" has no design to learn, so one method."""
         out = []
-        for task, hand, design, seed, friction in itertools.product(self.tasks, self.hands, self.designs,
-                                                                    self.seeds, self.frictions):
+        for seed, friction, task, hand, design in itertools.product(self.seeds, self.frictions, self.tasks,
+                                                                    self.hands, self.designs):
             steps = int(self.steps_per_env.get(f"{task}-{hand}", self.steps))
             methods = ("ours",) if design == "none" else self.methods
             out += [Cell(task, hand, design, method, seed, float(friction), steps) for method in methods]

@@ -131,3 +131,23 @@ def test_low_friction_option_reaches_the_adaptation_link():
     env.step({"design": np.zeros(2)})
     assert env.sim.p.getDynamicsInfo(env.object_body, env.adaptation_index)[1] == pytest.approx(0.3)
     env.close()
+
+
+def test_the_simulated_part_weighs_what_the_print_will():
+    """Training simulates the print's shell and infill (the model `fab export` writes), not a solid block."""
+    from learn.adapted_urdf import PLA_DENSITY_KG_M3, SOLID, PrintedMass
+    from learn.geometry import build_mesh
+
+    masses = {}
+    for name, mass in (("printed", PrintedMass()), ("solid", SOLID)):
+        env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", mass=mass))
+        env.reset(seed=0)
+        env.step({"design": np.zeros(3)})
+        masses[name] = env.sim.p.getDynamicsInfo(env.object_body, env.adaptation_index)[0]
+        env.close()
+    body = build_mesh(get_design_space("primitive").decode(np.zeros(3)).params, "face")
+    solid_kg = body.volume * PLA_DENSITY_KG_M3
+    assert masses["solid"] == pytest.approx(solid_kg, rel=1e-3)
+    fraction = PrintedMass().solid_fraction(body)
+    assert 0.4 < fraction < 0.6  # a 40 % infill inside two perimeters, for a part this size
+    assert masses["printed"] == pytest.approx(solid_kg * fraction, rel=1e-3)

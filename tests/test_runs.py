@@ -12,6 +12,7 @@ import pytest
 from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 
 from learn import runs
+from learn.adapted_urdf import SOLID, PrintedMass
 from learn.agent import Agent
 from learn.design_file import design_from_json, design_to_json, load_design
 from learn.design_spaces import get_design_space, params_from_json
@@ -68,6 +69,15 @@ def test_config_loading_rejects_unknown_keys(tiny_run, tmp_path):  # noqa: F811
     (tmp_path / "config.json").write_text(json.dumps(data))
     with pytest.raises(runs.RunError, match="learning_rate"):
         runs.load_config(tmp_path)
+
+
+def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_path):  # noqa: F811
+    run_dir, cfg = tiny_run
+    assert cfg.env.mass == PrintedMass() and runs.load_config(run_dir) == cfg
+    data = json.loads((run_dir / "config.json").read_text())
+    del data["env"]["mass"]
+    (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path).env.mass == SOLID
 
 
 def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811

@@ -78,12 +78,13 @@ def render(task, hand, design_space, params_text, out):
 
 @main.command()
 @click.option("--task", type=click.Choice(TASKS), default="drawer", show_default=True)
+@click.option("--hand", type=click.Choice(HANDS), default="panda", show_default=True)
 @click.option("--no-adaptation", is_flag=True, help="Run the same script on the bare object.")
 @click.option("--episodes", type=click.IntRange(1, 100), default=3, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Also write a PNG of the last episode's final state.")
-def demo(task, no_adaptation, episodes, out):
-    """Run the scripted Panda demonstration with its hand-picked adaptation and report success."""
+def demo(task, hand, no_adaptation, episodes, out):
+    """Run the scripted demonstration with its hand-picked adaptation and report success."""
     from learn.demos import DEMO_DESIGNS, run_demo
     from learn.design_spaces import get_design_space
     from learn.envs import AdaptationEnv, EnvConfig
@@ -93,7 +94,7 @@ def demo(task, no_adaptation, episodes, out):
         space_name = "none"
     space = get_design_space(space_name)
     action = space.encode(params) if space_name != "none" else []
-    env = AdaptationEnv(EnvConfig(task=task, hand="panda", design_space=space_name))
+    env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space_name))
     wins = 0
     for seed in range(episodes):
         result = run_demo(env, action, seed=seed)
@@ -104,7 +105,7 @@ def demo(task, no_adaptation, episodes, out):
         _save_png(env.render(width=640, height=480), out)
         click.echo(f"wrote {out}")
     env.close()
-    click.echo(f"{task} ({space_name}): {wins}/{episodes} successful")
+    click.echo(f"{task} {hand} ({space_name}): {wins}/{episodes} successful")
 
 
 @main.command()

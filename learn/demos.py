@@ -103,9 +103,10 @@ def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_ro
 
 def _open_lid(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
-    # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.65 rad:
-    # 0.5 lags (the lid is short of 90 deg after 40 steps), from 0.75 the grasp slips.
-    target, _ = _rotate_about(env, "lid_hinge", 0.65, start_rot)
+    # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.6 rad:
+    # 0.5-0.6 (6/8 Panda seeds; the others stall near 83 deg), 0.65 4/8 since the part weighs what
+    # its print does, from 0.75 the grasp slips.
+    target, _ = _rotate_about(env, "lid_hinge", 0.6, start_rot)
     return target, start_rot
 
 
@@ -124,7 +125,10 @@ def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
     if angle < -0.15:
         target, _ = _rotate_about(env, "bail_pivot", min(0.35, -angle), start_rot)
         return target, rotation
-    return env.hand.state().position_m + np.array([0.0, 0.0, MAX_DP_M]), rotation
+    # Lift toward the target height, not past it: success is the bail's top within 1 cm of it, and a
+    # hand that moves a full step (4 cm) at a time can jump over that window.
+    rise = env.spec_obj.state.target - env.task_state()
+    return env.hand.state().position_m + np.array([0.0, 0.0, rise]), rotation
 
 
 TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}

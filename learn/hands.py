@@ -173,7 +173,10 @@ class BarrettHand(Hand):
     name = "barrett"
     n_fingers = 3
     EE_OFFSET_M = PALM_HEIGHT_M + 0.05
-    CLOSED_RAD = 2.2
+    # Proximal target when closed: 92 deg meets a 4 cm sleeve or an 8 mm bar with the fingers' force;
+    # 2.2 rad (126 deg) slammed the fingers past the part and tipped the bucket over at closing
+    # (its scripted demonstration 1/8 -> 8/8; drawer and box 8/8 either way).
+    CLOSED_RAD = 1.6
     CARRY_FORCE_N = 400.0
     FLEX_FORCE_N_M = 8.0
 

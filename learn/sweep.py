@@ -5,7 +5,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     name = "fig3"                  # results/<name>/ (or --out)
     tasks = ["box", "drawer", "bucket"]
     hands = ["panda", "barrett"]
-    designs = ["primitive", "handle", "mesh", "none"]
+    designs = ["primitive", "handle", "mesh", "none"]   # or a table per task:
+                                   # designs = { box = ["handle", "none"], drawer = ["primitive"] }
     methods = ["ours", "random"]   # design "none" runs once per seed, whatever the methods
     seeds = [0, 1, 2]
     frictions = [1.0]
@@ -15,10 +16,15 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
 
+Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
+task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES
+cells wait for their Control UP run: they start in a second wave of each seed.
+
 Each cell becomes `results/<name>/runs/<task>-<hand>-<design>-<method>-s<seed>-f<friction>/`, a
 normal run folder. A cell whose final policy exists is skipped (and evaluated if it has no
 `eval.json`); one with checkpoints is resumed; others start. So a second invocation after a kill
-completes the grid. `summary.csv` is rewritten (atomically) after every finished run: config, final
+completes the grid. Several specs may share one results folder (`--out`): each keeps the
+others' rows of `summary.csv`. `summary.csv` is rewritten (atomically) after every finished run: config, final
 and best training success, steps to 80 % training success, evaluation success and return, wall time.
 """
 
@@ -76,7 +82,7 @@ class SweepSpec:
     name: str
     tasks: tuple[str, ...]
     hands: tuple[str, ...] = ("panda",)
-    designs: tuple[str, ...] = ("primitive",)
+    designs: tuple[str, ...] | dict = ("primitive",)  # a dict: task -> its design spaces
     methods: tuple[str, ...] = ("ours",)
     seeds: tuple[int, ...] = (0,)
     frictions: tuple[float, ...] = (1.0,)
@@ -86,16 +92,30 @@ class SweepSpec:
     steps_per_env: dict = field(default_factory=dict)
     ppo: dict = field(default_factory=dict)
 
+    def designs_of(self, task: str) -> tuple[str, ...]:
+        return tuple(self.designs.get(task, ())) if isinstance(self.designs, dict) else self.designs
+
     def cells(self) -> list[Cell]:
-        """The grid in a fixed order, seed-major (a sweep stopped early has every cell's first seeds
-        rather than every seed of its first cells); design "none" has no design to learn, so one method."""
+        """The grid in its fixed order (module docstring); design "none" has no design to learn, so it
+        runs once, with method "ours"."""
         out = []
-        for seed, friction, task, hand, design in itertools.product(self.seeds, self.frictions, self.tasks,
-                                                                    self.hands, self.designs):
+        for seed, friction, method, task, hand in itertools.product(self.seeds, self.frictions, self.methods,
+                                                                    self.tasks, self.hands):
             steps = int(self.steps_per_env.get(f"{task}-{hand}", self.steps))
-            methods = ("ours",) if design == "none" else self.methods
-            out += [Cell(task, hand, design, method, seed, float(friction), steps) for method in methods]
+            for design in self.designs_of(task):
+                if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
+                    out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
+                                    float(friction), steps))
         return out
+
+    def waves(self) -> list[list[Cell]]:
+        """The cells in groups that may run in parallel: per seed, everything but Control UP + CMA-ES,
+        then those (each needs its Control UP run's policy)."""
+        waves = []
+        for seed in self.seeds:
+            cells = [c for c in self.cells() if c.seed == seed]
+            waves += [[c for c in cells if c.method != "up-cmaes"], [c for c in cells if c.method == "up-cmaes"]]
+        return [w for w in waves if w]
 
 
 def load_spec(path: Path) -> SweepSpec:
@@ -108,8 +128,13 @@ def load_spec(path: Path) -> SweepSpec:
         raise SweepError(f"{path}: needs 'name' and 'tasks'; unknown keys {sorted(unknown)}")
     listed = {k: tuple(v) for k, v in data.items() if isinstance(v, list)}
     spec = SweepSpec(**{**data, **listed})
+    if isinstance(spec.designs, dict):
+        extra = set(spec.designs) - set(spec.tasks)
+        if extra or not all(isinstance(v, list) for v in spec.designs.values()):
+            raise SweepError(f"{path}: the designs table maps tasks of `tasks` to lists; check {sorted(extra)}")
+    all_designs = tuple(d for t in spec.tasks for d in spec.designs_of(t))
     for values, allowed, what in ((spec.tasks, TASKS, "task"), (spec.hands, HANDS, "hand"),
-                                  (spec.designs, tuple(DESIGN_SPACES), "design"),
+                                  (all_designs, tuple(DESIGN_SPACES), "design"),
                                   (spec.methods, METHODS, "method")):
         bad = [v for v in values if v not in allowed]
         if bad:
@@ -181,17 +206,28 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
         raise SweepError(f"unknown backend {backend!r}; choose one of {list(BACKENDS)}")
     if jobs < 1:
         raise SweepError("jobs must be >= 1")
-    cells = spec.cells()
-    jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in cells]
+    total = len(spec.cells())
     rows = []
-    finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
-    for k, row in enumerate(finished, start=1):
-        rows.append(row)
-        write_summary(out / SUMMARY_FILE, rows)
-        to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
-        report(f"[{k}/{len(cells)}] {row['run']}: eval success {row['eval_success']:.2f}, "
-               f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
+    others = _other_specs_rows(out / SUMMARY_FILE, {c.name for c in spec.cells()})
+    for wave in spec.waves():
+        jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in wave]
+        finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
+        for row in finished:
+            rows.append(row)
+            write_summary(out / SUMMARY_FILE, others + rows)
+            to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
+            report(f"[{len(rows)}/{total}] {row['run']}: eval success {row['eval_success']:.2f}, "
+                   f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
     return rows
+
+
+def _other_specs_rows(path: Path, names: set[str]) -> list[dict]:
+    """Rows of an existing summary for runs outside this spec: several specs may share a results folder
+    (a campaign run in phases), and each keeps the others' rows."""
+    if not path.is_file():
+        return []
+    with path.open(newline="") as handle:
+        return [row for row in csv.DictReader(handle) if row["run"] not in names]
 
 
 def _run_cell_args(args) -> dict:

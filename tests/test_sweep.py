@@ -6,7 +6,10 @@ import csv
 import subprocess
 import sys
 
+import pytest
 from _ppo_support import TINY, deterministic_metrics
+
+from learn.sweep import SweepError
 
 SPEC = """
 name = "tiny"
@@ -49,6 +52,25 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     assert (ours / "policy.pt").is_file() and deterministic_metrics(ours) == metrics_before
 
 
+def test_grid_order_per_task_designs_and_waves(tmp_path):
+    from learn.sweep import load_spec
+
+    (tmp_path / "grid.toml").write_text(
+        'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\nseeds = [0, 1]\n'
+        'designs = { box = ["handle", "none"], drawer = ["primitive"] }\n')
+    spec = load_spec(tmp_path / "grid.toml")
+    names = [c.name.rsplit("-f", 1)[0] for c in spec.cells()]
+    seed0 = ["box-panda-handle-ours-s0", "box-panda-none-ours-s0", "drawer-panda-primitive-ours-s0",
+             "box-panda-handle-control-up-s0", "drawer-panda-primitive-control-up-s0",
+             "box-panda-handle-up-cmaes-s0", "drawer-panda-primitive-up-cmaes-s0"]
+    assert names == seed0 + [n.replace("-s0", "-s1") for n in seed0]
+    waves = [[c.name.rsplit("-f", 1)[0] for c in w] for w in spec.waves()]
+    assert waves[0] == seed0[:5] and waves[1] == seed0[5:] and len(waves) == 4
+    (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["box"]\ndesigns = { drawer = ["primitive"] }\n')
+    with pytest.raises(SweepError, match="designs table"):
+        load_spec(tmp_path / "bad.toml")
+
+
 def test_bad_spec_is_a_clear_error(tmp_path):
     (tmp_path / "bad.toml").write_text('name = "x"\ntasks = ["boxx"]\n')
     done = sweep("bad.toml", cwd=tmp_path)
@@ -61,8 +83,6 @@ def test_bad_spec_is_a_clear_error(tmp_path):
 
 def test_ray_backend_gives_the_local_results(tmp_path):
     """The same spec on a local Ray gives the same runs as the local backend (wall time aside)."""
-    import pytest
-
     pytest.importorskip("ray")
     spec = SPEC.replace('methods = ["ours", "random"]', 'methods = ["ours"]').replace('"handle"', '"handle", "none"')
     (tmp_path / "tiny.toml").write_text(spec)
@@ -73,3 +93,13 @@ def test_ray_backend_gives_the_local_results(tmp_path):
         rows = list(csv.DictReader((tmp_path / backend / "summary.csv").open()))
         results[backend] = [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
     assert len(results["local"]) == 2 and results["local"] == results["ray"]
+
+
+def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
+    from learn.sweep import SUMMARY_COLUMNS, _other_specs_rows, write_summary
+
+    rows = [dict.fromkeys(SUMMARY_COLUMNS, "1") | {"run": name} for name in ("a-run", "b-run")]
+    write_summary(tmp_path / "summary.csv", rows)
+    kept = _other_specs_rows(tmp_path / "summary.csv", {"a-run"})
+    assert [r["run"] for r in kept] == ["b-run"]
+    assert _other_specs_rows(tmp_path / "missing.csv", {"a-run"}) == []

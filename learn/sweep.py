@@ -15,6 +15,9 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     preset = "default"
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
+    [cost]                         # optional: the print's price in the design step (PrintCostConfig),
+                                   # e.g. material_weight_per_g = 0.5, max_print_min = 90; run names
+                                   # then end in -w<weight>-b<budget> so they sit beside the free ones
 
 Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
 task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES
@@ -46,10 +49,11 @@ from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
+from learn.print_cost import PrintCostConfig
 from learn.train_config import METHODS
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
-             "preset", "steps_per_env", "ppo"}
+             "preset", "steps_per_env", "ppo", "cost"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
@@ -71,10 +75,12 @@ class Cell:
     seed: int
     friction: float
     steps: int
+    cost_tag: str = ""
 
     @property
     def name(self) -> str:
-        return f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+        name = f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+        return f"{name}-{self.cost_tag}" if self.cost_tag else name
 
 
 @dataclass(frozen=True)
@@ -91,6 +97,16 @@ class SweepSpec:
     preset: str = "default"
     steps_per_env: dict = field(default_factory=dict)
     ppo: dict = field(default_factory=dict)
+    cost: dict = field(default_factory=dict)
+
+    @property
+    def cost_config(self) -> PrintCostConfig:
+        return PrintCostConfig(**self.cost)
+
+    @property
+    def cost_tag(self) -> str:
+        cost = self.cost_config
+        return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}" if cost.active else ""
 
     def designs_of(self, task: str) -> tuple[str, ...]:
         return tuple(self.designs.get(task, ())) if isinstance(self.designs, dict) else self.designs
@@ -105,7 +121,7 @@ class SweepSpec:
             for design in self.designs_of(task):
                 if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
                     out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
-                                    float(friction), steps))
+                                    float(friction), steps, self.cost_tag))
         return out
 
     def waves(self) -> list[list[Cell]]:
@@ -142,6 +158,10 @@ def load_spec(path: Path) -> SweepSpec:
     if "up-cmaes" in spec.methods and ("control-up" not in spec.methods
                                        or spec.methods.index("control-up") > spec.methods.index("up-cmaes")):
         raise SweepError(f"{path}: method up-cmaes needs control-up listed before it (it uses that run's policy)")
+    try:
+        spec.cost_config.validate()
+    except (TypeError, ValueError) as exc:
+        raise SweepError(f"{path}: the [cost] table: {exc}") from None
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -158,7 +178,8 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
         if cell.method == "up-cmaes" else ""
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
-                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run), **spec.ppo)
+                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
+                          cost=spec.cost_config, **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     if not (run_dir / runs.POLICY_FILE).is_file():

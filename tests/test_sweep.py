@@ -71,6 +71,18 @@ def test_grid_order_per_task_designs_and_waves(tmp_path):
         load_spec(tmp_path / "bad.toml")
 
 
+def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
+    from learn.sweep import load_spec
+
+    (tmp_path / "cost.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
+    spec = load_spec(tmp_path / "cost.toml")
+    assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
+    assert spec.cost_config.max_print_min == 90
+    (tmp_path / "bad.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
+    with pytest.raises(SweepError, match="cost"):
+        load_spec(tmp_path / "bad.toml")
+
+
 def test_bad_spec_is_a_clear_error(tmp_path):
     (tmp_path / "bad.toml").write_text('name = "x"\ntasks = ["boxx"]\n')
     done = sweep("bad.toml", cwd=tmp_path)

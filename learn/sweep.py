@@ -228,14 +228,14 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
     if jobs < 1:
         raise SweepError("jobs must be >= 1")
     total = len(spec.cells())
-    rows = []
-    others = _other_specs_rows(out / SUMMARY_FILE, {c.name for c in spec.cells()})
+    rows, names = [], {c.name for c in spec.cells()}
     for wave in spec.waves():
         jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in wave]
         finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
         for row in finished:
             rows.append(row)
-            write_summary(out / SUMMARY_FILE, others + rows)
+            # Re-read just before writing: another spec's sweep may be writing the same folder.
+            write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
             to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
             report(f"[{len(rows)}/{total}] {row['run']}: eval success {row['eval_success']:.2f}, "
                    f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")

@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from learn import bullet_records as bullet
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.hands import HANDS
 from learn.objects import TASKS
@@ -146,8 +147,8 @@ def bullet_profile(task: str, hand: str, steps: int) -> None:
     pairs = collections.Counter()
 
     def count_contacts():
-        for contact in p.getContactPoints():
-            a, b = sorted((bodies[contact[1]], bodies[contact[2]]))
+        for contact in bullet.contact_points(p):
+            a, b = sorted((bodies[contact.body_a], bodies[contact.body_b]))
             pairs[f"{a}-{b}" if a != b else f"{a} self"] += 1
 
     with tempfile.TemporaryDirectory() as folder:

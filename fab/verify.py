@@ -35,6 +35,7 @@ import numpy as np
 import torch
 import trimesh
 
+from learn import bullet_records as bullet
 from learn import runs
 from learn.adapted_urdf import write_moved_adaptation
 from learn.agent import ControlPolicy, NetSpec
@@ -193,14 +194,16 @@ def finger_load(env: AdaptationEnv) -> tuple[np.ndarray, np.ndarray, float] | No
     if env.adaptation_index is None:
         return None
     p = env.sim.p
-    contacts = p.getContactPoints(bodyA=env.hand.body, bodyB=env.object_body, linkIndexB=env.adaptation_index)
+    contacts = bullet.contact_points(p, bodyA=env.hand.body, bodyB=env.object_body, linkIndexB=env.adaptation_index)
     if not contacts:
         return None
     forces, points = [], []
     for c in contacts:
-        on_hand = c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
+        on_hand = (c.normal_force * np.asarray(c.normal_on_b)
+                   + c.lateral_friction_1 * np.asarray(c.lateral_friction_dir_1)
+                   + c.lateral_friction_2 * np.asarray(c.lateral_friction_dir_2))
         forces.append(-on_hand)
-        points.append(c[6])
+        points.append(c.position_on_b)
     forces, points = np.asarray(forces), np.asarray(points)
     weights = np.linalg.norm(forces, axis=1)
     if weights.sum() <= 0.0:

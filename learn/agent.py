@@ -25,6 +25,7 @@ from torch import nn
 from torch.distributions import Normal
 
 from learn.design_spaces import get_design_space
+from learn.observations import TIME_INDEX
 from learn.seeds import STREAM_RANDOM_DESIGN, derive_seed
 
 if TYPE_CHECKING:  # annotations only: the configuration module pulls in the simulator
@@ -104,7 +105,7 @@ class ControlPolicy(nn.Module):
 
 class OpenLoopPolicy(nn.Module):
     """The same `act` as `ControlPolicy`, but the action is a fixed sequence indexed by the episode's
-    time, read from the observation (entry 1 is t / episode length): no feedback at all."""
+    time, read from the observation (`learn.observations.TIME_INDEX`): no feedback at all."""
 
     def __init__(self, spec: OpenLoopSpec):
         super().__init__()
@@ -113,7 +114,7 @@ class OpenLoopPolicy(nn.Module):
 
     @torch.no_grad()
     def act(self, obs: np.ndarray, generator: torch.Generator | None, deterministic: bool):
-        step = min(int(round(float(obs[1]) * self.spec.steps)), self.spec.steps - 1)
+        step = min(int(round(float(obs[TIME_INDEX]) * self.spec.steps)), self.spec.steps - 1)
         return self.actions[step].numpy().astype(np.float32), 0.0, 0.0
 
 

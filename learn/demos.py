@@ -73,7 +73,7 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0) -> DemoResult:
             if terminated or truncated:
                 return DemoResult(bool(info["success"]), steps, total, info["task_state"])
     motion = TASK_MOTIONS[env.config.task]
-    grasped_at_rad = env.sim.p.getJointState(env.object_body, env._moving_joints[0])[0]
+    grasped_at_rad = env.joint_angle(env.first_moving_joint)
     while True:
         target, rotation = motion(env, start_rot, grasped_at_rad)
         _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
@@ -89,13 +89,8 @@ def _pull_drawer(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
 
 def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_rot: Rotation):
     """Carry the hand around a joint axis: the grasp point turned `step_rad` further, hand turned with it."""
-    p = env.sim.p
-    j = env._names["joint:" + joint_name]
-    # A URDF joint's frame is its child link's frame: the pivot and axis come from the child's pose.
-    pivot, child_rot = env.link_pose(j)
-    axis_local = np.asarray(p.getJointInfo(env.object_body, j)[13])  # jointAxis
-    axis = child_rot @ axis_local
-    angle = p.getJointState(env.object_body, j)[0]
+    pivot, axis = env.joint_pivot_axis(joint_name)
+    angle = env.joint_angle(joint_name)
     turn = Rotation.from_rotvec(axis * step_rad)
     hand = env.hand.state().position_m
     return pivot + turn.apply(hand - pivot), Rotation.from_rotvec(axis * angle) * start_rot
@@ -116,11 +111,8 @@ def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
     The hand turns with the bail by half its angle: a hand that keeps its orientation twists the
     sleeve against the bail and drags the bucket over; one that follows fully runs out of wrist.
     """
-    p = env.sim.p
-    joint = env._names["joint:bail_pivot"]
-    angle = p.getJointState(env.object_body, joint)[0]
-    _, bail_rot = env.link_pose(joint)
-    axis = bail_rot @ np.asarray(p.getJointInfo(env.object_body, joint)[13])  # jointAxis
+    angle = env.joint_angle("bail_pivot")
+    _, axis = env.joint_pivot_axis("bail_pivot")
     rotation = Rotation.from_rotvec(axis * 0.5 * (angle - grasped_at_rad)) * start_rot
     if angle < -0.15:
         target, _ = _rotate_about(env, "bail_pivot", min(0.35, -angle), start_rot)

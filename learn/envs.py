@@ -18,7 +18,7 @@ Action space: Dict(design=Box(-1, 1, (max(d, 1),)), control=Box(-1, 1, (7,))); t
 takes a one-element dummy design vector. Out-of-range values are clipped (reported in
 info["clipped"]); NaN is refused with a DesignError / ValueError.
 
-Observation (flat float32 vector):
+Observation (flat float32 vector; `env.obs_layout`, learn/observations.py, says where each field is):
     phase (1: design step pending, 0: control), time fraction t / 5 s, end-effector position (3, m),
     orientation (4, xyzw), gripper command (1 closed), finger contact flags (n_fingers),
     object base position (3, m) and orientation (4), object joint positions (n_j) and velocities
@@ -49,11 +49,13 @@ import trimesh
 import yourdfpy
 from scipy.spatial.transform import Rotation
 
+from learn import bullet_records as bullet
 from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, PrintedMass, write_adapted_urdf
 from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
 from learn.objects import ObjectSpec, load_object
+from learn.observations import ObservationLayout
 from learn.print_cost import PrintCostConfig
 from learn.print_cost import estimate as estimate_print_cost
 from learn.sim import PhysicsConfig, Sim
@@ -94,6 +96,7 @@ LAYOUTS = {
 }
 # The Barrett fingers stand 0.09 m further out than the Panda's when open: start further back.
 START_BACKOFF_M = {"panda": 0.0, "barrett": 0.09}
+START_RETREAT_STEP_M = 0.02  # a start pose touching the adaptation backs off by this, up to 20 times
 
 
 @dataclass(frozen=True)
@@ -185,9 +188,10 @@ class AdaptationEnv(gym.Env):
         self._object_cache: dict[str, tuple[Path, np.ndarray]] = {}
         self._link_points = link_surface_points(self.spec_obj, self.spec_obj.attach_link, LINK_POINTS)
         self.object_body: int | None = None
-        self.n_object_joints = 1
+        self.n_object_joints = 1  # every object of TASKS has one moving joint
         design_dim = self.space.dim
-        self.obs_dim = 2 + 3 + 4 + 1 + self.hand.n_fingers + 7 + 2 * self.n_object_joints + design_dim
+        self.obs_layout = ObservationLayout(self.hand.n_fingers, self.n_object_joints, design_dim)
+        self.obs_dim = self.obs_layout.dim
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, (self.obs_dim,), dtype=np.float32)
         self.action_space = gym.spaces.Dict({
             "design": gym.spaces.Box(-1.0, 1.0, (max(design_dim, 1),), dtype=np.float32),
@@ -339,17 +343,13 @@ class AdaptationEnv(gym.Env):
             flags |= p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_INCLUDE_PARENT
         self.object_body = p.loadURDF(str(urdf_path), self._object_xyz.tolist(), [0, 0, 0, 1],
                                       useFixedBase=self.spec_obj.fixed_base, flags=flags)
-        names = {}
-        for j in range(p.getNumJoints(self.object_body)):
-            info = p.getJointInfo(self.object_body, j)
-            names[info[12].decode()] = j
-            names["joint:" + info[1].decode()] = j
-        self._names = names
-        self.attach_index = names[self.spec_obj.attach_link]
-        self.adaptation_index = names.get(ADAPTATION_LINK)
+        self._links = bullet.link_names(p, self.object_body)
+        self._joints = bullet.joint_names(p, self.object_body)
+        self.attach_index = self._links[self.spec_obj.attach_link]
+        self.adaptation_index = self._links.get(ADAPTATION_LINK)
         self._target_links = {self.attach_index} | ({self.adaptation_index} if self.adaptation_index else set())
         self._moving_joints = [j for j in range(p.getNumJoints(self.object_body))
-                               if p.getJointInfo(self.object_body, j)[2] != p.JOINT_FIXED]
+                               if bullet.joint_info(p, self.object_body, j).type != p.JOINT_FIXED]
         if self.adaptation_index is not None:
             p.changeDynamics(self.object_body, self.adaptation_index, lateralFriction=self.config.friction)
             if self.spec_obj.self_collision:  # the adaptation is rigidly part of its parent link
@@ -370,7 +370,7 @@ class AdaptationEnv(gym.Env):
             p.resetJointState(self.object_body, j, 0.0, 0.0)
         rest = self.spec_obj.rest_joint
         if rest:
-            self._settle_on_rest(self._names["joint:" + rest["name"]], rest["from_rad"], rest["to_rad"])
+            self._settle_on_rest(self._joints[rest["name"]], rest["from_rad"], rest["to_rad"])
 
     def _settle_on_rest(self, joint: int, from_rad: float, to_rad: float) -> None:
         """Start the joint at the first angle from `from_rad` toward `to_rad` with no self-penetration."""
@@ -379,8 +379,9 @@ class AdaptationEnv(gym.Env):
         # getClosestPoints runs its own narrow phase on the current poses: no collision pass needed.
         for angle in np.linspace(from_rad, to_rad, 200):
             p.resetJointState(self.object_body, joint, float(angle), 0.0)
-            worst = min((c[8] for m in moving
-                         for c in p.getClosestPoints(self.object_body, self.object_body, 0.0, -1, m)), default=1.0)
+            worst = min((c.distance for m in moving
+                         for c in bullet.closest_points(p, self.object_body, self.object_body, 0.0, -1, m)),
+                        default=1.0)
             if worst > -1e-4:
                 return
         raise DesignError("no collision-free start angle for the object's joint with this design")
@@ -396,7 +397,7 @@ class AdaptationEnv(gym.Env):
             p.performCollisionDetection()
             if not p.getContactPoints(self.hand.body, self.object_body):
                 return
-            start = start - approach * 0.02
+            start = start - approach * START_RETREAT_STEP_M
         raise DesignError("the robot cannot start clear of this adaptation")
 
     # ------------------------------------------------------------------ measurements
@@ -405,8 +406,24 @@ class AdaptationEnv(gym.Env):
 
     def link_pose(self, link: int) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position, 3 x 3 rotation) of a link's URDF frame."""
-        state = self.sim.p.getLinkState(self.object_body, link, computeForwardKinematics=True)
-        return np.asarray(state[4]), np.asarray(self.sim.p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+        state = bullet.link_state(self.sim.p, self.object_body, link)
+        rotation = np.asarray(self.sim.p.getMatrixFromQuaternion(state.frame_orientation)).reshape(3, 3)
+        return np.asarray(state.frame_position), rotation
+
+    def joint_angle(self, joint_name: str) -> float:
+        """An object joint's position (rad or m) by its URDF name."""
+        return bullet.joint_position(self.sim.p, self.object_body, self._joints[joint_name])
+
+    def joint_pivot_axis(self, joint_name: str) -> tuple[np.ndarray, np.ndarray]:
+        """World position and unit axis of an object joint (a URDF joint's frame is its child link's)."""
+        joint = self._joints[joint_name]
+        pivot, child_rot = self.link_pose(joint)
+        return pivot, child_rot @ np.asarray(bullet.joint_info(self.sim.p, self.object_body, joint).axis)
+
+    @property
+    def first_moving_joint(self) -> str:
+        """The name of the object's first non-fixed joint (the one the task moves)."""
+        return bullet.joint_info(self.sim.p, self.object_body, self._moving_joints[0]).name.decode()
 
     def site_pose(self) -> np.ndarray:
         """4 x 4 world pose of the attachment frame."""
@@ -428,8 +445,8 @@ class AdaptationEnv(gym.Env):
     def task_state(self) -> float:
         state = self.spec_obj.state
         if state.kind == "joint":
-            return float(self.sim.p.getJointState(self.object_body, self._names["joint:" + state.joint])[0])
-        pos, rot = self.link_pose(self._names[state.link])
+            return self.joint_angle(state.joint)
+        pos, rot = self.link_pose(self._links[state.link])
         return float((rot @ np.asarray(state.point_m) + pos)[2])
 
     def is_success(self, distance: float | None = None) -> bool:
@@ -441,8 +458,7 @@ class AdaptationEnv(gym.Env):
         state = self.spec_obj.state
         if state.upright_joint is None:
             return True
-        angle = self.sim.p.getJointState(self.object_body, self._names["joint:" + state.upright_joint])[0]
-        return abs(angle) <= state.upright_tolerance_rad
+        return abs(self.joint_angle(state.upright_joint)) <= state.upright_tolerance_rad
 
     def _task_distance(self) -> float:
         # The state grows toward its target; overshooting counts as reaching it.
@@ -456,23 +472,19 @@ class AdaptationEnv(gym.Env):
         if contacts is None:
             contacts = self.finger_contacts()
         base_pos, base_orn = p.getBasePositionAndOrientation(self.object_body)
-        joints = p.getJointStates(self.object_body, self._moving_joints)
-        obs = np.concatenate([
-            [0.0, self._t / self.config.control_steps], hand.position_m, hand.orientation_xyzw,
-            [float(hand.gripper_closed)], contacts.astype(float), base_pos, base_orn,
-            [j[0] for j in joints], [j[1] for j in joints], self._design_action,
-        ])
-        return obs.astype(np.float32)
+        joints = bullet.joint_states(p, self.object_body, self._moving_joints)
+        return self.obs_layout.pack(
+            phase=0.0, time=self._t / self.config.control_steps, ee_position_m=hand.position_m,
+            ee_orientation_xyzw=hand.orientation_xyzw, gripper_closed=float(hand.gripper_closed),
+            finger_contacts=contacts.astype(float), object_position_m=base_pos, object_orientation_xyzw=base_orn,
+            joint_positions=[j.position for j in joints], joint_velocities=[j.velocity for j in joints],
+            design=self._design_action)
 
     def _design_phase_obs(self) -> np.ndarray:
-        obs = np.zeros(self.obs_dim, dtype=np.float32)
-        obs[0] = 1.0
-        obs[2:5] = self._ee_start
-        obs[5:9] = self.layout.ee_start_xyzw
-        k = 10 + self.hand.n_fingers
-        obs[k:k + 3] = self._object_xyz
-        obs[k + 6] = 1.0  # identity quaternion, xyzw
-        return obs
+        """What the design step sees: the start poses, nothing measured yet."""
+        return self.obs_layout.pack(phase=1.0, ee_position_m=self._ee_start,
+                                    ee_orientation_xyzw=self.layout.ee_start_xyzw,
+                                    object_position_m=self._object_xyz, object_orientation_xyzw=(0.0, 0.0, 0.0, 1.0))
 
     # ------------------------------------------------------------------ rendering
     def render(self, width: int = 480, height: int = 360) -> np.ndarray | None:

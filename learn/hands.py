@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from learn import bullet_records as bullet
 from learn.sim import Sim
 from objects.build_barrett import FINGERS, PALM_HEIGHT_M
 from objects.build_objects import OBJECTS_DIR
@@ -63,11 +64,10 @@ class Hand:
         """(n_fingers,) flags: does each finger touch any of `links` of `body`?"""
         flags = np.zeros(self.n_fingers, dtype=bool)
         fingers = self.finger_links()
-        for contact in self.sim.p.getContactPoints(bodyA=self.body, bodyB=body):
-            link_a, link_b = contact[3], contact[4]
-            if link_b in links:
+        for contact in bullet.contact_points(self.sim.p, bodyA=self.body, bodyB=body):
+            if contact.link_b in links:
                 for i, finger in enumerate(fingers):
-                    if link_a in finger:
+                    if contact.link_a in finger:
                         flags[i] = True
         return flags
 
@@ -80,11 +80,13 @@ class PandaHand(Hand):
 
     name = "panda"
     n_fingers = 2
-    ARM = list(range(7))
-    FINGER_JOINTS = (9, 10)
-    EE_LINK = 11  # panda_grasptarget
+    ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
+    FINGER_JOINT_NAMES = ("panda_finger_joint1", "panda_finger_joint2")
+    EE_LINK_NAME = "panda_grasptarget"
     ARM_FORCES_N_M = [87.0] * 4 + [12.0] * 3
     GRIP_FORCE_N = 40.0
+    GEAR_FORCE_N = 50.0  # the finger coupling's strength, above the grip force so it holds
+    GEAR_ERP = 0.1
     IK_ITERATIONS = 20  # each control step starts from the last solution, 4 cm away at most
     OPEN_M = 0.04
     SEED = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.785]  # elbow up, hand down: reset's IK starts here
@@ -93,26 +95,31 @@ class PandaHand(Hand):
         super().__init__(sim)
         p = sim.p
         self.body = p.loadURDF("franka_panda/panda.urdf", useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE)
-        gear = p.createConstraint(self.body, 9, self.body, 10, p.JOINT_GEAR, [1, 0, 0], [0, 0, 0], [0, 0, 0])
-        p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50)
-        info = [p.getJointInfo(self.body, j) for j in self.ARM]
-        self.lower = [i[8] for i in info]
-        self.upper = [i[9] for i in info]
-        for link in self.FINGER_JOINTS:
+        joints = bullet.joint_names(p, self.body)
+        self.arm_joints = [joints[name] for name in self.ARM_JOINTS]
+        self.finger_joints = tuple(joints[name] for name in self.FINGER_JOINT_NAMES)
+        self.ee_link = bullet.link_names(p, self.body)[self.EE_LINK_NAME]
+        left, right = self.finger_joints  # a finger's link has its joint's index
+        gear = p.createConstraint(self.body, left, self.body, right, p.JOINT_GEAR, [1, 0, 0], [0, 0, 0], [0, 0, 0])
+        p.changeConstraint(gear, gearRatio=-1, erp=self.GEAR_ERP, maxForce=self.GEAR_FORCE_N)
+        info = [bullet.joint_info(p, self.body, j) for j in self.arm_joints]
+        self.lower = [i.lower_limit for i in info]
+        self.upper = [i.upper_limit for i in info]
+        for link in self.finger_joints:
             p.changeDynamics(self.body, link, lateralFriction=FINGER_FRICTION)
 
     def finger_links(self):
-        return [(9,), (10,)]
+        return [(link,) for link in self.finger_joints]
 
     def reset(self, position_m, orientation_xyzw) -> None:
         """Teleport the arm to joint angles that put the grasp target at the given pose, gripper open."""
         p = self.sim.p
         q = list(self.SEED)
         for _ in range(10):
-            for j, angle in zip(self.ARM, q, strict=True):
+            for j, angle in zip(self.arm_joints, q, strict=True):
                 p.resetJointState(self.body, j, angle)
             q = self._ik(position_m, orientation_xyzw)
-        for j in self.FINGER_JOINTS:
+        for j in self.finger_joints:
             p.resetJointState(self.body, j, self.OPEN_M)
         self.closed = False
         self.command(position_m, orientation_xyzw, False, q=q)
@@ -124,7 +131,7 @@ class PandaHand(Hand):
         local solve from the current state (continuous from step to step) is used instead.
         """
         q = self.sim.p.calculateInverseKinematics(
-            self.body, self.EE_LINK, list(position_m), list(orientation_xyzw),
+            self.body, self.ee_link, list(position_m), list(orientation_xyzw),
             maxNumIterations=self.IK_ITERATIONS, residualThreshold=1e-4,
         )[:7]
         return list(np.clip(q, self.lower, self.upper))
@@ -138,11 +145,11 @@ class PandaHand(Hand):
         """Joint PD targets for the arm (7, rad) and the gripper command."""
         p = self.sim.p
         q = [float(v) for v in q]
-        p.setJointMotorControlArray(self.body, self.ARM, p.POSITION_CONTROL, targetPositions=q,
+        p.setJointMotorControlArray(self.body, self.arm_joints, p.POSITION_CONTROL, targetPositions=q,
                                     forces=self.ARM_FORCES_N_M)
         self.closed = bool(close)
         target = 0.0 if close else self.OPEN_M
-        p.setJointMotorControlArray(self.body, list(self.FINGER_JOINTS), p.POSITION_CONTROL,
+        p.setJointMotorControlArray(self.body, list(self.finger_joints), p.POSITION_CONTROL,
                                     targetPositions=[target, target], forces=[self.GRIP_FORCE_N] * 2)
         self.last_command = HandCommand(tuple(q), self.closed)
 
@@ -151,15 +158,15 @@ class PandaHand(Hand):
 
     def joint_positions(self) -> np.ndarray:
         """(7,) measured arm joint angles, rad."""
-        return np.asarray([s[0] for s in self.sim.p.getJointStates(self.body, self.ARM)])
+        return np.asarray([s.position for s in bullet.joint_states(self.sim.p, self.body, self.arm_joints)])
 
     def finger_width_m(self) -> float:
         """Measured opening between the two fingers, metres (each finger travels 0 .. OPEN_M)."""
-        return float(sum(s[0] for s in self.sim.p.getJointStates(self.body, list(self.FINGER_JOINTS))))
+        return float(sum(s.position for s in bullet.joint_states(self.sim.p, self.body, self.finger_joints)))
 
     def state(self) -> HandState:
-        link = self.sim.p.getLinkState(self.body, self.EE_LINK, computeForwardKinematics=True)
-        return HandState(np.asarray(link[4]), np.asarray(link[5]), self.closed)
+        link = bullet.link_state(self.sim.p, self.body, self.ee_link)
+        return HandState(np.asarray(link.frame_position), np.asarray(link.frame_orientation), self.closed)
 
 
 class BarrettHand(Hand):
@@ -178,13 +185,14 @@ class BarrettHand(Hand):
     # (its scripted demonstration 1/8 -> 8/8; drawer and box 8/8 either way).
     CLOSED_RAD = 1.6
     CARRY_FORCE_N = 400.0
-    FLEX_FORCE_N_M = 8.0
+    FLEX_FORCE_N_M = 8.0  # proximal joints; the distal ones get half
+    SPREAD_FORCE_N_M = 5.0  # holds the spread joints at 0
 
     def __init__(self, sim: Sim):
         super().__init__(sim)
         p = sim.p
         self.body = p.loadURDF(str(OBJECTS_DIR / "barrett" / "barrett_hand.urdf"), basePosition=[0, 0, 1])
-        names = {p.getJointInfo(self.body, j)[1].decode(): j for j in range(p.getNumJoints(self.body))}
+        names = bullet.joint_names(p, self.body)
         self.spread = [names[f"{f}_spread"] for f in FINGERS]
         self.proximal = [names[f"{f}_flex"] for f in FINGERS]
         self.distal = [names[f"{f}_tip"] for f in FINGERS]
@@ -216,7 +224,7 @@ class BarrettHand(Hand):
         self.closed = bool(close)
         flex = self.CLOSED_RAD if close else 0.0
         p.setJointMotorControlArray(self.body, self.spread, p.POSITION_CONTROL, targetPositions=[0.0] * 3,
-                                    forces=[5.0] * 3)
+                                    forces=[self.SPREAD_FORCE_N_M] * 3)
         p.setJointMotorControlArray(self.body, self.proximal, p.POSITION_CONTROL, targetPositions=[flex] * 3,
                                     forces=[self.FLEX_FORCE_N_M] * 3)
         p.setJointMotorControlArray(self.body, self.distal, p.POSITION_CONTROL, targetPositions=[flex / 3] * 3,

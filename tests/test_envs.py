@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
+from learn import bullet_records as bullet
 from learn.design_spaces import DesignError, get_design_space
 from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
 from learn.hands import HANDS
@@ -26,7 +27,7 @@ def test_each_environment_resets_and_steps_with_every_design_space(task, hand):
         # No penetration at the start, whatever the design.
         p = env.sim.p
         p.performCollisionDetection()
-        assert all(c[8] > -1e-3 for c in p.getContactPoints(env.hand.body, env.object_body))
+        assert all(c.distance > -1e-3 for c in bullet.contact_points(p, bodyA=env.hand.body, bodyB=env.object_body))
         for _ in range(3):
             obs, reward, terminated, truncated, info = env.step({"control": rng.uniform(-1, 1, 7)})
             assert np.all(np.isfinite(obs)) and reward <= HOLDING_REWARD + SUCCESS_REWARD + 100
@@ -129,7 +130,7 @@ def test_low_friction_option_reaches_the_adaptation_link():
     env = AdaptationEnv(EnvConfig(task="box", design_space="handle", friction=0.3))
     env.reset(seed=0)
     env.step({"design": np.zeros(2)})
-    assert env.sim.p.getDynamicsInfo(env.object_body, env.adaptation_index)[1] == pytest.approx(0.3)
+    assert bullet.dynamics_info(env.sim.p, env.object_body, env.adaptation_index).lateral_friction == pytest.approx(0.3)
     env.close()
 
 
@@ -143,7 +144,7 @@ def test_the_simulated_part_weighs_what_the_print_will():
         env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", mass=mass))
         env.reset(seed=0)
         env.step({"design": np.zeros(3)})
-        masses[name] = env.sim.p.getDynamicsInfo(env.object_body, env.adaptation_index)[0]
+        masses[name] = bullet.dynamics_info(env.sim.p, env.object_body, env.adaptation_index).mass
         env.close()
     body = build_mesh(get_design_space("primitive").decode(np.zeros(3)).params, "face")
     solid_kg = body.volume * PLA_DENSITY_KG_M3
@@ -151,3 +152,24 @@ def test_the_simulated_part_weighs_what_the_print_will():
     fraction = PrintedMass().solid_fraction(body)
     assert 0.4 < fraction < 0.6  # a 40 % infill inside two perimeters, for a part this size
     assert masses["printed"] == pytest.approx(solid_kg * fraction, rel=1e-3)
+
+
+@pytest.mark.parametrize("hand", HANDS)
+def test_observation_fields_sit_where_the_layout_says(hand):
+    env = AdaptationEnv(EnvConfig(task="drawer", hand=hand, design_space="primitive"))
+    where = env.obs_layout.slices()
+    assert sum(s.stop - s.start for s in where.values()) == env.obs_dim == env.observation_space.shape[0]
+    obs, _ = env.reset(seed=0)
+    assert obs[where["phase"]] == 1.0 and list(obs[where["object_orientation_xyzw"]]) == [0, 0, 0, 1]
+    design = np.array([0.25, -0.5, 0.75])
+    obs, *_ = env.step({"design": design})
+    assert obs[where["phase"]] == 0.0 and obs[where["time"]] == 0.0
+    np.testing.assert_allclose(obs[where["design"]], design)
+    np.testing.assert_allclose(obs[where["ee_position_m"]], env.hand.state().position_m, atol=1e-6)
+    assert where["finger_contacts"].stop - where["finger_contacts"].start == env.hand.n_fingers
+    obs, *_ = env.step({"control": np.zeros(7)})
+    assert obs[where["time"]] == pytest.approx(1 / env.config.control_steps)
+    np.testing.assert_allclose(obs[where["joint_positions"]], [env.joint_angle(env.first_moving_joint)], atol=1e-6)
+    with pytest.raises(KeyError, match="not observation fields"):
+        env.obs_layout.pack(gripper_width=1.0)
+    env.close()

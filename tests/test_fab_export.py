@@ -115,9 +115,9 @@ def test_urdf_loads_in_yourdfpy_and_pybullet_from_elsewhere(exports, task, tmp_p
     model = yourdfpy.URDF.load(str(urdf))
     assert "adaptation" in model.link_map
     script = (
-        "import sys; from learn.sim import Sim; s = Sim(); b = s.p.loadURDF(sys.argv[1]); "
-        "n = s.p.getNumJoints(b); names = [s.p.getJointInfo(b, j)[12].decode() for j in range(n)]; "
-        "assert 'adaptation' in names, names; print('ok', n)"
+        "import sys; from learn.sim import Sim; from learn.bullet_records import link_names; s = Sim(); "
+        "b = s.p.loadURDF(sys.argv[1]); names = link_names(s.p, b); "
+        "assert 'adaptation' in names, names; print('ok', len(names))"
     )
     env = {"PYTHONPATH": str(REPO)}
     done = subprocess.run(

@@ -32,6 +32,7 @@ from fab.verify import (
     make_env,
     read_report,
 )
+from learn import bullet_records as bullet
 
 REPO = Path(__file__).resolve().parent.parent
 RUN = REPO / "tests" / "data" / "runs" / "drawer_primitive"
@@ -160,10 +161,11 @@ def _adaptation_state(run, condition) -> dict:
         env.reset(seed=0)
         env.step({"design": run.design_action})
         p, body, link = env.sim.p, env.object_body, env.adaptation_index
-        state = p.getLinkState(body, link, computeForwardKinematics=True)
+        state = bullet.link_state(p, body, link)
         lo, hi = p.getAABB(body, link)
-        return {"friction": p.getDynamicsInfo(body, link)[1], "position": np.asarray(state[4]),
-                "orientation": np.asarray(state[5]), "extent": np.sort(np.asarray(hi) - np.asarray(lo))}
+        return {"friction": bullet.dynamics_info(p, body, link).lateral_friction,
+                "position": np.asarray(state.frame_position), "orientation": np.asarray(state.frame_orientation),
+                "extent": np.sort(np.asarray(hi) - np.asarray(lo))}
     finally:
         env.close()
 

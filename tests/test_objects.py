@@ -2,6 +2,7 @@ from pathlib import Path
 
 import pytest
 
+from learn import bullet_records as bullet
 from learn.objects import TASKS, load_object
 from learn.sim import Sim
 from objects.build_barrett import write_barrett
@@ -24,8 +25,7 @@ def test_objects_load_in_pybullet_and_name_their_site(task):
     spec = load_object(task)
     sim = Sim()
     body = sim.p.loadURDF(str(spec.urdf_path), useFixedBase=spec.fixed_base)
-    links = [sim.p.getJointInfo(body, j)[12].decode() for j in range(sim.p.getNumJoints(body))]
-    assert spec.attach_link in links
+    assert spec.attach_link in bullet.link_names(sim.p, body)
     assert spec.site.kind in ("face", "rod")
     assert spec.state.target > 0
     sim.close()

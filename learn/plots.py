@@ -7,13 +7,18 @@
   Control UP + CMA-ES.
 - `fig5_designs_<space>.png`: a 2 x 3 gallery per design space, the learned design of the first
   seed of method "ours" in each environment, rendered from its `design.json`.
-A figure whose runs are not in the results is skipped (and said so); curves are interpolated on a
-common step grid up to the shortest run of their group.
+- `results.md`: one row per group of seeds (environment, design space, method, friction, print
+  price): evaluation success mean +- standard error, final training success, steps to 80 % training
+  success, wall time.
+Runs whose design step was priced (`[cost]`, names ending -w<weight>-b<budget>) are in the table, not
+in the figures. A figure whose runs are not in the results is skipped (and said so); curves are
+interpolated on a common step grid up to the shortest run of their group.
 """
 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 from collections import defaultdict
@@ -22,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from learn.atomic_files import write_bytes_atomic
+from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.hands import HANDS
 from learn.objects import TASKS
 from learn.sweep import Cell
@@ -46,6 +51,7 @@ class RunCurve:
     steps: np.ndarray
     success: np.ndarray
     run_dir: Path
+    summary: dict = dataclasses.field(default_factory=dict, compare=False)  # its row of summary.csv
 
 
 def load_curves(results: Path) -> list[RunCurve]:
@@ -61,9 +67,43 @@ def load_curves(results: Path) -> list[RunCurve]:
                 rows = list(csv.DictReader(metrics))
             cell = Cell(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
                         float(row["friction"]), int(row["steps"]))
+            cell = dataclasses.replace(cell, cost_tag=row["run"][len(cell.name) + 1:])
             curves.append(RunCurve(cell, np.array([float(r["env_steps"]) for r in rows]),
-                                   np.array([float(r["charts/success_rate"]) for r in rows]), run_dir))
+                                   np.array([float(r["charts/success_rate"]) for r in rows]), run_dir,
+                                   row))
     return curves
+
+
+def _free(curves: list[RunCurve]) -> list[RunCurve]:
+    """The runs whose design step did not pay for the print (the paper's setting)."""
+    return [c for c in curves if not c.cell.cost_tag]
+
+
+def _mean_se(values: list[float]) -> str:
+    values = np.asarray(values, dtype=float)
+    if len(values) < 2:
+        return f"{values.mean():.2f}"
+    return f"{values.mean():.2f} +- {values.std(ddof=1) / np.sqrt(len(values)):.2f}"
+
+
+def results_table(curves: list[RunCurve]) -> str:
+    """Markdown: one row per group of seeds (see the module docstring)."""
+    groups: dict[tuple, list[RunCurve]] = defaultdict(list)
+    for c in curves:
+        groups[(c.cell.task, c.cell.hand, c.cell.design, c.cell.method, c.cell.friction, c.cell.cost_tag)].append(c)
+    lines = ["| environment | design | method | friction | price | seeds | eval success | final train success "
+             "| steps to 80 % (median of those reaching it) | wall min |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for (task, hand, design, method, friction, tag), members in sorted(groups.items()):
+        reached = [int(m.summary["steps_to_80"]) for m in members if m.summary["steps_to_80"] not in ("", None)]
+        to80 = f"{int(np.median(reached))} ({len(reached)}/{len(members)})" if reached else f"- (0/{len(members)})"
+        lines.append(
+            f"| {task}-{hand} | {design} | {method} | {friction:g} | {tag or '-'} | "
+            f"{', '.join(str(m.cell.seed) for m in sorted(members, key=lambda m: m.cell.seed))} | "
+            f"{_mean_se([float(m.summary['eval_success']) for m in members])} | "
+            f"{_mean_se([float(m.summary['final_success']) for m in members])} | {to80} | "
+            f"{np.mean([float(m.summary['wall_s']) for m in members]) / 60:.0f} |")
+    return "\n".join(lines) + "\n"
 
 
 def mean_and_error(curves: list[RunCurve]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -175,7 +215,9 @@ def plot_results(results: Path, out: Path | None = None) -> dict[str, Path | Non
     results = Path(results)
     out = results if out is None else Path(out)
     curves = load_curves(results)
-    written = {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
+    written = {"results.md": write_text_atomic(out / "results.md", results_table(curves))}
+    curves = _free(curves)
+    written |= {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
                "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
     for space in ("primitive", "handle", "mesh"):
         name = f"fig5_designs_{space}.png"

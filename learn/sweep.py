@@ -242,6 +242,21 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
     return rows
 
 
+def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
+    """Rebuild the spec's rows of `summary.csv` from its finished, evaluated runs; train nothing."""
+    rows = []
+    for cell in spec.cells():
+        run_dir = out / "runs" / cell.name
+        eval_path = run_dir / "eval.json"
+        if (run_dir / runs.POLICY_FILE).is_file() and eval_path.is_file():
+            result = json.loads(eval_path.read_text())
+            if result.get("episodes") == spec.eval_episodes:
+                rows.append(summary_row(cell, run_dir, result))
+    names = {c.name for c in spec.cells()}
+    write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
+    return rows
+
+
 def _other_specs_rows(path: Path, names: set[str]) -> list[dict]:
     """Rows of an existing summary for runs outside this spec: several specs may share a results folder
     (a campaign run in phases), and each keeps the others' rows."""

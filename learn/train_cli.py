@@ -131,9 +131,10 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="runs at a time (local backend)")
 @click.option("--address", default=None, help="Ray cluster address (ray backend) [default: a local Ray]")
-def sweep_command(spec_path, out, list_only, backend, jobs, address):
+@click.option("--summary-only", is_flag=True, help="rebuild summary.csv from the finished runs, train nothing")
+def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_only):
     """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
-    from learn.sweep import SweepError, load_spec, run_sweep
+    from learn.sweep import SweepError, load_spec, run_sweep, summarize_sweep
 
     try:
         spec = load_spec(spec_path)
@@ -145,7 +146,10 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address):
                     "started" if run_dir.is_dir() else "to do")
                 click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
             return
-        rows = run_sweep(spec, out, report=click.echo, backend=backend, jobs=jobs, address=address)
+        if summary_only:
+            rows = summarize_sweep(spec, out)
+        else:
+            rows = run_sweep(spec, out, report=click.echo, backend=backend, jobs=jobs, address=address)
     except (*library_errors(), SweepError) as exc:
         raise click.ClickException(str(exc)) from None
     click.echo(f"{len(rows)} runs; summary: {out / 'summary.csv'}")

@@ -43,6 +43,9 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     metrics_before = deterministic_metrics(ours)
     done = sweep("tiny.toml", cwd=tmp_path)  # everything finished: nothing retrains
     assert done.returncode == 0 and (ours / "policy.pt").stat().st_mtime_ns == policy_mtime
+    (out / "summary.csv").unlink()
+    done = sweep("tiny.toml", "--summary-only", cwd=tmp_path)  # the summary comes back from the runs
+    assert done.returncode == 0 and list(csv.DictReader((out / "summary.csv").open())) == rows
 
     # A kill after the last checkpoint but before the final policy: the next invocation resumes it.
     (ours / "policy.pt").unlink()

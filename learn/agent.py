@@ -165,7 +165,11 @@ class Agent(nn.Module):
         # Control UP (the paper's universal policy): a new uniform design every episode, none learned.
         self.universal = cfg.method == "control-up" and dim > 0
         self.design_dim = dim
-        self.design = DesignPolicy(dim, cfg.ppo.design_init_std) if self.learns_design else None
+        self.design = None
+        if self.learns_design:
+            space = get_design_space(cfg.env.design_space)
+            init_mean = None if cfg.ppo.design_init_centre else space.initial_action()
+            self.design = DesignPolicy(dim, cfg.ppo.design_init_std, init_mean)
         fixed = np.zeros(max(dim, 1))
         if cfg.method == "random" and dim > 0:
             fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)

@@ -131,6 +131,10 @@ class MeshParams:
         _check_in(self, "scale_m", self.SCALE_M)
 
 
+ICOSPHERE_HALF_WIDTH = 0.5 * (1.0 + math.sqrt(5.0)) / math.sqrt(1.0 + (0.5 * (1.0 + math.sqrt(5.0))) ** 2)
+"""Half the extent of the unit level-0 icosphere along each axis (its vertices are the cyclic
+permutations of (0, +-1, +-phi), normalised): the undeformed hull is 2 x 0.8507 x scale_m wide."""
+
 Params = NoneParams | PrimitiveParams | HandleParams | MeshParams
 
 
@@ -179,6 +183,11 @@ class DesignSpace:
 
     def default(self) -> Params:
         return self.decode(np.zeros(self.dim)).params
+
+    def initial_action(self) -> np.ndarray:
+        """(d,) where a learned design starts (the design Gaussian's initial mean): the centre of
+        [-1, 1]^d unless the space's centre is a poor start (see `MeshSpace`)."""
+        return np.zeros(self.dim)
 
     def _decode(self, a: np.ndarray) -> Params:
         raise NotImplementedError
@@ -235,10 +244,21 @@ class HandleSpace(DesignSpace):
 
 
 class MeshSpace(DesignSpace):
-    """a[0:36] are the 12 x 3 vertex deltas (row-major), a[36] the scale."""
+    """a[0:36] are the 12 x 3 vertex deltas (row-major), a[36] the scale.
+
+    A learned mesh starts as the undeformed icosphere INITIAL_WIDTH_M across, not at the centre of
+    the scale's range: that one is 64 mm across, too wide for the Panda's 80 mm opening to close on
+    reliably, and a policy that cannot grasp it never tells the design which way to go (issue 12).
+    """
 
     name = "mesh"
     dim = 37
+    INITIAL_WIDTH_M: ClassVar[float] = 0.040
+
+    def initial_action(self):
+        action = np.zeros(self.dim)
+        action[36] = MeshParams.SCALE_M.encode(self.INITIAL_WIDTH_M / (2.0 * ICOSPHERE_HALF_WIDTH))
+        return action
 
     def _decode(self, a):
         deltas = np.array([MeshParams.DELTA.decode(x) for x in a[:36]]).reshape(12, 3)

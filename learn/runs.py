@@ -84,6 +84,9 @@ def load_config(run_dir: Path):
     env = data.get("env")
     if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
         env["mass"] = to_jsonable(SOLID)
+    ppo = data.get("ppo")
+    if isinstance(ppo, dict) and "design_init_centre" not in ppo:  # before issue 12: designs started at 0
+        ppo["design_init_centre"] = True
     try:
         return from_jsonable(TrainConfig, data)
     except (TypeError, ValueError) as exc:

@@ -92,3 +92,19 @@ def test_loading_refuses_unknown_keys_and_out_of_range_values():
         params_from_json({"space": "primitive", "shape": "cuboid", "width_m": 0.5, "length_m": 0.05})
     with pytest.raises(DesignError):
         PrimitiveParams("sphere", 0.03, 0.05).validate()
+
+
+def test_a_learned_mesh_starts_as_the_undeformed_icosphere_the_panda_can_close_on():
+    space = get_design_space("mesh")
+    start = space.decode(space.initial_action()).params
+    assert np.all(np.asarray(start.deltas) == 0.0)
+    extents = build_mesh(start, "face").extents
+    assert extents == pytest.approx([space.INITIAL_WIDTH_M] * 3, rel=1e-9)
+    # the centre of the scale's range would be 64 mm across: most of the Panda's 80 mm opening
+    assert build_mesh(space.default(), "face").extents.max() > 0.06 > 0.04 == space.INITIAL_WIDTH_M
+
+
+@pytest.mark.parametrize("name", ["none", "primitive", "handle"])
+def test_the_other_spaces_start_at_their_centre(name):
+    space = get_design_space(name)
+    assert np.array_equal(space.initial_action(), np.zeros(space.dim))

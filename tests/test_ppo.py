@@ -72,6 +72,17 @@ def test_design_policy_moves_toward_the_better_design():
     assert end < 0.25 * start, (start, end)
 
 
+def test_the_design_gaussian_starts_at_the_spaces_initial_action_or_the_centre():
+    from learn.design_spaces import get_design_space
+
+    start = get_design_space("mesh").initial_action()
+    assert start[36] < -0.5  # the 40 mm icosphere, not the 64 mm centre
+    learned = Agent(tiny_config(design="mesh"), obs_dim=5)
+    assert np.allclose(learned.design_mean(), start, atol=1e-7)
+    old = Agent(tiny_config(design="mesh", design_init_centre=True), obs_dim=5)
+    assert np.array_equal(old.design_mean(), np.zeros(37))
+
+
 SMOKE = [("box", "panda", "handle"), ("drawer", "panda", "primitive"), ("bucket", "panda", "primitive"),
          ("box", "barrett", "mesh"), ("drawer", "barrett", "none"), ("bucket", "barrett", "handle")]
 

@@ -80,6 +80,15 @@ def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_pa
     assert runs.load_config(tmp_path).env.mass == SOLID
 
 
+def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run, tmp_path):  # noqa: F811
+    run_dir, cfg = tiny_run
+    assert not cfg.ppo.design_init_centre and runs.load_config(run_dir) == cfg
+    data = json.loads((run_dir / "config.json").read_text())
+    del data["ppo"]["design_init_centre"]
+    (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path).ppo.design_init_centre
+
+
 def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811
     run_dir, cfg = tiny_run
     a = evaluate(run_dir, episodes=2, processes=False)

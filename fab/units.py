@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.design_spaces import HandleParams, MeshAxesParams, MeshParams, NoneParams, Params, PrimitiveParams
 from learn.geometry import ConvexPart, mesh_hull_points
 from learn.objects import Site
 
@@ -56,7 +56,7 @@ class HandleMM:
 
 @dataclass(frozen=True)
 class MeshMM:
-    points_mm: np.ndarray  # (12, 3) hull points placed on the site, attachment frame
+    points_mm: np.ndarray  # (n, 3) hull points placed on the site, attachment frame (n = 12 for "mesh")
 
 
 BodyMM = PrimitiveMM | HandleMM | MeshMM
@@ -93,6 +93,6 @@ def params_to_mm(params: Params, site_kind: str) -> BodyMM:
         return PrimitiveMM(params.shape, m_to_mm(params.width_m), m_to_mm(params.length_m))
     if isinstance(params, HandleParams):
         return HandleMM(m_to_mm(params.r_major_m), m_to_mm(params.r_minor_m))
-    if isinstance(params, MeshParams):
+    if isinstance(params, (MeshParams, MeshAxesParams)):
         return MeshMM(points_mm=m_to_mm(mesh_hull_points(params, site_kind)))
     raise CadError(f"unknown parameter type {type(params).__name__}")

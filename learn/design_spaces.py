@@ -135,7 +135,42 @@ ICOSPHERE_HALF_WIDTH = 0.5 * (1.0 + math.sqrt(5.0)) / math.sqrt(1.0 + (0.5 * (1.
 """Half the extent of the unit level-0 icosphere along each axis (its vertices are the cyclic
 permutations of (0, +-1, +-phi), normalised): the undeformed hull is 2 x 0.8507 x scale_m wide."""
 
-Params = NoneParams | PrimitiveParams | HandleParams | MeshParams
+@dataclass(frozen=True)
+class MeshAxesParams:
+    """The convex hull of a deformed level-0 icosphere stretched per axis:
+    V' = diag(scale_xyz_m) (V + deltas).
+
+    `MeshParams` with one scale per axis of the attachment frame instead of one for all three, so
+    that a post, a fin, a bar or a plate is three numbers away from the sphere. Deltas as in
+    `MeshParams`. On a rod site the hull is centred on the rod (the paper's mesh when the three
+    scales are equal); on a face site it is set into the face by SET_IN_FRACTION of its height and
+    cut there, so that it stands on a flat base about 87 % as wide as the hull instead of on a
+    point or an edge (which a stretched hull makes a sharp wedge: a thin, weak neck to print).
+    """
+
+    space: ClassVar[str] = "mesh_axes"
+    DELTA: ClassVar[Bounds] = MeshParams.DELTA
+    SCALE_AXIS_M: ClassVar[Bounds] = Bounds(0.015, 0.085)  # as thin as MeshParams (16.5 mm), up to 196 mm long
+    N_VERTICES: ClassVar[int] = 12
+    SET_IN_FRACTION: ClassVar[float] = 0.25
+
+    deltas: tuple[tuple[float, float, float], ...]
+    scale_xyz_m: tuple[float, float, float]
+
+    def validate(self) -> None:
+        MeshParams(deltas=self.deltas, scale_m=MeshParams.SCALE_M.low).validate()  # the deltas' checks
+        scales = self.scale_xyz_m
+        if not isinstance(scales, tuple) or len(scales) != 3:
+            raise DesignError(f"scale_xyz_m must be 3 numbers (x, y, z), got {scales!r}")
+        for axis, value in zip("xyz", scales, strict=True):
+            if not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise DesignError(f"scale_xyz_m {axis} must be a finite number, got {value!r}")
+            if not self.SCALE_AXIS_M.contains(value):
+                raise DesignError(f"scale_xyz_m {axis} = {value:.6g} is outside "
+                                  f"[{self.SCALE_AXIS_M.low}, {self.SCALE_AXIS_M.high}]")
+
+
+Params = NoneParams | PrimitiveParams | HandleParams | MeshParams | MeshAxesParams
 
 
 def _check_in(params: object, field: str, bounds: Bounds) -> None:
@@ -272,8 +307,38 @@ class MeshSpace(DesignSpace):
         return [MeshParams.DELTA.encode(x) for x in deltas] + [MeshParams.SCALE_M.encode(params.scale_m)]
 
 
-DESIGN_SPACES: dict[str, DesignSpace] = {s.name: s for s in (NoneSpace(), PrimitiveSpace(), HandleSpace(), MeshSpace())}
-PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams)}
+class MeshAxesSpace(DesignSpace):
+    """a[0:36] are the 12 x 3 vertex deltas (row-major, as `MeshSpace`), a[36:39] the scales along x, y, z.
+
+    Starts, like `MeshSpace`, as the undeformed icosphere INITIAL_WIDTH_M across.
+    """
+
+    name = "mesh_axes"
+    dim = 39
+    INITIAL_WIDTH_M: ClassVar[float] = MeshSpace.INITIAL_WIDTH_M
+
+    def initial_action(self):
+        action = np.zeros(self.dim)
+        action[36:] = MeshAxesParams.SCALE_AXIS_M.encode(self.INITIAL_WIDTH_M / (2.0 * ICOSPHERE_HALF_WIDTH))
+        return action
+
+    def _decode(self, a):
+        deltas = np.array([MeshAxesParams.DELTA.decode(x) for x in a[:36]]).reshape(12, 3)
+        return MeshAxesParams(
+            deltas=tuple(tuple(float(v) for v in row) for row in deltas),
+            scale_xyz_m=tuple(MeshAxesParams.SCALE_AXIS_M.decode(x) for x in a[36:39]),
+        )
+
+    def _encode(self, params):
+        deltas = np.asarray(params.deltas, dtype=float).reshape(-1)
+        return ([MeshAxesParams.DELTA.encode(x) for x in deltas]
+                + [MeshAxesParams.SCALE_AXIS_M.encode(v) for v in params.scale_xyz_m])
+
+
+DESIGN_SPACES: dict[str, DesignSpace] = {
+    s.name: s for s in (NoneSpace(), PrimitiveSpace(), HandleSpace(), MeshSpace(), MeshAxesSpace())
+}
+PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams, MeshAxesParams)}
 
 
 def get_design_space(name: str) -> DesignSpace:
@@ -288,6 +353,8 @@ def params_to_json(params: Params) -> dict:
     body = dataclasses.asdict(params)
     if "deltas" in body:
         body["deltas"] = [list(row) for row in body["deltas"]]
+    if "scale_xyz_m" in body:
+        body["scale_xyz_m"] = list(body["scale_xyz_m"])
     return {"space": params.space, **body}
 
 
@@ -312,6 +379,10 @@ def params_from_json(data: dict) -> Params:
             values["deltas"] = tuple(tuple(float(v) for v in row) for row in values["deltas"])
         except (TypeError, ValueError) as exc:
             raise DesignError(f"mesh deltas must be a 12 x 3 list of numbers: {exc}") from None
+    if "scale_xyz_m" in values:
+        if not isinstance(values["scale_xyz_m"], (list, tuple)):
+            raise DesignError(f"scale_xyz_m must be a list of 3 numbers, got {values['scale_xyz_m']!r}")
+        values["scale_xyz_m"] = tuple(values["scale_xyz_m"])
     params = cls(**values)
     params.validate()
     return params

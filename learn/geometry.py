@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from learn.design_spaces import HandleParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.design_spaces import HandleParams, MeshAxesParams, MeshParams, NoneParams, Params, PrimitiveParams
 from learn.objects import pose_matrix
 
 SITE_KINDS = ("face", "rod")
@@ -94,7 +94,7 @@ def build_mesh(params: Params, site_kind: str) -> trimesh.Trimesh | None:
         return _primitive_mesh(params, site_kind)
     if isinstance(params, HandleParams):
         return half_torus_mesh(params.r_major_m, params.r_minor_m)
-    if isinstance(params, MeshParams):
+    if isinstance(params, (MeshParams, MeshAxesParams)):
         return trimesh.Trimesh(vertices=mesh_hull_points(params, site_kind)).convex_hull
     raise TypeError(f"unknown parameter type {type(params).__name__}")
 
@@ -108,17 +108,36 @@ def collision_parts(params: Params, site_kind: str) -> list[ConvexPart]:
         return [_primitive_part(params, site_kind)]
     if isinstance(params, HandleParams):
         return half_torus_parts(params.r_major_m, params.r_minor_m)
-    if isinstance(params, MeshParams):
+    if isinstance(params, (MeshParams, MeshAxesParams)):
         return [ConvexPart(kind="mesh", vertices_m=mesh_hull_points(params, site_kind))]
     raise TypeError(f"unknown parameter type {type(params).__name__}")
 
 
-def mesh_hull_points(params: MeshParams, site_kind: str) -> np.ndarray:
-    """(12, 3) deformed, scaled icosphere vertices placed on the site (metres)."""
-    points = params.scale_m * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
+def mesh_hull_points(params: MeshParams | MeshAxesParams, site_kind: str) -> np.ndarray:
+    """(n, 3) points whose convex hull is the mesh design, placed on the site (metres).
+
+    `MeshParams`: the 12 deformed, scaled icosphere vertices; on a face lifted so that the lowest
+    touches it. `MeshAxesParams` on a face: that hull set into the face by SET_IN_FRACTION of its
+    height and cut there, so it stands on a flat base (the vertices of the cut hull, n varies).
+    """
+    scales = (np.asarray(params.scale_xyz_m, dtype=float) if isinstance(params, MeshAxesParams)
+              else np.full(3, params.scale_m))
+    points = scales * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
     if site_kind == "face":
         points[:, 2] -= points[:, 2].min()
+        if isinstance(params, MeshAxesParams):
+            points = _set_into_face(points, MeshAxesParams.SET_IN_FRACTION)
     return points
+
+
+def _set_into_face(points_m: np.ndarray, fraction: float) -> np.ndarray:
+    """The vertices of hull(points) above `fraction` of its height, moved down onto z = 0."""
+    depth_m = fraction * float(points_m[:, 2].max())
+    hull = trimesh.Trimesh(vertices=points_m).convex_hull
+    cut = hull.slice_plane([0.0, 0.0, depth_m], [0.0, 0.0, 1.0], cap=True)
+    vertices = np.asarray(cut.convex_hull.vertices, dtype=float)
+    vertices[:, 2] = np.maximum(vertices[:, 2] - depth_m, 0.0)  # the cap's vertices land on 0 exactly
+    return vertices
 
 
 def half_torus_centreline(r_major_m: float, n: int) -> tuple[np.ndarray, np.ndarray]:

@@ -7,8 +7,9 @@ seconds: the only columns that differ between two runs of one seed).
 
 The design is one column per parameter, named as in `design.json` with its unit: `design/width_m`,
 `design/length_m` and `design/shape` (cylinder | cuboid) for primitives, `design/r_major_m` and
-`design/r_minor_m` for handles, `design/scale_m` and `design/deltas_<vertex>_<x|y|z>` for meshes
-(none for the `none` space); `design/action` is the normalised vector as a JSON list.
+`design/r_minor_m` for handles, `design/scale_m` and `design/deltas_<vertex>_<x|y|z>` for meshes,
+`design/scale_xyz_m_<x|y|z>` and the deltas for `mesh_axes` (none for the `none` space);
+`design/action` is the normalised vector as a JSON list.
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ def design_columns(params: Params) -> dict:
         if key == "deltas":
             for i, row in enumerate(value):
                 columns.update({f"design/deltas_{i:02d}_{axis}": float(v) for axis, v in zip("xyz", row, strict=True)})
+        elif isinstance(value, list):  # one value per axis (mesh_axes: scale_xyz_m)
+            columns.update({f"design/{key}_{axis}": float(v) for axis, v in zip("xyz", value, strict=True)})
         else:
             columns[f"design/{key}"] = value if isinstance(value, str) else float(value)
     return columns

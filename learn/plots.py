@@ -33,7 +33,8 @@ GALLERY_PX = (480, 360)
 STYLES = {  # (method, design) -> colour per design space family, line style per method
     "ours": "-", "random": "--", "cmaes": ":", "control-up": "-.", "up-cmaes": (0, (1, 1)),
 }
-SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:green", "none": "tab:gray"}
+SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:green", "mesh_axes": "tab:olive",
+                 "none": "tab:gray"}
 
 
 class PlotError(ValueError):
@@ -177,7 +178,7 @@ def plot_results(results: Path, out: Path | None = None) -> dict[str, Path | Non
     curves = load_curves(results)
     written = {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
                "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
-    for space in ("primitive", "handle", "mesh"):
+    for space in ("primitive", "handle", "mesh", "mesh_axes"):
         name = f"fig5_designs_{space}.png"
         written[name] = plot_gallery(curves, space, out / name)
     return written

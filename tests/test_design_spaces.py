@@ -5,8 +5,10 @@ import pytest
 
 from learn.design_spaces import (
     DESIGN_SPACES,
+    ICOSPHERE_HALF_WIDTH,
     DesignError,
     HandleParams,
+    MeshAxesParams,
     PrimitiveParams,
     get_design_space,
     params_from_json,
@@ -32,7 +34,7 @@ def test_random_designs_give_watertight_meshes_within_printable_size(name, site)
 
 
 def test_face_parts_stand_on_the_face():
-    for name in ("primitive", "handle", "mesh"):
+    for name in ("primitive", "handle", "mesh", "mesh_axes"):
         space = get_design_space(name)
         for a in (-np.ones(space.dim), np.ones(space.dim), np.zeros(space.dim)):
             assert build_mesh(space.decode(a).params, "face").bounds[0, 2] == pytest.approx(0.0, abs=1e-9)
@@ -102,6 +104,48 @@ def test_a_learned_mesh_starts_as_the_undeformed_icosphere_the_panda_can_close_o
     assert extents == pytest.approx([space.INITIAL_WIDTH_M] * 3, rel=1e-9)
     # the centre of the scale's range would be 64 mm across: most of the Panda's 80 mm opening
     assert build_mesh(space.default(), "face").extents.max() > 0.06 > 0.04 == space.INITIAL_WIDTH_M
+
+
+def test_mesh_axes_starts_as_the_papers_icosphere_set_into_a_face():
+    space, paper = get_design_space("mesh_axes"), get_design_space("mesh")
+    ours, theirs = space.decode(space.initial_action()).params, paper.decode(paper.initial_action()).params
+    assert np.allclose(build_mesh(ours, "rod").vertices, build_mesh(theirs, "rod").vertices)
+    _assert_set_into_the_face(build_mesh(ours, "face"), build_mesh(theirs, "face"))
+
+
+def _assert_set_into_the_face(ours, hull):
+    """`ours` is `hull` (standing on its lowest point) cut at a quarter of its height and lowered onto z = 0."""
+    depth = MeshAxesParams.SET_IN_FRACTION * hull.extents[2]
+    cut = hull.slice_plane([0, 0, depth], [0, 0, 1], cap=True)
+    assert ours.is_volume and ours.bounds[0, 2] == 0.0
+    assert ours.extents[2] == pytest.approx(hull.extents[2] - depth)
+    assert ours.volume == pytest.approx(cut.volume, rel=1e-9)
+    base = ours.vertices[ours.vertices[:, 2] == 0.0]
+    assert len(base) >= 3 and np.ptp(base[:, :2], axis=0).min() > 0.5 * hull.extents[:2].min()  # a flat base
+
+
+def test_mesh_axes_stretches_each_axis_and_equal_scales_are_the_papers_mesh():
+    space, paper = get_design_space("mesh_axes"), get_design_space("mesh")
+    rng = np.random.default_rng(3)
+    for a in rng.uniform(-1, 1, (5, 37)):
+        p = paper.decode(a).params
+        same = space.decode(np.concatenate([a[:36], [MeshAxesParams.SCALE_AXIS_M.encode(p.scale_m)] * 3])).params
+        assert np.allclose(build_mesh(same, "rod").vertices, build_mesh(p, "rod").vertices)
+        _assert_set_into_the_face(build_mesh(same, "face"), build_mesh(p, "face"))
+    # a fin: long along x, thin along y, tall along z
+    fin = space.decode(np.concatenate([np.zeros(36), [1.0, -1.0, 1.0]])).params
+    extents = build_mesh(fin, "rod").extents
+    assert extents[0] == pytest.approx(extents[2]) and extents[0] > 5 * extents[1]
+    assert extents[1] == pytest.approx(2 * ICOSPHERE_HALF_WIDTH * MeshAxesParams.SCALE_AXIS_M.low)
+
+
+def test_mesh_axes_refuses_a_bad_scale():
+    space = get_design_space("mesh_axes")
+    good = params_to_json(space.default())
+    for bad, match in (([0.02, 0.02], "3 numbers"), ([0.02, 0.02, 0.5], "scale_xyz_m z"),
+                       ([0.02, float("nan"), 0.02], "finite"), (0.02, "list of 3")):
+        with pytest.raises(DesignError, match=match):
+            params_from_json({**good, "scale_xyz_m": bad})
 
 
 @pytest.mark.parametrize("name", ["none", "primitive", "handle"])

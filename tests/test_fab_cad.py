@@ -21,9 +21,12 @@ from learn.design_spaces import NoneParams, get_design_space
 from learn.objects import load_object
 
 TOL_MM = 0.05
-# The one way a design of the spaces' ranges fails with the default options: a mesh hull on the box
-# lid whose flange is wider than the lid (70 mm across). Every other design builds and passes.
-KNOWN_FAILURES = {("box", "mesh"): {"fits_site"}}
+# The ways a design of the spaces' ranges fails with the default options: a mesh hull on the box lid
+# (or a wide mesh_axes hull on the drawer front) whose flange is wider than the face; a mesh_axes hull
+# stretched long and thin whose edges come out thinner than a wall where it meets the flange or, on the
+# bail, the split plane of its halves. Every other design builds and passes.
+KNOWN_FAILURES = {("box", "mesh"): {"fits_site"}, ("box", "mesh_axes"): {"fits_site", "min_wall"},
+                  ("drawer", "mesh_axes"): {"fits_site", "min_wall"}, ("bucket", "mesh_axes"): {"min_wall"}}
 
 
 def _part(task, space, point, clearance_mm=0.3):
@@ -123,6 +126,11 @@ def _grid(space):
     if space == "mesh":
         rng = np.random.default_rng(0)
         return [np.zeros(dim), -np.ones(dim), -0.5 * np.ones(dim), *rng.uniform(-0.5, 0.5, (4, dim))]
+    if space == "mesh_axes":  # scales up to a third of the range: hulls up to 80 mm, that fit every site
+        rng = np.random.default_rng(0)
+        start = get_design_space(space).initial_action()
+        random = np.hstack([rng.uniform(-0.5, 0.5, (4, 36)), rng.uniform(-1.0, -0.3, (4, 3))])
+        return [start, -np.ones(dim), *random]
     values = (-1.0, 0.0, 1.0) if dim == 3 else (-1.0, -0.5, 0.0, 0.5, 1.0)
     points = [np.array(a) for a in itertools.product(values, repeat=dim)]
     return points + [np.array(a) for a in itertools.product((-0.5, 0.5), repeat=dim)] if dim == 3 else points
@@ -145,4 +153,4 @@ def test_a_wide_mesh_hull_on_the_box_lid_fails_on_the_flange_only(point):
 def test_random_designs_pass_or_fail_only_as_known(task, space, seed):
     a = np.random.default_rng(seed).uniform(-1, 1, get_design_space(space).dim)
     failures = _failures(task, space, a)
-    assert failures in (set(), KNOWN_FAILURES.get((task, space), set())), (task, space, failures)
+    assert failures <= KNOWN_FAILURES.get((task, space), set()), (task, space, failures)

@@ -24,7 +24,7 @@ from learn.design_spaces import get_design_space, params_to_json
 REPO = Path(__file__).resolve().parent.parent
 
 
-def _export(tmp_path, task, space, point="default", **options):
+def _export(tmp_path, task, space, point="start", **options):
     run = tmp_path / "runs" / f"{task}_{space}"
     write_design(run, task, "panda", params(space, point))
     return export_run(run, tmp_path / "printouts", FabOptions(**options))
@@ -32,7 +32,7 @@ def _export(tmp_path, task, space, point="default", **options):
 
 @pytest.fixture(scope="module")
 def exports(tmp_path_factory):
-    """Every design space x task at its default design, exported once for the module."""
+    """Every design space x task at the design its training starts from, exported once for the module."""
     root = tmp_path_factory.mktemp("fab")
     return {(t, s): _export(root, t, s) for t in TASKS for s in SPACES}
 

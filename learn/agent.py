@@ -120,12 +120,14 @@ class OpenLoopPolicy(nn.Module):
 class DesignPolicy(nn.Module):
     """N(mean, exp(log_std)^2) over a_D, plus the baseline b = V(s_D) (a scalar, scaled reward units)."""
 
-    def __init__(self, dim: int, init_std: float, init_mean: np.ndarray | None = None):
+    def __init__(self, dim: int, init_std: float | np.ndarray, init_mean: np.ndarray | None = None):
+        """`init_std`: one standard deviation for every entry, or (dim,) of them."""
         super().__init__()
         self.dim = dim
         mean = torch.zeros(dim) if init_mean is None else torch.as_tensor(init_mean, dtype=torch.float32)
         self.mean = nn.Parameter(mean.clone())
-        self.log_std = nn.Parameter(torch.full((dim,), math.log(init_std)))
+        std = torch.as_tensor(np.broadcast_to(np.asarray(init_std, dtype=np.float64), (dim,)).copy())
+        self.log_std = nn.Parameter(std.log().to(torch.float32))
         self.baseline = nn.Parameter(torch.zeros(()))
 
     def distribution(self) -> Normal:
@@ -168,8 +170,11 @@ class Agent(nn.Module):
         self.design = None
         if self.learns_design:
             space = get_design_space(cfg.env.design_space)
-            init_mean = None if cfg.ppo.design_init_centre else space.initial_action()
-            self.design = DesignPolicy(dim, cfg.ppo.design_init_std, init_mean)
+            if cfg.ppo.design_init_centre:  # run folders from before issue 12
+                self.design = DesignPolicy(dim, cfg.ppo.design_init_std)
+            else:
+                self.design = DesignPolicy(dim, cfg.ppo.design_init_std * space.initial_spread(),
+                                           space.initial_action())
         fixed = np.zeros(max(dim, 1))
         if cfg.method == "random" and dim > 0:
             fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)

@@ -224,6 +224,11 @@ class DesignSpace:
         [-1, 1]^d unless the space's centre is a poor start (see `MeshSpace`)."""
         return np.zeros(self.dim)
 
+    def initial_spread(self) -> np.ndarray:
+        """(d,) factors on the design Gaussian's initial standard deviation, per entry (ones unless
+        the entries differ in how much one unit changes the part, see `MeshSpace`)."""
+        return np.ones(self.dim)
+
     def _decode(self, a: np.ndarray) -> Params:
         raise NotImplementedError
 
@@ -284,16 +289,25 @@ class MeshSpace(DesignSpace):
     A learned mesh starts as the undeformed icosphere INITIAL_WIDTH_M across, not at the centre of
     the scale's range: that one is 64 mm across, too wide for the Panda's 80 mm opening to close on
     reliably, and a policy that cannot grasp it never tells the design which way to go (issue 12).
+    Its spread starts smaller than the simple spaces': with one spread for all 37 entries the
+    sampled part's size varies by 29 % (a unit of the scale entry is 22.5 mm on a 23.5 mm start)
+    and every vertex by 10 % of the radius, episode to episode; the spread factors make it 14 % and
+    3 %, about the 15-20 % by which the primitive's and the handle's sizes vary at their start.
     """
 
     name = "mesh"
     dim = 37
     INITIAL_WIDTH_M: ClassVar[float] = 0.040
+    OFFSET_SPREAD: ClassVar[float] = 1.0 / 3.0
+    SCALE_SPREAD: ClassVar[float] = 0.5
 
     def initial_action(self):
         action = np.zeros(self.dim)
         action[36] = MeshParams.SCALE_M.encode(self.INITIAL_WIDTH_M / (2.0 * ICOSPHERE_HALF_WIDTH))
         return action
+
+    def initial_spread(self):
+        return np.concatenate([np.full(36, self.OFFSET_SPREAD), [self.SCALE_SPREAD]])
 
     def _decode(self, a):
         deltas = np.array([MeshParams.DELTA.decode(x) for x in a[:36]]).reshape(12, 3)
@@ -310,17 +324,22 @@ class MeshSpace(DesignSpace):
 class MeshAxesSpace(DesignSpace):
     """a[0:36] are the 12 x 3 vertex deltas (row-major, as `MeshSpace`), a[36:39] the scales along x, y, z.
 
-    Starts, like `MeshSpace`, as the undeformed icosphere INITIAL_WIDTH_M across.
+    Starts, like `MeshSpace`, as the undeformed icosphere INITIAL_WIDTH_M across, its spread set the
+    same way (a unit of a scale entry is 35 mm here: a factor of 1/3 makes the 15 % of `MeshSpace`).
     """
 
     name = "mesh_axes"
     dim = 39
     INITIAL_WIDTH_M: ClassVar[float] = MeshSpace.INITIAL_WIDTH_M
+    SCALE_SPREAD: ClassVar[float] = 1.0 / 3.0
 
     def initial_action(self):
         action = np.zeros(self.dim)
         action[36:] = MeshAxesParams.SCALE_AXIS_M.encode(self.INITIAL_WIDTH_M / (2.0 * ICOSPHERE_HALF_WIDTH))
         return action
+
+    def initial_spread(self):
+        return np.concatenate([np.full(36, MeshSpace.OFFSET_SPREAD), np.full(3, self.SCALE_SPREAD)])
 
     def _decode(self, a):
         deltas = np.array([MeshAxesParams.DELTA.decode(x) for x in a[:36]]).reshape(12, 3)

@@ -30,11 +30,12 @@ class PPOConfig:
     init_std: float = 0.3
     """initial standard deviation of the control Gaussian (state-independent, learned)"""
     design_init_std: float = 0.3
-    """initial standard deviation of the design Gaussian, in normalised design units"""
+    """initial standard deviation of the design Gaussian, in normalised design units (times the
+    design space's `initial_spread` per entry)"""
     design_init_centre: bool = False
-    """start the design Gaussian's mean at the centre of [-1, 1]^d instead of the design space's
-    `initial_action` (they differ for meshes only); run folders written before issue 12 start at
-    the centre"""
+    """start the design Gaussian at the centre of [-1, 1]^d with `design_init_std` on every entry,
+    instead of at the design space's `initial_action` and `initial_spread` (they differ for meshes
+    only); run folders written before issue 12 start so"""
     gamma: float = 0.99
     """discount factor"""
     gae_lambda: float = 0.95

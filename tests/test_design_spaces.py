@@ -148,7 +148,20 @@ def test_mesh_axes_refuses_a_bad_scale():
             params_from_json({**good, "scale_xyz_m": bad})
 
 
+@pytest.mark.parametrize("name", ["mesh", "mesh_axes"])
+def test_a_mesh_starts_with_a_size_spread_like_the_simple_spaces(name):
+    """One unit of std 0.3 times the spread factors varies the start's size by about 15 %, vertices by 3 %."""
+    space = get_design_space(name)
+    start, spread = space.initial_action(), 0.3 * space.initial_spread()
+    size = build_mesh(space.decode(start).params, "rod").extents[0]
+    grown = start.copy()
+    grown[36:] += spread[36:]
+    assert build_mesh(space.decode(grown).params, "rod").extents[0] / size == pytest.approx(1.15, abs=0.02)
+    assert spread[:36] * (MeshAxesParams.DELTA.high - MeshAxesParams.DELTA.low) / 2 == pytest.approx(0.03)
+
+
 @pytest.mark.parametrize("name", ["none", "primitive", "handle"])
 def test_the_other_spaces_start_at_their_centre(name):
     space = get_design_space(name)
     assert np.array_equal(space.initial_action(), np.zeros(space.dim))
+    assert np.array_equal(space.initial_spread(), np.ones(space.dim))

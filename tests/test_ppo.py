@@ -75,12 +75,19 @@ def test_design_policy_moves_toward_the_better_design():
 def test_the_design_gaussian_starts_at_the_spaces_initial_action_or_the_centre():
     from learn.design_spaces import get_design_space
 
-    start = get_design_space("mesh").initial_action()
+    space = get_design_space("mesh")
+    start = space.initial_action()
     assert start[36] < -0.5  # the 40 mm icosphere, not the 64 mm centre
     learned = Agent(tiny_config(design="mesh"), obs_dim=5)
     assert np.allclose(learned.design_mean(), start, atol=1e-7)
+    std = learned.design.log_std.exp().detach().numpy()
+    assert np.allclose(std, 0.3 * space.initial_spread()) and std[0] < std[36] < 0.3
     old = Agent(tiny_config(design="mesh", design_init_centre=True), obs_dim=5)
     assert np.array_equal(old.design_mean(), np.zeros(37))
+    assert np.allclose(old.design.log_std.exp().detach().numpy(), 0.3)
+    handle = Agent(tiny_config(design="handle"), obs_dim=5)  # the simple spaces start as they always did
+    assert np.array_equal(handle.design_mean(), np.zeros(2))
+    assert torch.equal(handle.design.log_std.detach(), torch.full((2,), float(np.log(0.3))))
 
 
 SMOKE = [("box", "panda", "handle"), ("drawer", "panda", "primitive"), ("bucket", "panda", "primitive"),

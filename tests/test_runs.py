@@ -89,6 +89,18 @@ def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run,
     assert runs.load_config(tmp_path).ppo.design_init_centre
 
 
+def test_a_mesh_axes_run_writes_its_design_and_a_column_per_scale(tmp_path):
+    from learn.ppo import train
+
+    cfg = tiny_config(design="mesh_axes", steps=80)
+    train(cfg, tmp_path / "run", processes=False)
+    design = load_design(tmp_path / "run")
+    assert design.design_space == "mesh_axes" and len(design.action) == 39
+    row = read_metrics(tmp_path / "run")[-1]
+    assert [float(row[f"design/scale_xyz_m_{axis}"]) for axis in "xyz"] == pytest.approx(design.params.scale_xyz_m)
+    assert float(row["design/deltas_11_z"]) == pytest.approx(design.params.deltas[11][2])
+
+
 def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811
     run_dir, cfg = tiny_run
     a = evaluate(run_dir, episodes=2, processes=False)

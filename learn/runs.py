@@ -85,8 +85,10 @@ def load_config(run_dir: Path):
     if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
         env["mass"] = to_jsonable(SOLID)
     ppo = data.get("ppo")
-    if isinstance(ppo, dict) and "design_init_centre" not in ppo:  # before issue 12: designs started at 0
-        ppo["design_init_centre"] = True
+    if isinstance(ppo, dict) and "design_init_centre" not in ppo:
+        # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,
+        # so the other spaces' folders load as today's configs (a sweep compares them).
+        ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
     try:
         return from_jsonable(TrainConfig, data)
     except (TypeError, ValueError) as exc:

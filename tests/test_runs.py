@@ -86,6 +86,9 @@ def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run,
     data = json.loads((run_dir / "config.json").read_text())
     del data["ppo"]["design_init_centre"]
     (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path) == cfg  # a simple space starts where it always did
+    data["env"]["design_space"] = "mesh"
+    (tmp_path / "config.json").write_text(json.dumps(data))
     assert runs.load_config(tmp_path).ppo.design_init_centre
 
 

@@ -158,7 +158,8 @@ def plot_hulls(run_dir: Path, out: Path) -> Path | None:
         ax.add_collection3d(Poly3DCollection(1000 * mesh.vertices[mesh.faces], facecolor="gold",
                                              edgecolor="k", linewidths=0.3, alpha=0.9))
         half = 1000 * PANDA_OPENING_M / 2
-        ax.set(xlim=(-half, half), ylim=(-half, half), zlim=(-half / 4, 1.75 * half),
+        z_range = (-half / 4, 1.75 * half) if site == "face" else (-half, half)
+        ax.set(xlim=(-half, half), ylim=(-half, half), zlim=z_range,
                xlabel="x (mm)", ylabel="y (mm)", zlabel="z (mm)")
         ax.set_title(f"{title}: {np.round(1000 * mesh.extents, 0).astype(int).tolist()} mm")
     fig.suptitle(f"{run_dir.name} (attachment frame; axes span the Panda's 80 mm opening)")

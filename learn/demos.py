@@ -75,7 +75,7 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0) -> DemoResult:
             if terminated or truncated:
                 return DemoResult(bool(info["success"]), steps, total, info["task_state"])
     motion = TASK_MOTIONS[env.config.task]
-    grasped_at_rad = env.sim.p.getJointState(env.object_body, env._moving_joints[0])[0]
+    grasped_at_rad = env.joint_angle(env.first_moving_joint)
     while True:
         target, rotation = motion(env, start_rot, grasped_at_rad)
         _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
@@ -91,13 +91,8 @@ def _pull_drawer(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
 
 def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_rot: Rotation):
     """Carry the hand around a joint axis: the grasp point turned `step_rad` further, hand turned with it."""
-    p = env.sim.p
-    j = env._names["joint:" + joint_name]
-    # A URDF joint's frame is its child link's frame: the pivot and axis come from the child's pose.
-    pivot, child_rot = env.link_pose(j)
-    axis_local = np.asarray(p.getJointInfo(env.object_body, j)[13])  # jointAxis
-    axis = child_rot @ axis_local
-    angle = p.getJointState(env.object_body, j)[0]
+    pivot, axis = env.joint_pivot_axis(joint_name)
+    angle = env.joint_angle(joint_name)
     turn = Rotation.from_rotvec(axis * step_rad)
     hand = env.hand.state().position_m
     return pivot + turn.apply(hand - pivot), Rotation.from_rotvec(axis * angle) * start_rot
@@ -105,9 +100,10 @@ def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_ro
 
 def _open_lid(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
-    # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.65 rad:
-    # 0.5 lags (the lid is short of 90 deg after 40 steps), from 0.75 the grasp slips.
-    target, _ = _rotate_about(env, "lid_hinge", 0.65, start_rot)
+    # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.6 rad:
+    # 0.5-0.6 (6/8 Panda seeds; the others stall near 83 deg), 0.65 4/8 since the part weighs what
+    # its print does, from 0.75 the grasp slips.
+    target, _ = _rotate_about(env, "lid_hinge", 0.6, start_rot)
     return target, start_rot
 
 
@@ -117,16 +113,16 @@ def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
     The hand turns with the bail by half its angle: a hand that keeps its orientation twists the
     sleeve against the bail and drags the bucket over; one that follows fully runs out of wrist.
     """
-    p = env.sim.p
-    joint = env._names["joint:bail_pivot"]
-    angle = p.getJointState(env.object_body, joint)[0]
-    _, bail_rot = env.link_pose(joint)
-    axis = bail_rot @ np.asarray(p.getJointInfo(env.object_body, joint)[13])  # jointAxis
+    angle = env.joint_angle("bail_pivot")
+    _, axis = env.joint_pivot_axis("bail_pivot")
     rotation = Rotation.from_rotvec(axis * 0.5 * (angle - grasped_at_rad)) * start_rot
     if angle < -0.15:
         target, _ = _rotate_about(env, "bail_pivot", min(0.35, -angle), start_rot)
         return target, rotation
-    return env.hand.state().position_m + np.array([0.0, 0.0, MAX_DP_M]), rotation
+    # Lift toward the target height, not past it: success is the bail's top within 1 cm of it, and a
+    # hand that moves a full step (4 cm) at a time can jump over that window.
+    rise = env.spec_obj.state.target - env.task_state()
+    return env.hand.state().position_m + np.array([0.0, 0.0, rise]), rotation
 
 
 TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}

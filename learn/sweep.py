@@ -5,7 +5,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     name = "fig3"                  # results/<name>/ (or --out)
     tasks = ["box", "drawer", "bucket"]
     hands = ["panda", "barrett"]
-    designs = ["primitive", "handle", "mesh", "none"]
+    designs = ["primitive", "handle", "mesh", "none"]   # or a table per task:
+                                   # designs = { box = ["handle", "none"], drawer = ["primitive"] }
     methods = ["ours", "random"]   # design "none" runs once per seed, whatever the methods
     seeds = [0, 1, 2]
     frictions = [1.0]
@@ -14,11 +15,19 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     preset = "default"
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
+    [cost]                         # optional: the print's price in the design step (PrintCostConfig),
+                                   # e.g. material_weight_per_g = 0.5, max_print_min = 90; run names
+                                   # then end in -w<weight>-b<budget> so they sit beside the free ones
+
+Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
+task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES
+cells wait for their Control UP run: they start in a second wave of each seed.
 
 Each cell becomes `results/<name>/runs/<task>-<hand>-<design>-<method>-s<seed>-f<friction>/`, a
 normal run folder. A cell whose final policy exists is skipped (and evaluated if it has no
 `eval.json`); one with checkpoints is resumed; others start. So a second invocation after a kill
-completes the grid. `summary.csv` is rewritten (atomically) after every finished run: config, final
+completes the grid. Several specs may share one results folder (`--out`): each keeps the
+others' rows of `summary.csv`. `summary.csv` is rewritten (atomically) after every finished run: config, final
 and best training success, steps to 80 % training success, evaluation success and return, wall time.
 """
 
@@ -40,10 +49,11 @@ from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
+from learn.print_cost import PrintCostConfig
 from learn.train_config import METHODS
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
-             "preset", "steps_per_env", "ppo"}
+             "preset", "steps_per_env", "ppo", "cost"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
@@ -65,10 +75,12 @@ class Cell:
     seed: int
     friction: float
     steps: int
+    cost_tag: str = ""
 
     @property
     def name(self) -> str:
-        return f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+        name = f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+        return f"{name}-{self.cost_tag}" if self.cost_tag else name
 
 
 @dataclass(frozen=True)
@@ -76,7 +88,7 @@ class SweepSpec:
     name: str
     tasks: tuple[str, ...]
     hands: tuple[str, ...] = ("panda",)
-    designs: tuple[str, ...] = ("primitive",)
+    designs: tuple[str, ...] | dict = ("primitive",)  # a dict: task -> its design spaces
     methods: tuple[str, ...] = ("ours",)
     seeds: tuple[int, ...] = (0,)
     frictions: tuple[float, ...] = (1.0,)
@@ -85,17 +97,41 @@ class SweepSpec:
     preset: str = "default"
     steps_per_env: dict = field(default_factory=dict)
     ppo: dict = field(default_factory=dict)
+    cost: dict = field(default_factory=dict)
+
+    @property
+    def cost_config(self) -> PrintCostConfig:
+        return PrintCostConfig(**self.cost)
+
+    @property
+    def cost_tag(self) -> str:
+        cost = self.cost_config
+        return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}" if cost.active else ""
+
+    def designs_of(self, task: str) -> tuple[str, ...]:
+        return tuple(self.designs.get(task, ())) if isinstance(self.designs, dict) else self.designs
 
     def cells(self) -> list[Cell]:
-        """The grid in a fixed order, seed-major (a sweep stopped early has every cell's first seeds
-        rather than every seed of its first cells); design "none" has no design to learn, so one method."""
+        """The grid in its fixed order (module docstring); design "none" has no design to learn, so it
+        runs once, with method "ours"."""
         out = []
-        for seed, friction, task, hand, design in itertools.product(self.seeds, self.frictions, self.tasks,
-                                                                    self.hands, self.designs):
+        for seed, friction, method, task, hand in itertools.product(self.seeds, self.frictions, self.methods,
+                                                                    self.tasks, self.hands):
             steps = int(self.steps_per_env.get(f"{task}-{hand}", self.steps))
-            methods = ("ours",) if design == "none" else self.methods
-            out += [Cell(task, hand, design, method, seed, float(friction), steps) for method in methods]
+            for design in self.designs_of(task):
+                if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
+                    out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
+                                    float(friction), steps, self.cost_tag))
         return out
+
+    def waves(self) -> list[list[Cell]]:
+        """The cells in groups that may run in parallel: per seed, everything but Control UP + CMA-ES,
+        then those (each needs its Control UP run's policy)."""
+        waves = []
+        for seed in self.seeds:
+            cells = [c for c in self.cells() if c.seed == seed]
+            waves += [[c for c in cells if c.method != "up-cmaes"], [c for c in cells if c.method == "up-cmaes"]]
+        return [w for w in waves if w]
 
 
 def load_spec(path: Path) -> SweepSpec:
@@ -108,8 +144,13 @@ def load_spec(path: Path) -> SweepSpec:
         raise SweepError(f"{path}: needs 'name' and 'tasks'; unknown keys {sorted(unknown)}")
     listed = {k: tuple(v) for k, v in data.items() if isinstance(v, list)}
     spec = SweepSpec(**{**data, **listed})
+    if isinstance(spec.designs, dict):
+        extra = set(spec.designs) - set(spec.tasks)
+        if extra or not all(isinstance(v, list) for v in spec.designs.values()):
+            raise SweepError(f"{path}: the designs table maps tasks of `tasks` to lists; check {sorted(extra)}")
+    all_designs = tuple(d for t in spec.tasks for d in spec.designs_of(t))
     for values, allowed, what in ((spec.tasks, TASKS, "task"), (spec.hands, HANDS, "hand"),
-                                  (spec.designs, tuple(DESIGN_SPACES), "design"),
+                                  (all_designs, tuple(DESIGN_SPACES), "design"),
                                   (spec.methods, METHODS, "method")):
         bad = [v for v in values if v not in allowed]
         if bad:
@@ -117,6 +158,10 @@ def load_spec(path: Path) -> SweepSpec:
     if "up-cmaes" in spec.methods and ("control-up" not in spec.methods
                                        or spec.methods.index("control-up") > spec.methods.index("up-cmaes")):
         raise SweepError(f"{path}: method up-cmaes needs control-up listed before it (it uses that run's policy)")
+    try:
+        spec.cost_config.validate()
+    except (TypeError, ValueError) as exc:
+        raise SweepError(f"{path}: the [cost] table: {exc}") from None
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -133,7 +178,8 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
         if cell.method == "up-cmaes" else ""
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
-                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run), **spec.ppo)
+                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
+                          cost=spec.cost_config, **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     if not (run_dir / runs.POLICY_FILE).is_file():
@@ -181,17 +227,43 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
         raise SweepError(f"unknown backend {backend!r}; choose one of {list(BACKENDS)}")
     if jobs < 1:
         raise SweepError("jobs must be >= 1")
-    cells = spec.cells()
-    jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in cells]
-    rows = []
-    finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
-    for k, row in enumerate(finished, start=1):
-        rows.append(row)
-        write_summary(out / SUMMARY_FILE, rows)
-        to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
-        report(f"[{k}/{len(cells)}] {row['run']}: eval success {row['eval_success']:.2f}, "
-               f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
+    total = len(spec.cells())
+    rows, names = [], {c.name for c in spec.cells()}
+    for wave in spec.waves():
+        jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in wave]
+        finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
+        for row in finished:
+            rows.append(row)
+            # Re-read just before writing: another spec's sweep may be writing the same folder.
+            write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
+            to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
+            report(f"[{len(rows)}/{total}] {row['run']}: eval success {row['eval_success']:.2f}, "
+                   f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
     return rows
+
+
+def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
+    """Rebuild the spec's rows of `summary.csv` from its finished, evaluated runs; train nothing."""
+    rows = []
+    for cell in spec.cells():
+        run_dir = out / "runs" / cell.name
+        eval_path = run_dir / "eval.json"
+        if (run_dir / runs.POLICY_FILE).is_file() and eval_path.is_file():
+            result = json.loads(eval_path.read_text())
+            if result.get("episodes") == spec.eval_episodes:
+                rows.append(summary_row(cell, run_dir, result))
+    names = {c.name for c in spec.cells()}
+    write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
+    return rows
+
+
+def _other_specs_rows(path: Path, names: set[str]) -> list[dict]:
+    """Rows of an existing summary for runs outside this spec: several specs may share a results folder
+    (a campaign run in phases), and each keeps the others' rows."""
+    if not path.is_file():
+        return []
+    with path.open(newline="") as handle:
+        return [row for row in csv.DictReader(handle) if row["run"] not in names]
 
 
 def _run_cell_args(args) -> dict:

@@ -6,7 +6,10 @@ import csv
 import subprocess
 import sys
 
+import pytest
 from _ppo_support import TINY, deterministic_metrics
+
+from learn.sweep import SweepError
 
 SPEC = """
 name = "tiny"
@@ -40,6 +43,9 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     metrics_before = deterministic_metrics(ours)
     done = sweep("tiny.toml", cwd=tmp_path)  # everything finished: nothing retrains
     assert done.returncode == 0 and (ours / "policy.pt").stat().st_mtime_ns == policy_mtime
+    (out / "summary.csv").unlink()
+    done = sweep("tiny.toml", "--summary-only", cwd=tmp_path)  # the summary comes back from the runs
+    assert done.returncode == 0 and list(csv.DictReader((out / "summary.csv").open())) == rows
 
     # A kill after the last checkpoint but before the final policy: the next invocation resumes it.
     (ours / "policy.pt").unlink()
@@ -47,6 +53,37 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     done = sweep("tiny.toml", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert (ours / "policy.pt").is_file() and deterministic_metrics(ours) == metrics_before
+
+
+def test_grid_order_per_task_designs_and_waves(tmp_path):
+    from learn.sweep import load_spec
+
+    (tmp_path / "grid.toml").write_text(
+        'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\nseeds = [0, 1]\n'
+        'designs = { box = ["handle", "none"], drawer = ["primitive"] }\n')
+    spec = load_spec(tmp_path / "grid.toml")
+    names = [c.name.rsplit("-f", 1)[0] for c in spec.cells()]
+    seed0 = ["box-panda-handle-ours-s0", "box-panda-none-ours-s0", "drawer-panda-primitive-ours-s0",
+             "box-panda-handle-control-up-s0", "drawer-panda-primitive-control-up-s0",
+             "box-panda-handle-up-cmaes-s0", "drawer-panda-primitive-up-cmaes-s0"]
+    assert names == seed0 + [n.replace("-s0", "-s1") for n in seed0]
+    waves = [[c.name.rsplit("-f", 1)[0] for c in w] for w in spec.waves()]
+    assert waves[0] == seed0[:5] and waves[1] == seed0[5:] and len(waves) == 4
+    (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["box"]\ndesigns = { drawer = ["primitive"] }\n')
+    with pytest.raises(SweepError, match="designs table"):
+        load_spec(tmp_path / "bad.toml")
+
+
+def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
+    from learn.sweep import load_spec
+
+    (tmp_path / "cost.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
+    spec = load_spec(tmp_path / "cost.toml")
+    assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
+    assert spec.cost_config.max_print_min == 90
+    (tmp_path / "bad.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
+    with pytest.raises(SweepError, match="cost"):
+        load_spec(tmp_path / "bad.toml")
 
 
 def test_bad_spec_is_a_clear_error(tmp_path):
@@ -61,8 +98,6 @@ def test_bad_spec_is_a_clear_error(tmp_path):
 
 def test_ray_backend_gives_the_local_results(tmp_path):
     """The same spec on a local Ray gives the same runs as the local backend (wall time aside)."""
-    import pytest
-
     pytest.importorskip("ray")
     spec = SPEC.replace('methods = ["ours", "random"]', 'methods = ["ours"]').replace('"handle"', '"handle", "none"')
     (tmp_path / "tiny.toml").write_text(spec)
@@ -73,3 +108,13 @@ def test_ray_backend_gives_the_local_results(tmp_path):
         rows = list(csv.DictReader((tmp_path / backend / "summary.csv").open()))
         results[backend] = [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
     assert len(results["local"]) == 2 and results["local"] == results["ray"]
+
+
+def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
+    from learn.sweep import SUMMARY_COLUMNS, _other_specs_rows, write_summary
+
+    rows = [dict.fromkeys(SUMMARY_COLUMNS, "1") | {"run": name} for name in ("a-run", "b-run")]
+    write_summary(tmp_path / "summary.csv", rows)
+    kept = _other_specs_rows(tmp_path / "summary.csv", {"a-run"})
+    assert [r["run"] for r in kept] == ["b-run"]
+    assert _other_specs_rows(tmp_path / "missing.csv", {"a-run"}) == []

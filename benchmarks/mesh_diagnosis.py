@@ -4,7 +4,8 @@
 
 For each run folder (any design space; old folders too, read-only):
 - `<out>/<run>_design.png`: training success and holding rate, the design Gaussian's mean std, the
-  body's width, and the normalised design vector over training as a heat map (one row per entry);
+  body's narrower x/y extent, the normalised design vector over training as a heat map (one row per
+  entry) and how far each entry's mean moved net against the path it wandered;
 - `<out>/<run>_hulls.png`: the body at the design's start and as learned, drawn in the attachment
   frame (mm) beside the Panda's 80 mm opening;
 - a table of the deterministic policy's episodes (seeds from the evaluation stream, as `learn eval`),
@@ -87,7 +88,7 @@ def diagnose_episodes(run_dir: Path, episodes: int) -> list[dict]:
 
 
 def body_width_m(space_name: str, action: np.ndarray, site_kind: str) -> float:
-    """The body's width across the Panda's closing direction (the narrower horizontal extent), metres."""
+    """The narrower of the body's x and y extents (attachment frame), metres: across the fingers on the box lid."""
     mesh = build_mesh(get_design_space(space_name).decode(action).params, site_kind)
     return float(min(mesh.extents[:2])) if mesh is not None else 0.0
 
@@ -116,7 +117,7 @@ def plot_design(run_dir: Path, out: Path) -> Path:
     twin = ax.twinx()
     twin.plot(steps, widths, color="tab:green")
     twin.axhline(1000 * PANDA_OPENING_M, color="tab:green", ls=":", lw=1)
-    twin.set_ylabel("body width (mm), Panda opening dotted", color="tab:green")
+    twin.set_ylabel("narrower x/y extent (mm); 80 mm dotted", color="tab:green")
     ax = axes[1, 0]
     image = ax.imshow(actions.T, aspect="auto", cmap="coolwarm", vmin=-1, vmax=1, interpolation="nearest",
                       extent=(steps[0], steps[-1], actions.shape[1] - 0.5, -0.5))

@@ -33,7 +33,7 @@ from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
-from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, episode_return
 from learn.seeds import STREAM_ENV, STREAM_INIT, derive_seed
 from learn.train_config import TrainConfig
 
@@ -115,8 +115,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
                         for k in range(cfg.cmaes.episodes_per_candidate)]
                 records = pool.run(agent.control, jobs)
                 state.episodes += len(jobs)
-                episode_returns = [float(r.rewards.sum()) if r.design_error is None
-                                   else cfg.ppo.invalid_design_return for r in records]
+                episode_returns = [episode_return(r, cfg.ppo.invalid_design_return) for r in records]
                 gen_steps += sum(len(r.rewards) for r in records)
                 returns += episode_returns
                 successes += [r.success for r in records]

@@ -138,6 +138,19 @@ class EnvConfig:
         return max(1, round(self.episode_s / self.control_steps / self.physics.dt_s))
 
 
+class PrintBudgetError(DesignError):
+    """A design refused because its estimated print time is over the budget (`EnvConfig.cost`)."""
+
+    def __init__(self, minutes: float, budget_min: float):
+        super().__init__(f"the design prints in about {minutes:.0f} min, over the {budget_min:g} min budget")
+        self.minutes, self.budget_min = minutes, budget_min
+
+    @property
+    def excess(self) -> float:
+        """How far over the budget, as a fraction of it (0.5 = half as long again)."""
+        return self.minutes / self.budget_min - 1.0
+
+
 @dataclass(frozen=True)
 class AdaptedObjectFile:
     """An adapted object URDF written elsewhere (an export folder): loaded as it is, collision
@@ -238,14 +251,13 @@ class AdaptationEnv(gym.Env):
 
     def _price(self, params: Params):
         """The design step's reward (minus the material weight times the estimated grams) and the
-        estimate; a design over the print-time budget is refused (DesignError)."""
+        estimate; a design over the print-time budget is refused (PrintBudgetError)."""
         cost_config = self.config.cost
         if not cost_config.active:
             return 0.0, None
         cost = estimate_print_cost(params, self.spec_obj.site.kind)
         if cost_config.max_print_min > 0.0 and cost.minutes > cost_config.max_print_min:
-            raise DesignError(f"the design prints in about {cost.minutes:.0f} min, over the "
-                              f"{cost_config.max_print_min:g} min budget")
+            raise PrintBudgetError(cost.minutes, cost_config.max_print_min)
         return -cost_config.material_weight_per_g * cost.grams, cost
 
     def replay_step(self, command: HandCommand):

@@ -45,7 +45,7 @@ from learn.design_spaces import Params, get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.progress import progress_bar
-from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord
+from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, episode_return
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
 from learn.train_config import PPOConfig, TrainConfig
 
@@ -77,7 +77,6 @@ def make_batch(records: list[EpisodeRecord], design_actions: np.ndarray, design_
     dones = np.ones((horizon, n), np.float32)
     mask = np.zeros((horizon, n), np.float32)
     design_returns = np.zeros(n, np.float64)
-    discounts = cfg.gamma ** np.arange(horizon)
     for i, rec in enumerate(records):
         t = len(rec.rewards)
         obs[:t, i], actions[:t, i] = rec.obs, rec.actions
@@ -85,8 +84,7 @@ def make_batch(records: list[EpisodeRecord], design_actions: np.ndarray, design_
         rewards[:t, i] = rec.rewards * cfg.reward_scale
         dones[: max(t - 1, 0), i] = 0.0
         mask[:t, i] = 1.0
-        design_returns[i] = (rec.design_reward + float(np.sum(discounts[:t] * rec.rewards))
-                             if rec.design_error is None else cfg.invalid_design_return) * cfg.reward_scale
+        design_returns[i] = episode_return(rec, cfg.invalid_design_return, cfg.gamma) * cfg.reward_scale
     as_t = torch.as_tensor
     return Batch(as_t(obs), as_t(actions), as_t(logprobs), as_t(values), as_t(rewards), as_t(dones),
                  as_t(mask), as_t(design_actions, dtype=torch.float32),

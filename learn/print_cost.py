@@ -44,7 +44,8 @@ class PrintCostConfig:
     material_weight_per_g: float = 0.0
     """design-step reward per gram of PLA (subtracted; unscaled reward units)"""
     max_print_min: float = 0.0
-    """print-time budget: a design estimated over it is refused like an invalid one (0: no budget)"""
+    """print-time budget: a design estimated over it is refused like an invalid one, its return scaled
+    by 1 + how far over (`learn.rollouts.episode_return`); 0: no budget"""
 
     @property
     def active(self) -> bool:

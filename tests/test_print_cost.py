@@ -10,11 +10,13 @@ import pytest
 from _ppo_support import tiny_config
 
 from learn import print_cost
+from learn.agent import NetSpec
 from learn.design_file import load_design
 from learn.design_spaces import DesignError, get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.ppo import train
 from learn.print_cost import PrintCostConfig
+from learn.rollouts import EpisodeJob, episode_return, run_episode
 
 SAMPLES = json.loads((Path(__file__).parent / "data" / "print_cost_samples.json").read_text())["samples"]
 SITES = {"box": "face", "drawer": "face", "bucket": "rod"}
@@ -54,6 +56,21 @@ def test_the_design_step_charges_and_refuses():
     with pytest.raises(DesignError, match="budget"):
         env.step({"design": np.ones(3)})  # the largest cuboid prints for hours
     env.close()
+
+
+def test_a_design_further_over_the_budget_returns_less():
+    """Training sees which way the budget lies: each refusal's return is the invalid-design return
+    scaled by how far over the budget its design was, and a design within the budget runs."""
+    env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", cost=PrintCostConfig(max_print_min=90.0)))
+    policy = NetSpec(env.obs_dim, (8,), (8,), 0.3).build()
+    designs = {"largest": np.ones(3), "middle": np.zeros(3), "smallest": -np.ones(3)}
+    records = {name: run_episode(env, policy, EpisodeJob(a, 0, 0, True)) for name, a in designs.items()}
+    env.close()
+    returns = {name: episode_return(rec, -50.0) for name, rec in records.items()}
+    assert records["largest"].over_budget > records["middle"].over_budget > 0.0
+    assert returns["largest"] < returns["middle"] < -50.0
+    assert records["smallest"].design_error is None and len(records["smallest"].rewards) > 0
+    assert returns["smallest"] == pytest.approx(float(np.sum(records["smallest"].rewards)))
 
 
 def test_the_material_weight_lowers_the_learned_design_mass(tmp_path):

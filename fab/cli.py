@@ -217,16 +217,13 @@ def _print_parity(result) -> None:
 @click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
 def check(stl: Path, printer: str, nozzle_mm: float) -> None:
     """Check any STL (mm) for printability in its best orientation; writes nothing."""
-    from .export import load_stl_bytes
+    from .export import read_stl
 
     try:
         options = _options(printer, 0.3, nozzle_mm)
         if not stl.is_file():
             raise MeshFileError(f"{stl} does not exist")
-        try:
-            mesh = load_stl_bytes(stl.read_bytes())
-        except Exception as exc:  # trimesh raises assorted errors on corrupt files
-            raise MeshFileError(f"{stl} is not a readable STL: {exc}") from None
+        mesh = read_stl(stl, MeshFileError)
         if len(mesh.faces) == 0:
             raise MeshFileError(f"{stl} has no triangles")
         valid = all(c.passed for c in printability.check_validity(mesh))

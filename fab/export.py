@@ -300,6 +300,14 @@ def load_stl_bytes(data: bytes) -> trimesh.Trimesh:
     return mesh
 
 
+def read_stl(path: Path, error: type[Exception]) -> trimesh.Trimesh:
+    """The mesh of an STL file (`load_stl_bytes`), or `error` saying why the file is not one."""
+    try:
+        return load_stl_bytes(Path(path).read_bytes())
+    except Exception as exc:  # trimesh raises assorted errors on corrupt files
+        raise error(f"{path} is not a readable STL: {exc}") from None
+
+
 def _replace_dir(tmp: Path, final: Path) -> None:
     """Rename `tmp` onto `final`; an existing `final` is moved aside first and removed after."""
     old = None
@@ -337,4 +345,4 @@ def _versions() -> dict:
 
 
 __all__ = ["export_run", "build_and_check", "check_part", "write_simulation", "sim_mesh", "ExportResult", "FabError",
-           "load_stl_bytes"]
+           "load_stl_bytes", "read_stl"]

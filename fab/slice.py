@@ -9,7 +9,6 @@ under temporary names and renamed when every piece has sliced.
 
 from __future__ import annotations
 
-import json
 import re
 import shutil
 import subprocess
@@ -17,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from learn.atomic_files import replacing_all, write_json_atomic
+from learn.json_files import read_json
 
 from .errors import SlicerError
 from .export import REPORT_FILE
@@ -111,10 +111,7 @@ def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:
     report_path = folder / REPORT_FILE
     if not report_path.is_file():
         raise SlicerError(f"{report_path} is missing: run `fab export` first")
-    try:
-        report = json.loads(report_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise SlicerError(f"{report_path} is not a readable report: {exc}") from None
+    report = read_json(report_path, SlicerError, "a readable report")
     if not isinstance(report, dict) or not isinstance(report.get("pieces"), list):
         raise SlicerError(f"{report_path} lists no pieces: re-export the run")
     find_slicer()

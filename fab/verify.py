@@ -22,7 +22,6 @@ results do not depend on the number of workers. Units: metres in simulation, mm 
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import tempfile
 import time
@@ -43,12 +42,13 @@ from learn.design_file import Design, DesignFileError, load_design
 from learn.design_spaces import DesignError
 from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
 from learn.hands import HandCommand
+from learn.json_files import read_json
 from learn.objects import pose_matrix
 from learn.seeds import STREAM_VERIFY, derive_seed
 
 from .cad import build_part
 from .errors import CadError, FabError
-from .export import REPORT_FILE, SIM_MESH_FILE, URDF_FILE, load_stl_bytes, write_simulation
+from .export import REPORT_FILE, SIM_MESH_FILE, URDF_FILE, read_stl, write_simulation
 from .options import FabOptions, get_printer
 from .units import m_to_mm, site_to_mm
 
@@ -280,10 +280,7 @@ def read_report(folder: Path) -> dict:
         raise VerifyError(f"export folder {folder} does not exist")
     if not path.is_file():
         raise VerifyError(f"{folder} has no {REPORT_FILE}: it is not an export folder (run `fab export` first)")
-    try:
-        report = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise VerifyError(f"{path} is not a readable report: {exc}") from None
+    report = read_json(path, VerifyError, "a readable report")
     needed = {"task", "hand", "design_space", "action", "options", "simulation", "run"}
     if not isinstance(report, dict) or not needed <= set(report):
         raise VerifyError(f"{path} lacks {sorted(needed - set(report or {}))}: re-export the run")
@@ -326,11 +323,7 @@ def exported_adaptation(folder: Path) -> AdaptedObjectFile:
     for path in (mesh_path, urdf_path):
         if not path.is_file():
             raise VerifyError(f"{path} is missing: the export folder is incomplete, re-export the run")
-    try:
-        mesh = load_stl_bytes(mesh_path.read_bytes())
-    except Exception as exc:  # trimesh raises assorted errors on corrupt files
-        raise VerifyError(f"{mesh_path} is not a readable STL: {exc}") from None
-    return AdaptedObjectFile(urdf_path, mesh)
+    return AdaptedObjectFile(urdf_path, read_stl(mesh_path, VerifyError))
 
 
 def check_loads(config: EnvConfig, adaptation: AdaptedObjectFile, design_action) -> None:

@@ -30,7 +30,7 @@ from learn.atomic_files import replace_into
 from learn.design_file import write_design
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
-from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.metrics import design_columns, plot_curve
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, episode_return
@@ -125,12 +125,8 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
             state.env_steps += gen_steps
             row = _metrics_row(cfg, es, state, returns, successes, gen_steps / (time.time() - t_gen),
                                time.time() - t_start)
-            state.metrics.append(row)
-            write_metrics(run_dir, state.metrics)
-            bar.update(gen_steps, row)
-            if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
-                    or state.env_steps >= total):
-                state.last_checkpoint_steps = state.env_steps
+            state.log(run_dir, row, gen_steps, bar)
+            if state.take_checkpoint(cfg.ppo.checkpoint_every, total):
                 _checkpoint(run_dir, es, state, agent, cfg)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()

@@ -16,7 +16,6 @@ changed object would not fit it).
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +24,7 @@ import numpy as np
 
 from learn.atomic_files import write_json_atomic
 from learn.design_spaces import DesignError, Params, get_design_space, params_from_json, params_to_json
+from learn.json_files import read_json
 from learn.objects import ObjectError, ObjectSpec, load_object
 
 DESIGN_FORMAT = "robot-adaptations/design@1"
@@ -58,12 +58,7 @@ def load_design(run_dir: Path) -> Design:
         raise DesignFileError(f"run folder {run_dir} does not exist")
     if not path.is_file():
         raise DesignFileError(f"{path} is missing: the run folder holds no learned design (yet)")
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except UnicodeDecodeError:
-        raise DesignFileError(f"{path} is not UTF-8 text: it is not a design.json") from None
-    except (OSError, json.JSONDecodeError) as exc:
-        raise DesignFileError(f"{path} is not valid JSON: {exc}") from None
+    data = read_json(path, DesignFileError)
     try:
         return design_from_json(data)
     except (DesignError, DesignFileError, ObjectError) as exc:

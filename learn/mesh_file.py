@@ -6,13 +6,13 @@ URDF roll-pitch-yaw radians), the object's own attachment frame unless a frame f
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
+from learn.json_files import read_json
 from learn.objects import pose_matrix
 
 MAX_MESH_EXTENT_M = 0.5  # an adaptation larger than this is almost surely a millimetre file
@@ -38,10 +38,7 @@ class Frame:
 
 def load_frame(path: Path) -> Frame:
     """A frame JSON: {"xyz_m": [3], "rpy_rad": [3]}, or any JSON (a design.json) with "attach_frame"."""
-    try:
-        data = json.loads(Path(path).read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise MeshFileError(f"cannot read the frame {path}: {exc}") from None
+    data = read_json(path, MeshFileError, "a readable frame")
     data = data.get("attach_frame", data) if isinstance(data, dict) else data
     if not isinstance(data, dict) or set(data) != {"xyz_m", "rpy_rad"}:
         raise MeshFileError(f"{path}: a frame is {{'xyz_m': [x, y, z], 'rpy_rad': [r, p, y]}}")

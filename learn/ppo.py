@@ -187,6 +187,19 @@ class TrainState:
     last_checkpoint_steps: int = 0
     metrics: list[dict] = field(default_factory=list)
 
+    def log(self, run_dir: Path, row: dict, steps: int, bar) -> None:
+        """Append an iteration's metrics row, rewrite metrics.csv and move the progress bar on."""
+        self.metrics.append(row)
+        write_metrics(run_dir, self.metrics)
+        bar.update(steps, row)
+
+    def take_checkpoint(self, every_steps: int, total_steps: int) -> bool:
+        """Is a checkpoint due (every `every_steps`, and at the end)? If so, it counts as taken."""
+        if self.env_steps - self.last_checkpoint_steps < every_steps and self.env_steps < total_steps:
+            return False
+        self.last_checkpoint_steps = self.env_steps
+        return True
+
 
 def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, Params]:
     """The deterministic design of `agent`: its clipped action (d,) and its parameters."""
@@ -239,12 +252,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             state.episodes += len(records)
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
                               time.time() - t_start)
-            state.metrics.append(row)
-            write_metrics(run_dir, state.metrics)
-            bar.update(steps, row)
-            if (state.env_steps - state.last_checkpoint_steps >= cfg.ppo.checkpoint_every
-                    or state.env_steps >= cfg.total_steps):
-                state.last_checkpoint_steps = state.env_steps
+            state.log(run_dir, row, steps, bar)
+            if state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps):
                 runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)
                 write_design(run_dir, cfg.env.task, cfg.env.hand, params, action)

@@ -26,6 +26,7 @@ import torch
 
 from learn.adapted_urdf import SOLID
 from learn.atomic_files import replace_into, write_json_atomic
+from learn.json_files import read_json
 from learn.train_config import TrainConfig
 
 RUN_FORMAT = "robot-adaptations/run@1"
@@ -75,10 +76,7 @@ def load_config(run_dir: Path):
     path = Path(run_dir) / CONFIG_FILE
     if not path.is_file():
         raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")
-    try:
-        data = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise RunError(f"{path} is not valid JSON: {exc}") from None
+    data = read_json(path, RunError)
     if not isinstance(data, dict) or data.pop("format", None) != RUN_FORMAT:
         raise RunError(f"{path} is not a {RUN_FORMAT} config")
     env = data.get("env")

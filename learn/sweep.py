@@ -64,6 +64,12 @@ class SweepError(ValueError):
     """A spec that cannot be run (unreadable, unknown keys or values)."""
 
 
+def price_tag(cost: PrintCostConfig) -> str:
+    """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget);
+    "" when the print is free."""
+    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}" if cost.active else ""
+
+
 @dataclass(frozen=True)
 class Cell:
     """One run of the grid."""
@@ -105,8 +111,7 @@ class SweepSpec:
 
     @property
     def cost_tag(self) -> str:
-        cost = self.cost_config
-        return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}" if cost.active else ""
+        return price_tag(self.cost_config)
 
     def designs_of(self, task: str) -> tuple[str, ...]:
         return tuple(self.designs.get(task, ())) if isinstance(self.designs, dict) else self.designs

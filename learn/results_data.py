@@ -1,0 +1,196 @@
+"""The finished runs of a results folder, grouped over seeds, with a mean and standard error.
+
+Read from the run folders themselves (`results/<sweep>/runs/<name>/`: `config.json`, `metrics.csv`,
+`eval.json`), not from `summary.csv`: every spec sharing the folder rewrites that file, and a fresh
+clone has the run folders' small files but no policies. A run is finished once it has `eval.json`;
+one with a config but no evaluation is in progress.
+
+Success rates are fractions in [0, 1]; steps are environment (control) steps.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from learn.hands import HANDS
+from learn.metrics import read_metrics
+from learn.objects import TASKS
+from learn.print_cost import PrintCostConfig
+from learn.runs import CONFIG_FILE, POLICY_FILE
+from learn.sweep import SUCCESS_MARK, Cell, price_tag
+
+EVAL_FILE = "eval.json"
+RUNS_DIR = "runs"
+ENVS = tuple((task, hand) for hand in HANDS for task in TASKS)  # (task, hand), the six environments
+
+
+class ResultsError(ValueError):
+    """A results folder that does not exist or holds no finished run."""
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """One finished run: its place in the grid, its training curve and its evaluation."""
+
+    cell: Cell
+    run_dir: Path
+    steps: np.ndarray  # (n,) environment steps at the end of each iteration
+    success: np.ndarray  # (n,) training success rate of each iteration
+    eval_success: float  # deterministic evaluation success rate
+    eval_episodes: int
+    wall_s: float  # training wall time, nan if not recorded
+
+    @property
+    def name(self) -> str:
+        return self.run_dir.name
+
+    @property
+    def priced(self) -> bool:
+        """The design step paid for the print (`[cost]`): a print-aware run, not the paper's setting."""
+        return bool(self.cell.cost_tag)
+
+    @property
+    def final_success(self) -> float:
+        return float(self.success[-1])
+
+    @property
+    def trained_steps(self) -> int:
+        return int(self.steps[-1])
+
+    @property
+    def steps_to_80(self) -> int | None:
+        """The first iteration's step count at >= 80 % training success, None if never."""
+        reached = np.flatnonzero(self.success >= SUCCESS_MARK)
+        return int(self.steps[reached[0]]) if reached.size else None
+
+    @property
+    def has_policy(self) -> bool:
+        return (self.run_dir / POLICY_FILE).is_file()
+
+
+@dataclass(frozen=True)
+class ResultsFolder:
+    runs: tuple[RunRecord, ...]  # finished, sorted by name
+    in_progress: tuple[str, ...]  # run folders with a config and no evaluation yet
+    unreadable: tuple[tuple[str, str], ...]  # (name, reason)
+
+
+def load_results(results: Path) -> ResultsFolder:
+    """Every run folder of `results/runs/`; ResultsError when the folder is missing or none has finished."""
+    runs_dir = Path(results) / RUNS_DIR
+    if not Path(results).is_dir():
+        raise ResultsError(f"the results folder {results} does not exist")
+    folders = sorted(p for p in runs_dir.iterdir() if p.is_dir()) if runs_dir.is_dir() else []
+    finished, in_progress, unreadable = [], [], []
+    for folder in folders:
+        if not (folder / CONFIG_FILE).is_file():
+            continue
+        if not (folder / EVAL_FILE).is_file():
+            in_progress.append(folder.name)
+            continue
+        try:
+            finished.append(read_run(folder))
+        except ResultsError as exc:
+            unreadable.append((folder.name, str(exc)))
+    if not finished:
+        raise ResultsError(f"{results} holds no finished run ({RUNS_DIR}/<name>/{EVAL_FILE}): run `learn sweep` first")
+    return ResultsFolder(tuple(finished), tuple(in_progress), tuple(unreadable))
+
+
+def read_run(run_dir: Path) -> RunRecord:
+    run_dir = Path(run_dir)
+    try:
+        config = json.loads((run_dir / CONFIG_FILE).read_text())
+        result = json.loads((run_dir / EVAL_FILE).read_text())
+        rows = read_metrics(run_dir)
+        env = config["env"]
+        cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
+                    float(env["friction"]), int(config["total_steps"]),
+                    price_tag(PrintCostConfig(**env.get("cost", {}))))
+        steps = np.array([float(r["env_steps"]) for r in rows])
+        success = np.array([float(r["charts/success_rate"]) for r in rows])
+        eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
+        wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
+        raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
+    if steps.size == 0:
+        raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
+    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s)
+
+
+# ---------------------------------------------------------------------------------------- groups of seeds
+@dataclass(frozen=True, order=True)
+class GroupKey:
+    """Runs that differ only in their seed."""
+
+    task: str
+    hand: str
+    design: str
+    method: str
+    friction: float
+    price: str  # the cost tag, "" for a free design step
+
+    @property
+    def env(self) -> str:
+        return f"{self.task}-{self.hand}"
+
+
+def key_of(record: RunRecord) -> GroupKey:
+    c = record.cell
+    return GroupKey(c.task, c.hand, c.design, c.method, c.friction, c.cost_tag)
+
+
+def group_runs(records) -> dict[GroupKey, list[RunRecord]]:
+    groups: dict[GroupKey, list[RunRecord]] = defaultdict(list)
+    for record in sorted(records, key=lambda r: r.cell.seed):
+        groups[key_of(record)].append(record)
+    return dict(sorted(groups.items()))
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A group's mean with its standard error; `se` is None when it cannot be measured (one seed, and
+    no within-run error for the quantity). `basis` says what the error is over."""
+
+    mean: float
+    se: float | None
+    n: int  # seeds
+    basis: str
+    censored: bool = False  # steps to 80 %: no seed reached it, the mean is only a lower bound
+
+    def text(self, digits: int = 2) -> str:
+        if self.se is None:
+            return f"{self.mean:.{digits}f}"
+        return f"{self.mean:.{digits}f} +- {self.se:.{digits}f}"
+
+
+def seed_estimate(values, basis: str = "seeds") -> Estimate:
+    values = np.asarray(values, dtype=float)
+    se = float(values.std(ddof=1) / np.sqrt(values.size)) if values.size > 1 else None
+    return Estimate(float(values.mean()), se, int(values.size), basis)
+
+
+def eval_estimate(members: list[RunRecord]) -> Estimate:
+    """Evaluation success over seeds; for one seed, the binomial standard error over its episodes
+    (evaluation noise only: a lower bound of the seed-to-seed spread)."""
+    if len(members) > 1:
+        return seed_estimate([m.eval_success for m in members], f"{len(members)} seeds")
+    (run,) = members
+    p = run.eval_success
+    return Estimate(p, math.sqrt(p * (1.0 - p) / run.eval_episodes), 1, f"1 seed, {run.eval_episodes} episodes")
+
+
+def steps_estimate(members: list[RunRecord]) -> Estimate:
+    """Steps to 80 % training success over seeds; a seed that never reached it counts as its whole
+    budget (a lower bound). No standard error for one seed."""
+    values = [m.steps_to_80 if m.steps_to_80 is not None else m.trained_steps for m in members]
+    reached = sum(m.steps_to_80 is not None for m in members)
+    estimate = seed_estimate(values, f"{len(members)} seed{'s' if len(members) > 1 else ''}, {reached} reached 80 %")
+    return dataclasses.replace(estimate, censored=reached == 0)

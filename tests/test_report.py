@@ -1,0 +1,88 @@
+"""`learn report`: RESULTS.md from a tiny constructed results folder, with verdicts that follow the numbers."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+from results_helpers import FLAT, RISING, write_run
+
+from learn.claims import AGREES, EVAL, OPPOSES, STEPS80, TIE, Comparison
+from learn.results_data import Estimate, load_results
+
+
+@pytest.fixture()
+def results(tmp_path):
+    """drawer-panda primitive: ours clearly above random and no adaptation (3 seeds each); box-panda handle:
+    ours below CMA-ES and below no adaptation; a priced run; one run still training."""
+    for seed, (ours, random) in enumerate([(0.90, 0.10), (0.95, 0.20), (1.00, 0.15)]):
+        write_run(tmp_path, "drawer", "panda", "primitive", "ours", seed, ours, RISING)
+        write_run(tmp_path, "drawer", "panda", "primitive", "random", seed, random, FLAT)
+        write_run(tmp_path, "drawer", "panda", "none", "ours", seed, 0.0, FLAT)
+        write_run(tmp_path, "box", "panda", "handle", "ours", seed, [0.2, 0.3, 0.25][seed], FLAT)
+        write_run(tmp_path, "box", "panda", "handle", "cmaes", seed, [0.9, 0.95, 1.0][seed], RISING)
+        write_run(tmp_path, "box", "panda", "none", "ours", seed, [0.5, 0.6, 0.55][seed], FLAT)
+    write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 0.4, FLAT, price=1.0)
+    write_run(tmp_path, "drawer", "panda", "primitive", "ours", 3, 0.0, FLAT, finished=False)
+    spec = tmp_path / "tiny.toml"
+    spec.write_text('name = "tiny"\ntasks = ["drawer"]\nhands = ["panda"]\ndesigns = ["primitive"]\n'
+                    'methods = ["ours", "random"]\nseeds = [0, 1, 2, 3]\n')
+    return tmp_path
+
+
+def _verdicts(text: str) -> dict[str, str]:
+    rows = [line.split(" | ") for line in text.splitlines() if line.startswith("| ") and "**" in line]
+    return {cells[0].lstrip("| "): cells[1].strip("*") for cells in rows}
+
+
+def test_report_verdicts_follow_the_numbers(results):
+    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(results), "--out", str(results / "docs"),
+                           "--spec", str(results / "tiny.toml")], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    text = (results / "docs" / "RESULTS.md").read_text()
+    verdicts = _verdicts(text)
+    assert verdicts["Optimised beats random, every task and design space"] == "reproduced"
+    assert verdicts["Ours beats CMA-ES in converged performance"] == "not reproduced"
+    assert verdicts["Ours beats CMA-ES in sample efficiency"] == "not reproduced"
+    assert verdicts["Adaptations beat no adaptation"] == "differs"  # drawer agrees, box opposes
+    assert verdicts["At low friction the gap between ours and random is larger"] == "not yet run"
+    assert verdicts["Meshes are worst"] == "not yet run"
+    assert "1 of 17 comparisons run, 3 seed(s) per side: 1 agree" in text
+    assert "| `tiny.toml` | 8 | 6 | 1 | 1 |" in text  # seeds 0-2 finished, seed 3's ours training, its random not
+    priced = text.split("## Print-aware runs")[1]
+    assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced
+    assert (results / "docs" / "fig3_success.png").is_file() and "![fig3_success](fig3_success.png)" in text
+    assert "skipped fig4_low_friction.png" in done.stdout and "not drawn, none of its runs" in text
+
+
+def test_priced_runs_stay_out_of_the_claims(results):
+    from learn.claims import paper_claims
+    from learn.results_data import group_runs
+
+    claims = {c.title: c for c in paper_claims(group_runs(load_results(results).runs))}
+    (row,) = [c for c in claims["Optimised beats random, every task and design space"].run]
+    assert row.claimed.n == 3 and row.claimed.mean == pytest.approx(0.95)
+
+
+@pytest.mark.parametrize("other, expected", [(Estimate(0.80, 0.03, 3, ""), AGREES), (Estimate(0.85, 0.03, 3, ""), TIE),
+                                             (Estimate(1.00, 0.03, 3, ""), OPPOSES)])
+def test_a_comparison_needs_twice_its_standard_error(other, expected):
+    # 0.90 +- 0.02 against 0.80/0.85/1.00 +- 0.03: the margin is 2 sqrt(0.02^2 + 0.03^2) = 0.072
+    assert Comparison("x", EVAL, Estimate(0.90, 0.02, 3, ""), other).outcome == expected
+
+
+def test_steps_to_80_lower_is_better_and_two_that_never_reached_it_tie():
+    fast, slow = Estimate(40e3, 5e3, 3, ""), Estimate(90e3, 5e3, 3, "")
+    assert Comparison("x", STEPS80, fast, slow).outcome == AGREES
+    never = Estimate(160e3, None, 1, "", censored=True)
+    assert Comparison("x", STEPS80, never, never).outcome == TIE
+    assert not Comparison("x", STEPS80, never, never).is_provisional
+    assert Comparison("x", STEPS80, Estimate(40e3, None, 1, ""), never).is_provisional
+
+
+def test_report_without_runs_is_a_clear_error(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(tmp_path), "--out", str(tmp_path / "d")],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1 and "no finished run" in done.stderr and "Traceback" not in done.stderr
+    assert not (tmp_path / "d").exists()

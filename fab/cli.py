@@ -157,7 +157,8 @@ def export(
 @main.command()
 @click.argument("folder", type=click.Path(path_type=Path))
 @click.option("--run", "run_dir", type=click.Path(path_type=Path), default=None,
-              help="The trained run [default: the run folder recorded in report.json].")
+              help="The trained run [default: the run folder recorded in report.json, else the folder's own copy "
+                   "of it, as `fab printouts` writes].")
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True)
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio (exported / ideal success) that passes.")
@@ -269,6 +270,34 @@ def slice_cmd(folder: Path, printer: str) -> None:
         f"total: {total_s // 3600}h {total_s % 3600 // 60}m, {sum(r.filament_g for r in results):.1f} g PLA; "
         f"report: {folder / 'report.json'}"
     )
+
+
+@main.command()
+@click.argument("results", nargs=-1, required=True, type=click.Path(path_type=Path, file_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(path_type=Path, file_okay=False),
+              help="Where <task>-<hand>/ and README.md are written, e.g. printouts/.")
+@click.option("--min-success", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.8, show_default=True,
+              help="Least evaluation success of a run whose part is printed.")
+@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
+@click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
+              help="Least parity ratio that passes.")
+@click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
+              help="Verification worker processes (0: this process).")
+@click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
+def printouts(results, out, min_success, printer, episodes, threshold, workers, no_slice):
+    """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
+    from .printouts import PrintoutOptions, make_printouts
+
+    options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
+                              workers=workers, slice=not no_slice)
+    try:
+        made = make_printouts(list(results), out, options, progress=click.echo)
+    except (FabError, DesignError, ObjectError, OSError) as exc:
+        _fail(f"{exc}\nnothing was written")
+    for p in made:
+        click.echo(f"{p.env}: {out / p.env} from {p.run.name}" if p.run else f"{p.env}: no part")
+    click.echo(f"wrote {out / 'README.md'}")
 
 
 if __name__ == "__main__":

@@ -190,7 +190,7 @@ def export_run(
             finish(tmp, report)
             report["files_sha256"] = file_hashes(tmp)
         write_json_atomic(tmp / REPORT_FILE, report)
-        _replace_dir(tmp, final)
+        replace_dir(tmp, final)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -300,7 +300,7 @@ def load_stl_bytes(data: bytes) -> trimesh.Trimesh:
     return mesh
 
 
-def _replace_dir(tmp: Path, final: Path) -> None:
+def replace_dir(tmp: Path, final: Path) -> None:
     """Rename `tmp` onto `final`; an existing `final` is moved aside first and removed after."""
     old = None
     if final.exists():
@@ -336,5 +336,5 @@ def _versions() -> dict:
     return versions
 
 
-__all__ = ["export_run", "build_and_check", "check_part", "write_simulation", "sim_mesh", "ExportResult", "FabError",
-           "load_stl_bytes"]
+__all__ = ["export_run", "replace_dir", "build_and_check", "check_part", "write_simulation", "sim_mesh",
+           "ExportResult", "FabError", "load_stl_bytes"]

@@ -48,12 +48,17 @@ class VerifyResult:
     report: dict
 
 
-def resolve_run(report: dict, run_dir: Path | None) -> Path:
+def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) -> Path:
+    """`run_dir` if given, else the run folder recorded in the report, else the copy of the run that
+    the export folder carries (`<folder>/<run name>/`, as `fab printouts` writes it for a fresh clone)."""
     if run_dir is not None:
         return Path(run_dir)
     recorded = report.get("run_dir")
     if recorded and Path(recorded).is_dir():
         return Path(recorded)
+    carried = Path(folder) / report["run"] if folder is not None else None
+    if carried is not None and carried.is_dir():
+        return carried
     raise VerifyError(f"the run folder of this export ({recorded or report['run']}) is not here: pass --run RUN")
 
 
@@ -67,7 +72,7 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     options = VerifyOptions() if options is None else options
     on_disk = report is None
     report = read_report(folder) if on_disk else report
-    run = load_run(resolve_run(report, run_dir), report)
+    run = load_run(resolve_run(report, run_dir, folder), report)
     parity = measure_parity(folder, report, run, options)
     section = csv_text = None
     if report["hand"] == "panda" and parity.exported > 0:

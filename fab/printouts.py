@@ -1,0 +1,266 @@
+"""`fab printouts results/<sweep> --out printouts/`: the proven part of each environment, from a sweep.
+
+Per environment (task x hand) the candidates are the finished runs (`learn.results_data`) with a
+design of their own: a free design step (priced runs are issue 10's experiments, whose parts trade
+success for grams), a design space other than `none`, a method other than Control UP (it learns no
+design: it is evaluated on a new uniform design per episode), the final policy on disk, and
+evaluation success >= `min_success`. They are ranked by evaluation success, then fewer steps to 80 %
+training success (never: last), then name. The first that exports (every printability check) and
+passes `fab verify`'s parity is the environment's part; the ones before it are listed with the reason.
+
+    <out>/README.md                    the parts: eval success, parity, print time and grams
+    <out>/<task>-<hand>/               `fab export` of the chosen run, verified (parity, trajectory, GIF)
+                                       and sliced (report.json gains PrusaSlicer's time and grams)
+    <out>/<task>-<hand>/<run name>/    the run's config.json, design.json, metrics.csv, eval.json and
+                                       policy.pt, so `fab verify <out>/<task>-<hand>` and
+                                       `fab export --run <out>/<task>-<hand>/<run name>` need no training
+
+G-code is not kept (`fab slice <out>/<task>-<hand>` writes it). Everything is built in a hidden staging
+folder inside `out`; only when every environment is done are the folders moved onto their names (an
+environment without a part loses its old folder) and README.md written, so a failure before that
+leaves `out` as it was.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from learn.atomic_files import write_text_atomic
+from learn.design_spaces import DesignError
+from learn.objects import ObjectError
+from learn.results_data import ENVS, ResultsError, RunRecord, load_results
+
+from .errors import FabError
+from .export import REPORT_FILE, export_run, replace_dir
+from .options import FabOptions, get_printer
+
+log = logging.getLogger(__name__)
+
+README_FILE = "README.md"
+RUN_FILES = ("config.json", "design.json", "metrics.csv", "eval.json", "policy.pt")
+NO_DESIGN_METHODS = ("control-up",)
+
+
+class PrintoutError(FabError):
+    """The results cannot give printouts (missing, empty, or the slicer is not installed)."""
+
+
+@dataclass(frozen=True)
+class PrintoutOptions:
+    min_success: float = 0.8
+    """the least evaluation success of a run whose part is printed"""
+    printer: str = "ender3"
+    episodes: int = 20
+    """verification episodes per condition"""
+    threshold: float = 0.9
+    """the least parity ratio that passes"""
+    workers: int = 2
+    """verification worker processes"""
+    slice: bool = True
+    """slice with PrusaSlicer for print time and grams"""
+
+
+@dataclass(frozen=True)
+class Printout:
+    """One environment's outcome: its part (`run`, `report`) or none, and the candidates turned down."""
+
+    task: str
+    hand: str
+    run: RunRecord | None
+    report: dict | None
+    rejected: tuple[tuple[str, str], ...]  # (run name, why)
+    best: RunRecord | None  # the best run with an adaptation, whether or not it qualified
+
+    @property
+    def env(self) -> str:
+        return f"{self.task}-{self.hand}"
+
+
+def rank_key(run: RunRecord) -> tuple:
+    return (-run.eval_success, run.steps_to_80 if run.steps_to_80 is not None else math.inf, run.name)
+
+
+def with_design(runs: list[RunRecord], task: str, hand: str) -> list[RunRecord]:
+    """The free runs of an environment with a printable design of their own, best first."""
+    return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand) and not r.priced
+                   and r.cell.design != "none" and r.cell.method not in NO_DESIGN_METHODS), key=rank_key)
+
+
+def candidates(runs: list[RunRecord], task: str, hand: str, min_success: float) -> list[RunRecord]:
+    return [r for r in with_design(runs, task, hand) if r.eval_success >= min_success and r.has_policy]
+
+
+def load_runs(results: list[Path]) -> list[RunRecord]:
+    """The finished runs of every results folder; PrintoutError when one is missing or empty."""
+    runs = []
+    for folder in results:
+        try:
+            runs += load_results(Path(folder)).runs
+        except ResultsError as exc:
+            raise PrintoutError(str(exc)) from None
+    return runs
+
+
+def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | None = None,
+                   progress=lambda line: None) -> list[Printout]:
+    """Choose, export, verify and slice every environment's part into `out` (see the module docstring)."""
+    options = PrintoutOptions() if options is None else options
+    runs = load_runs(results)
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise PrintoutError(f"--out {out} is a file; give a folder")
+    if options.slice:
+        from .slice import find_slicer
+
+        find_slicer()
+    existed = out.is_dir()
+    out.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=".printouts.tmp-", dir=out))
+    try:
+        printouts = [_choose(runs, task, hand, staging, options, progress) for task, hand in ENVS]
+        for p in printouts:
+            final = out / p.env
+            if p.run is not None:
+                replace_dir(staging / p.run.name, final)
+            elif (final / REPORT_FILE).is_file():
+                shutil.rmtree(final)  # an earlier part of this environment that no longer qualifies
+        write_text_atomic(out / README_FILE, render_readme(printouts, results, out, options))
+    except BaseException:
+        if not existed and not any(p for p in out.iterdir() if p != staging):
+            shutil.rmtree(out, ignore_errors=True)
+        raise
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return printouts
+
+
+def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress) -> Printout:
+    ranked = with_design(runs, task, hand)
+    rejected = []
+    for run in candidates(runs, task, hand, options.min_success):
+        progress(f"{task}-{hand}: exporting {run.name} (eval success {run.eval_success:.2f})")
+        try:
+            report = export_verified(run, staging, options)
+        except (FabError, DesignError, ObjectError) as exc:
+            if isinstance(exc, PrintoutError):
+                raise
+            reason = str(exc).splitlines()[0]
+            log.warning("%s: %s", run.name, reason)
+            progress(f"{task}-{hand}: {run.name} turned down: {reason}")
+            rejected.append((run.name, reason))
+            continue
+        return Printout(task, hand, run, report, tuple(rejected), ranked[0])
+    return Printout(task, hand, None, None, tuple(rejected), ranked[0] if ranked else None)
+
+
+class ParityFailed(FabError):
+    """The exported part does not pass the verification's parity threshold."""
+
+
+def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> dict:
+    """`fab export` (with verification) of `run` into `staging/<run name>/`, carrying the run's small
+    files and policy, then `fab slice` without keeping the G-code; returns the final report."""
+    from .handoff import verify_export
+    from .verify import VerifyOptions
+
+    verified = {}
+
+    def finish(folder: Path, report: dict) -> None:
+        carried = folder / run.name
+        carried.mkdir()
+        for name in RUN_FILES:
+            if (run.run_dir / name).is_file():
+                shutil.copy2(run.run_dir / name, carried / name)
+        verified["parity"] = verify_export(folder, run.run_dir, VerifyOptions(
+            episodes=options.episodes, threshold=options.threshold, workers=options.workers), report=report).parity
+
+    result = export_run(run.run_dir, staging, FabOptions(printer=get_printer(options.printer)), finish=finish)
+    parity = verified["parity"]
+    if parity.verdict != "pass":
+        shutil.rmtree(result.out_dir)
+        ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
+        raise ParityFailed(f"sim-print parity {parity.verdict}: exported {parity.exported:.2f} vs ideal "
+                           f"{parity.ideal:.2f} (ratio {ratio}, threshold {options.threshold})")
+    if options.slice:
+        from .slice import slice_export
+
+        try:
+            slice_export(result.out_dir, options.printer)
+        except FabError as exc:
+            raise PrintoutError(f"{run.name}: {exc}") from None
+        for gcode in result.out_dir.glob("*.gcode"):
+            gcode.unlink()
+    return json.loads((result.out_dir / REPORT_FILE).read_text())
+
+
+# ---------------------------------------------------------------------------------------- README.md
+def render_readme(printouts: list[Printout], results: list[Path], out: Path, options: PrintoutOptions) -> str:
+    sources = " ".join(str(r) for r in results)
+    lines = [
+        "# Printouts: the proven part of each environment\n",
+        f"Generated by `fab printouts {sources} --out {out}`; do not edit by hand. Per environment (task x hand): "
+        "the finished run with a learned or fixed design of its own (free design step; not Control UP, which "
+        f"has no design) with the highest evaluation success (at least {options.min_success:g}; ties: fewer steps "
+        "to 80 % training success), exported by `fab export` for the "
+        f"{options.printer} and verified ({options.episodes} episodes per condition, parity threshold "
+        f"{options.threshold:g}){', then sliced by PrusaSlicer' if options.slice else ''}. "
+        "Each folder holds the print-ready STLs (mm, print orientation), `part.png`, `report.json` (checks, "
+        "parity, strength, slicing), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
+        "itself (`<run name>/`: config, design, metrics, evaluation and the final policy). G-code is not kept; "
+        "other exports written here (`fab export --out printouts/`) are not committed.\n",
+        "| environment | part | run | design | eval success | parity ratio (exported / ideal) | robust success "
+        "| open loop | print time | PLA |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for p in printouts:
+        if p.run is None:
+            lines.append(f"| {p.env} | no part: {_why_none(p, options)} | | | | | | | | |")
+            continue
+        r, parity = p.report, p.report["parity"]
+        slicing = (r.get("slicing") or {}).get(options.printer)
+        time_text = _duration(slicing["print_time_s"]) if slicing else "not sliced"
+        grams = f"{slicing['filament_g']:.1f} g" if slicing else f"{r['simulation']['mass_kg'] * 1000:.1f} g (model)"
+        lines.append(
+            f"| {p.env} | [{p.env}/]({p.env}/) | `{p.run.name}` | {_design_text(r)} | "
+            f"{p.run.eval_success:.2f} ({p.run.eval_episodes} episodes) | {parity['ratio']:.2f} "
+            f"({parity['exported_success']:.2f} / {parity['ideal_success']:.2f}) | {parity['robust_success']:.2f} | "
+            f"{parity['open_loop_success']:.2f} | {time_text} | {grams} |")
+    turned_down = [(p.env, name, why) for p in printouts for name, why in p.rejected]
+    if turned_down:
+        lines += ["", "Turned down (a better-ranked run whose part failed):", ""]
+        lines += [f"- {env}: `{name}`: {why}" for env, name, why in turned_down]
+    lines += ["", "On a fresh clone, without training:", "", "```bash",
+              "fab verify printouts/<environment>                   # re-simulates the part with the carried policy",
+              "fab export --run printouts/<environment>/<run name> --out /tmp/printouts   # the same export again",
+              "fab slice printouts/<environment>                    # G-code for the printer (not kept here)",
+              "```", ""]
+    return "\n".join(lines)
+
+
+def _why_none(p: Printout, options: PrintoutOptions) -> str:
+    if p.best is None:
+        return "no finished free run with a design of its own yet"
+    if p.rejected:
+        return "every qualifying run's part failed (below)"
+    if p.best.eval_success < options.min_success:
+        return (f"no run reaches {options.min_success:g} evaluation success yet (best: `{p.best.name}`, "
+                f"{p.best.eval_success:.2f})")
+    return f"the best run `{p.best.name}` has no final policy (policy.pt) here"
+
+
+def _design_text(report: dict) -> str:
+    params = report["params"]
+    shape = params.get("shape")
+    pieces = ", ".join(" x ".join(f"{v:.0f}" for v in piece["size_mm"]) for piece in report["pieces"])
+    return f"{report['design_space']}{f' ({shape})' if shape else ''}: {len(report['pieces'])} piece(s), {pieces} mm"
+
+
+def _duration(seconds: float) -> str:
+    minutes = int(round(seconds / 60))
+    return f"{minutes // 60} h {minutes % 60:02d} min"

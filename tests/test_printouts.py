@@ -1,0 +1,87 @@
+"""`fab printouts`: the best run of each environment, exported and verified, its run carried along; a clear
+error and nothing written for a results folder without finished runs."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from results_helpers import FLAT, RISING, write_run
+
+from fab.printouts import PrintoutOptions, candidates, load_runs, make_printouts
+
+REPO = Path(__file__).resolve().parent.parent
+TRAINED = REPO / "tests" / "data" / "runs" / "drawer_primitive"  # the main job's 40k-step drawer knob
+FAST = [0.5, 0.9, 1.0, 1.0, 1.0]  # 80 % at 400 steps (RISING: at 600)
+
+
+def _with_policy(run: Path) -> Path:
+    (run / "policy.pt").write_bytes(b"")  # only its presence is read when choosing
+    return run
+
+
+def test_the_best_run_with_a_design_of_its_own_is_chosen(tmp_path):
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 0.9, RISING))
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "random", 0, 0.9, FAST))  # same, sooner at 80 %
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, price=1.0))  # priced
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "control-up", 0, 1.0, RISING))  # no design
+    _with_policy(write_run(tmp_path, "drawer", "panda", "none", "ours", 0, 1.0, RISING))  # no adaptation
+    write_run(tmp_path, "drawer", "panda", "primitive", "ours", 2, 1.0, RISING)  # no policy.pt
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "cmaes", 0, 0.5, RISING))  # below 0.8
+    ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
+    assert [r.name for r in ranked] == ["drawer-panda-primitive-random-s0-f1", "drawer-panda-primitive-ours-s0-f1"]
+
+
+def test_environments_without_a_qualifying_run_get_a_line_and_lose_a_stale_part(tmp_path):
+    _with_policy(write_run(tmp_path / "results", "box", "panda", "handle", "ours", 0, 0.5, FLAT))
+    stale = tmp_path / "printouts" / "box-panda"
+    stale.mkdir(parents=True)
+    (stale / "report.json").write_text("{}")
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False))
+    assert [p.run for p in made] == [None] * 6 and not stale.exists()
+    readme = (tmp_path / "printouts" / "README.md").read_text()
+    assert ("| box-panda | no part: no run reaches 0.8 evaluation success yet (best: "
+            "`box-panda-handle-ours-s0-f1`, 0.50) |") in readme
+    assert "| drawer-barrett | no part: no finished free run with a design of its own yet |" in readme
+    assert sorted(p.name for p in (tmp_path / "printouts").iterdir()) == ["README.md"]
+
+
+@pytest.mark.parametrize("make", ["missing", "empty", "unfinished"])
+def test_no_finished_runs_is_a_clear_error_and_writes_nothing(tmp_path, make):
+    results = tmp_path / "results"
+    if make != "missing":
+        results.mkdir()
+    if make == "unfinished":
+        write_run(results, "box", "panda", "handle", "ours", 0, 0.0, FLAT, finished=False)
+    done = subprocess.run([sys.executable, "-m", "fab.cli", "printouts", str(results), "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert ("does not exist" if make == "missing" else "no finished run") in done.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_printouts_export_verify_and_carry_the_run(tmp_path):
+    run = write_run(tmp_path / "results", "drawer", "panda", "primitive", "ours", 0, 1.0, RISING)
+    for name in ("config.json", "design.json", "policy.pt"):
+        shutil.copy2(TRAINED / name, run / name)
+    out = tmp_path / "printouts"
+    made = make_printouts([tmp_path / "results"], out, PrintoutOptions(episodes=1, workers=2, slice=False))
+    (part,) = [p for p in made if p.run is not None]
+    folder = out / "drawer-panda"
+    report = json.loads((folder / "report.json").read_text())
+    assert part.env == "drawer-panda" and report["run"] == run.name and report["parity"]["verdict"] == "pass"
+    assert (folder / f"{run.name}_part.stl").is_file() and (folder / "part.png").is_file()
+    carried = folder / run.name
+    assert sorted(p.name for p in carried.iterdir()) == ["config.json", "design.json", "eval.json", "metrics.csv",
+                                                          "policy.pt"]
+    assert not list(folder.glob("*.gcode")) and not list(out.glob(".printouts.tmp-*"))
+    assert f"| drawer-panda | [drawer-panda/](drawer-panda/) | `{run.name}` |" in (out / "README.md").read_text()
+    # A fresh clone has the export folder but not the results: verify finds the run it carries.
+    shutil.rmtree(tmp_path / "results")
+    from fab.handoff import resolve_run
+
+    assert resolve_run(report, None, folder) == carried

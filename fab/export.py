@@ -190,7 +190,7 @@ def export_run(
             finish(tmp, report)
             report["files_sha256"] = file_hashes(tmp)
         write_json_atomic(tmp / REPORT_FILE, report)
-        _replace_dir(tmp, final)
+        replace_dir(tmp, final)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -308,7 +308,7 @@ def read_stl(path: Path, error: type[Exception]) -> trimesh.Trimesh:
         raise error(f"{path} is not a readable STL: {exc}") from None
 
 
-def _replace_dir(tmp: Path, final: Path) -> None:
+def replace_dir(tmp: Path, final: Path) -> None:
     """Rename `tmp` onto `final`; an existing `final` is moved aside first and removed after."""
     old = None
     if final.exists():
@@ -344,5 +344,5 @@ def _versions() -> dict:
     return versions
 
 
-__all__ = ["export_run", "build_and_check", "check_part", "write_simulation", "sim_mesh", "ExportResult", "FabError",
-           "load_stl_bytes", "read_stl"]
+__all__ = ["export_run", "replace_dir", "build_and_check", "check_part", "write_simulation", "sim_mesh",
+           "ExportResult", "FabError", "load_stl_bytes", "read_stl"]

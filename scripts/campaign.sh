@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The experiment campaign (issue 8): the core grid, the priced runs (issue 10), the other baselines,
-# all into results/campaign, resumable (run it again after
-# a stop; finished runs are skipped, a killed one resumes from its checkpoint). Figures: learn plot.
+# The experiment campaign (issue 8): the core grid, the print-aware runs (issue 10), the other
+# baselines, figure 4's low friction and figure 3's other design spaces, all into results/campaign,
+# resumable (run it again after a stop; finished runs are skipped, a killed one resumes from its
+# checkpoint). Then the figures and docs/RESULTS.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-learn sweep sweeps/campaign_core.toml --out results/campaign "$@"
-learn sweep sweeps/print_aware.toml --out results/campaign "$@"
-learn sweep sweeps/print_aware_light.toml --out results/campaign "$@"
-learn sweep sweeps/campaign_baselines.toml --out results/campaign "$@"
-learn plot results/campaign
+for spec in campaign_core print_budget print_aware print_aware_light campaign_baselines campaign_low_friction \
+            campaign_spaces; do
+  learn sweep "sweeps/$spec.toml" --out results/campaign "$@"
+done
+learn report results/campaign --out docs/

@@ -14,6 +14,7 @@ body that is printed are one tessellation (sim-print parity; tests/test_body_par
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -120,6 +121,13 @@ def mesh_hull_points(params: MeshParams | MeshAxesParams, site_kind: str) -> np.
     touches it. `MeshAxesParams` on a face: that hull set into the face by SET_IN_FRACTION of its
     height and cut there, so it stands on a flat base (the vertices of the cut hull, n varies).
     """
+    return _mesh_hull_points(params, site_kind).copy()
+
+
+@functools.lru_cache(maxsize=16)
+def _mesh_hull_points(params: MeshParams | MeshAxesParams, site_kind: str) -> np.ndarray:
+    """`mesh_hull_points`, remembered: a design step asks for them for the visual mesh, the collision
+    piece and the mount check of one design (the set-in cut costs about 20 ms)."""
     scales = (np.asarray(params.scale_xyz_m, dtype=float) if isinstance(params, MeshAxesParams)
               else np.full(3, params.scale_m))
     points = scales * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
@@ -127,6 +135,7 @@ def mesh_hull_points(params: MeshParams | MeshAxesParams, site_kind: str) -> np.
         points[:, 2] -= points[:, 2].min()
         if isinstance(params, MeshAxesParams):
             points = _set_into_face(points, MeshAxesParams.SET_IN_FRACTION)
+    points.setflags(write=False)
     return points
 
 

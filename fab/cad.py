@@ -160,13 +160,20 @@ def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPart]]:
     return solid, [convex_part_m("mesh", vertices_mm=solids.vertices_mm(solid))]
 
 
+def build_standing_body(body_mm: BodyMM, body: Manifold, dims: MountDims) -> tuple[Manifold, Manifold | None]:
+    """What stands on a face's flange: the body, fused with its neck (`fab.mounts.build_neck`) if it
+    is a hull, which may touch the face at a point only; and the neck (None without one)."""
+    if not isinstance(body_mm, MeshMM):
+        return body, None
+    neck = mounts.build_neck(body, dims)
+    return solids.union(body, neck, "body + neck"), neck
+
+
 def _assemble_face(
     space: str, body_mm: BodyMM, body: Manifold, pieces: list[ConvexPart], site: SiteMM, dims: MountDims
 ) -> Part:
-    standing = body
-    if isinstance(body_mm, MeshMM):
-        neck = mounts.build_neck(body, dims)
-        standing = solids.union(body, neck, "body + neck")
+    standing, neck = build_standing_body(body_mm, body, dims)
+    if neck is not None:
         pieces = pieces + [convex_part_m("mesh", vertices_mm=solids.vertices_mm(neck))]
     mount = mounts.build_face_mount(standing, site, dims)
     cut = mounts.face_cut()

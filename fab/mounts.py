@@ -24,14 +24,15 @@ from dataclasses import dataclass
 import numpy as np
 from manifold3d import Manifold
 
+from learn import mountability
+
 from . import solids
 from .errors import MountError
 from .options import MountDims
-from .units import SiteMM
+from .units import SiteMM, m_to_mm, mm_to_m
 
 VOLUME_TOL_MM3 = 1e-3
-NECK_SHRINK = 0.97
-SUBMERGE_MM = 1.0  # parts resting on a face start this far below it; the face cut trims them
+SUBMERGE_MM = m_to_mm(mountability.SUBMERGE_M)  # parts resting on a face start this far below it
 
 
 @dataclass(frozen=True)
@@ -61,23 +62,11 @@ class RodMount:
 def build_neck(body: Manifold, dims: MountDims) -> Manifold:
     """A convex foot under a body that touches the face at a point: its lowest slab extruded down.
 
-    The slab of the body within `neck height` of the face, together with its projection below the
-    face, spans a convex solid (the body is convex) that fuses body and flange into one shell. The
-    slab is taken from the body shrunk by `NECK_SHRINK` about its centre, so the neck's faces cross
-    the body's surface instead of lying on it (coplanar faces would leave pinched vertices).
+    The hull of `learn.mountability.neck_points_m` (the rule the design step checks the neck by): the
+    body's lowest slab, shrunk a little about its centre, and that slab's projection below the face.
     """
-    bb = body.bounding_box()
-    lo_z, hi_z = bb[2], bb[5]
-    centre = 0.5 * (np.asarray(bb[:3]) + np.asarray(bb[3:]))
-    height = min(max(dims.neck_min_height_mm, dims.neck_height_fraction * (hi_z - lo_z)), hi_z - lo_z)
-    shrunk = body.translate(list(-centre)).scale([NECK_SHRINK] * 3).translate(list(centre))
-    slab = solids.checked(shrunk.trim_by_plane([0.0, 0.0, -1.0], -(lo_z + height)), "neck slab")
-    points = solids.vertices_mm(slab)
-    footprint = points.copy()
-    # Below the face: the face cut makes the contact plane, so no vertex of the body or the neck
-    # sits exactly on it.
-    footprint[:, 2] = -SUBMERGE_MM
-    return solids.checked(Manifold.hull_points(np.vstack([points, footprint])), "neck hull")
+    points_m = mountability.neck_points_m(mm_to_m(solids.vertices_mm(body)), dims.face_mount())
+    return solids.checked(Manifold.hull_points(m_to_mm(points_m)), "neck hull")
 
 
 def footprint_islands(body: Manifold, dims: MountDims) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -89,40 +78,31 @@ def footprint_islands(body: Manifold, dims: MountDims) -> list[tuple[np.ndarray,
     return [(b[:2], b[2:]) for b in islands]
 
 
+def layout_face_mount(body: Manifold, site: SiteMM, dims: MountDims) -> mountability.FlangeLayout:
+    """Where the flange and its holes go under `body` (metres): `learn.mountability.layout_flange`,
+    the rule the design step applies, on the footprint and shadow measured on the solid."""
+    bb = body.bounding_box()
+    footprint = mountability.Footprint(
+        islands_m=tuple((mm_to_m(lo), mm_to_m(hi)) for lo, hi in footprint_islands(body, dims)),
+        shadow_lo_m=mm_to_m(np.asarray(bb[:2])),
+        shadow_hi_m=mm_to_m(np.asarray(bb[3:5])),
+    )
+    return mountability.layout_flange(footprint, mm_to_m(np.asarray(site.face_size_mm)), dims.face_mount())
+
+
 def build_face_mount(body: Manifold, site: SiteMM, dims: MountDims) -> FaceMount:
-    """The flange under `body` and its countersunk holes.
+    """The flange under `body` and its countersunk holes, where `layout_face_mount` puts them.
 
     Holes go outside the body's shadow on the face (the bounding box of its projection), so a screw
     and a screwdriver reach them from above; the pad runs from the footprint out to the holes. Two
     holes beyond the shadow's ends along x if the pad then fits the site, else two beside each
     footprint island along y (a long handle's feet).
     """
-    islands = footprint_islands(body, dims)
-    foot_lo = np.min([lo for lo, _ in islands], axis=0)
-    foot_hi = np.max([hi for _, hi in islands], axis=0)
+    layout = layout_face_mount(body, site, dims)
+    pad_lo, pad_hi = m_to_mm(layout.pad_lo_m), m_to_mm(layout.pad_hi_m)
+    holes = [tuple(m_to_mm(np.asarray(hole))) for hole in layout.holes_m]
     bb = body.bounding_box()
-    shadow_lo, shadow_hi = np.asarray(bb[:2]), np.asarray(bb[3:5])
     sink_r = 0.5 * dims.countersink_mm
-    hole_offset = dims.hole_gap_mm + sink_r  # shadow edge to hole centre
-    around_hole = sink_r + dims.hole_edge_mm  # hole centre to pad edge
-    half_site = 0.5 * np.asarray(site.face_size_mm)
-    margin = dims.flange_margin_mm
-    cy = 0.5 * (foot_lo[1] + foot_hi[1])
-    holes = [(shadow_lo[0] - hole_offset, cy), (shadow_hi[0] + hole_offset, cy)]
-    pad_lo = np.array([holes[0][0] - around_hole, min(foot_lo[1] - margin, cy - around_hole)])
-    pad_hi = np.array([holes[1][0] + around_hole, max(foot_hi[1] + margin, cy + around_hole)])
-    if not _within(pad_lo, pad_hi, half_site):
-        holes = []
-        for ilo, ihi in islands:
-            cx = 0.5 * (ilo[0] + ihi[0])
-            holes += [(cx, shadow_lo[1] - hole_offset), (cx, shadow_hi[1] + hole_offset)]
-        xs = np.array([h[0] for h in holes])
-        pad_lo = np.array(
-            [min(foot_lo[0] - margin, xs.min() - around_hole), shadow_lo[1] - hole_offset - around_hole]
-        )
-        pad_hi = np.array(
-            [max(foot_hi[0] + margin, xs.max() + around_hole), shadow_hi[1] + hole_offset + around_hole]
-        )
     t = dims.flange_thickness_mm
     pad = solids.rounded_rect_prism(
         pad_lo, pad_hi, -SUBMERGE_MM, t, dims.flange_corner_radius_mm, dims.circular_segments
@@ -143,7 +123,7 @@ def build_face_mount(body: Manifold, site: SiteMM, dims: MountDims) -> FaceMount
         pad_hi_mm=tuple(pad_hi),
         holes_mm=tuple((float(x), float(y)) for x, y in holes),
         glue_area_mm2=glue,
-        fits_site=_within(pad_lo, pad_hi, half_site),
+        fits_site=layout.fits_site,
     )
 
 
@@ -151,10 +131,6 @@ def face_cut() -> Manifold:
     """The object at a face site: everything below the face plane z = 0."""
     big = solids.BIG_MM
     return solids.box([-big, -big, -big], [big, big, 0.0])
-
-
-def _within(lo, hi, half_site) -> bool:
-    return bool(np.all(np.asarray(lo) >= -half_site - 1e-9) and np.all(np.asarray(hi) <= half_site + 1e-9))
 
 
 def _countersunk_hole(dims: MountDims) -> Manifold:

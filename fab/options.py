@@ -9,8 +9,10 @@ import math
 from dataclasses import dataclass, field
 
 from learn.adapted_urdf import PrintedMass
+from learn.mountability import FACE_MOUNT, FaceMountDims
 
 from .errors import FabError
+from .units import m_to_mm, mm_to_m
 
 
 @dataclass(frozen=True)
@@ -29,17 +31,21 @@ PRINTERS: dict[str, Printer] = {
 
 @dataclass(frozen=True)
 class MountDims:
-    """Dimensions of the mounts, chosen for M3 hardware, PLA and a 0.4 mm nozzle."""
+    """Dimensions of the mounts, chosen for M3 hardware, PLA and a 0.4 mm nozzle.
 
-    flange_thickness_mm: float = 3.0  # 7.5 walls at 0.4 mm: stiff, and deep enough for a countersink
-    flange_margin_mm: float = 3.0  # pad beyond the body footprint on sides without holes
+    The flange's layout and the neck are `learn.mountability`'s (the rule the design step applies):
+    their defaults are its `FACE_MOUNT`, and `face_mount` hands them back to it in metres.
+    """
+
+    flange_thickness_mm: float = m_to_mm(FACE_MOUNT.flange_thickness_m)  # 3 mm: 7.5 walls at 0.4 mm
+    flange_margin_mm: float = m_to_mm(FACE_MOUNT.flange_margin_m)  # pad beyond the footprint without holes
     flange_corner_radius_mm: float = 2.0  # rounded corners lift less from the bed
     screw_hole_mm: float = 3.4  # M3 clearance hole
-    countersink_mm: float = 6.0  # M3 countersunk head diameter, 90 degree cone
-    hole_gap_mm: float = 1.0  # body footprint to countersink rim
-    hole_edge_mm: float = 2.0  # countersink rim to flange edge
-    neck_height_fraction: float = 0.08  # mesh designs: height of the body slab fused into the neck
-    neck_min_height_mm: float = 3.0
+    countersink_mm: float = m_to_mm(FACE_MOUNT.countersink_m)  # M3 countersunk head, 90 degree cone
+    hole_gap_mm: float = m_to_mm(FACE_MOUNT.hole_gap_m)  # body's shadow to countersink rim
+    hole_edge_mm: float = m_to_mm(FACE_MOUNT.hole_edge_m)  # countersink rim to flange edge
+    neck_height_fraction: float = FACE_MOUNT.neck_height_fraction  # mesh designs: the body slab in the neck
+    neck_min_height_mm: float = m_to_mm(FACE_MOUNT.neck_min_height_m)
     sleeve_wall_mm: float = 6.0  # rod sites: sleeve radius beyond the rod channel (room for a pin)
     sleeve_overhang_mm: float = 5.0  # rod sites: sleeve length beyond a handle's foot on each side
     pin_diameter_mm: float = 1.75  # alignment pins are cut from 1.75 mm filament
@@ -47,6 +53,15 @@ class MountDims:
     pin_wall_mm: float = 1.2  # 3 lines between the pin hole and the rod channel
     max_pins: int = 4
     circular_segments: int = 64
+
+    def face_mount(self) -> FaceMountDims:
+        """The flange's and the neck's dimensions in metres, as `learn.mountability` takes them."""
+        return FaceMountDims(
+            flange_thickness_m=mm_to_m(self.flange_thickness_mm), flange_margin_m=mm_to_m(self.flange_margin_mm),
+            countersink_m=mm_to_m(self.countersink_mm), hole_gap_m=mm_to_m(self.hole_gap_mm),
+            hole_edge_m=mm_to_m(self.hole_edge_mm), neck_height_fraction=self.neck_height_fraction,
+            neck_min_height_m=mm_to_m(self.neck_min_height_mm),
+        )
 
 
 @dataclass(frozen=True)

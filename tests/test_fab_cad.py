@@ -18,16 +18,10 @@ from fab.options import FabOptions, MountDims
 from fab.units import params_to_mm, site_to_mm
 from learn.design_file import Design
 from learn.design_spaces import NoneParams, get_design_space
+from learn.mountability import is_mountable, mount_problem
 from learn.objects import load_object
 
 TOL_MM = 0.05
-# The ways a design of the spaces' ranges fails with the default options: a mesh hull on the box lid
-# (or a wide mesh_axes hull on the drawer front) whose flange is wider than the face; a mesh_axes hull
-# stretched long and thin whose edges come out thinner than a wall where it meets the flange or, on the
-# bail, the split plane of its halves. Every other design builds and passes.
-KNOWN_FAILURES = {("box", "mesh"): {"fits_site"}, ("box", "mesh_axes"): {"fits_site", "min_wall"},
-                  ("drawer", "mesh_axes"): {"fits_site", "min_wall"}, ("bucket", "mesh_axes"): {"min_wall"}}
-
 
 def _part(task, space, point, clearance_mm=0.3):
     site = site_to_mm(load_object(task).site)
@@ -145,12 +139,14 @@ def test_designs_across_the_space_pass_every_check(task, space):
 
 @pytest.mark.parametrize("point", [1.0, 0.5])
 def test_a_wide_mesh_hull_on_the_box_lid_fails_on_the_flange_only(point):
-    assert _failures("box", "mesh", point * np.ones(get_design_space("mesh").dim)) == {"fits_site"}
+    a = point * np.ones(get_design_space("mesh").dim)
+    assert _failures("box", "mesh", a) == {"fits_site"}
+    assert "flange" in mount_problem(get_design_space("mesh").decode(a).params, load_object("box").site)
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(task=st.sampled_from(TASKS), space=st.sampled_from(SPACES), seed=st.integers(0, 2**31 - 1))
-def test_random_designs_pass_or_fail_only_as_known(task, space, seed):
+def test_random_designs_pass_unless_the_design_step_refuses_them(task, space, seed):
     a = np.random.default_rng(seed).uniform(-1, 1, get_design_space(space).dim)
-    failures = _failures(task, space, a)
-    assert failures <= KNOWN_FAILURES.get((task, space), set()), (task, space, failures)
+    if is_mountable(get_design_space(space).decode(a).params, load_object(task).site):
+        assert _failures(task, space, a) == set(), (task, space, a.tolist())

@@ -7,7 +7,10 @@ Episode
     reset() -> observation with phase = 1 (design phase); nothing is simulated yet.
     step({"design": a_D, ...})  builds the adaptation from a_D in [-1, 1]^d, attaches it to the
         object's link with a fixed joint (a new URDF, as in the paper), places object and robot in
-        their initial state and returns reward 0. The "control" entry is ignored.
+        their initial state and returns reward 0 (minus the print's price, when priced). A design that
+        `fab export` could not mount on the site or print (`learn.mountability`) or one over the
+        print-time budget is refused with a DesignError, which training scores as an invalid design.
+        The "control" entry is ignored.
     step({"control": a_C, ...}) x 40: a_C = [dx, dy, dz, drx, dry, drz, grip] in [-1, 1]^7; the
         desired end-effector pose is the current one moved by (dx, dy, dz) * MAX_DP_M (world frame)
         and turned by the rotation vector (drx, dry, drz) * MAX_DROT_RAD; grip > 0 closes the
@@ -54,6 +57,7 @@ from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, PrintedMass, write_a
 from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
+from learn.mountability import check_mountable
 from learn.objects import ObjectSpec, load_object
 from learn.observations import ObservationLayout
 from learn.print_cost import PrintCostConfig
@@ -120,6 +124,9 @@ class EnvConfig:
     """what the design step charges for the print (learn.print_cost); free by default"""
     mass: PrintedMass = field(default_factory=PrintedMass)
     """the part's mass as printed (shell and infill), the same model `fab export` writes"""
+    refuse_unmountable: bool = True
+    """refuse, in the design step, a design that `fab export` could not mount or print
+    (`learn.mountability`); run folders written before it load with False, as they were trained"""
 
     def validate(self) -> None:
         load_object(self.task)
@@ -222,6 +229,8 @@ class AdaptationEnv(gym.Env):
         raw = _entry(action, "design")
         # "none" has no design vector: its one-element placeholder is ignored.
         decoded = self.space.decode(raw if self.space.dim else np.zeros(0))
+        if self.config.refuse_unmountable and self.fixed_adaptation is None:
+            check_mountable(decoded.params, self.spec_obj.site)
         reward, cost = self._price(decoded.params)
         self.params = decoded.params
         self._design_action = decoded.action

@@ -84,6 +84,8 @@ def load_config(run_dir: Path):
     env = data.get("env")
     if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
         env["mass"] = to_jsonable(SOLID)
+    if isinstance(env, dict) and "refuse_unmountable" not in env:  # written before the design step checked mounts
+        env["refuse_unmountable"] = False
     ppo = data.get("ppo")
     if isinstance(ppo, dict) and "design_init_centre" not in ppo:
         # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,

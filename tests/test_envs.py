@@ -3,16 +3,23 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from learn import bullet_records as bullet
+from learn.agent import NetSpec
 from learn.design_spaces import DesignError, get_design_space
 from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
 from learn.hands import HANDS
+from learn.mountability import MountabilityError, is_mountable
 from learn.objects import TASKS
+from learn.rollouts import EpisodeJob, run_episode
 
 SIX = [(t, h) for t in TASKS for h in HANDS]
 
 
 def design_action(env, rng):
-    return rng.uniform(-1, 1, max(env.space.dim, 1))
+    """A random design the environment accepts (it refuses those `fab export` could not mount)."""
+    while True:
+        a = rng.uniform(-1, 1, max(env.space.dim, 1))
+        if env.space.dim == 0 or is_mountable(env.space.decode(a).params, env.spec_obj.site):
+            return a
 
 
 @pytest.mark.parametrize("task,hand", SIX)
@@ -173,3 +180,18 @@ def test_observation_fields_sit_where_the_layout_says(hand):
     with pytest.raises(KeyError, match="not observation fields"):
         env.obs_layout.pack(gripper_width=1.0)
     env.close()
+
+
+def test_the_design_step_refuses_a_hull_wider_than_the_box_lid():
+    env = AdaptationEnv(EnvConfig(task="box", design_space="mesh"))
+    env.reset(seed=0)
+    with pytest.raises(MountabilityError, match=r"flange \(\d+ x \d+ mm\) does not lie on the 200 x 70 mm face"):
+        env.step({"design": np.ones(37)})
+    policy = NetSpec(env.obs_dim, (8,), (8,), 0.3).build()
+    record = run_episode(env, policy, EpisodeJob(np.ones(37), env_seed=0, noise_seed=0, deterministic=True))
+    assert "flange" in record.design_error and len(record.rewards) == 0  # scored as an invalid design
+    env.close()
+    old = AdaptationEnv(EnvConfig(task="box", design_space="mesh", refuse_unmountable=False))
+    old.reset(seed=0)
+    old.step({"design": np.ones(37)})  # run folders written before the check train as they did
+    old.close()

@@ -10,15 +10,16 @@ be fixed to the object. Two kinds of rule, both the fabrication stage's own:
   neck under a hull (`neck_points_m`) is defined here too, for the same reason;
 - walls: a solid wedge sharper than MIN_WEDGE_DEG is thinner than a wall near its edge
   (`fab.printability` counts two faces within MIN_WEDGE_DEG of opposite as the two sides of a wall).
-  Hull designs can make three such wedges: a knife edge of the hull, a corner of the neck's upright
-  walls standing clear of the body above the flange, and, on a rod, a hull face that meets the plane
-  the part is split on at a shallow angle.
+  Hull designs can make three such wedges: a knife edge of the hull, a fin of the neck's upright walls
+  standing clear of the body above the flange, and, on a rod, a hull face that meets the plane the
+  part is split on at a shallow angle (or runs nearer to it than a wall).
 
 The wall rules refuse every wedge that sharp; `fab.printability` samples a wall's thickness at face
-centres and misses some, so the design step refuses a few designs that `fab export` would pass, never
-the reverse (tests/test_mountability.py). The flange is refused rather than constructed away: whether
-a hull's footprint fits the face depends on all its vertices, and a mesh scale small enough for the
-worst hull to fit the box lid (about 27 mm) would exclude the hulls training learns there.
+centres and misses some, so the design step refuses a few designs that `fab export` would pass; no
+design it accepted has failed an export check (tests/test_mountability.py, benchmarks/mountability.py).
+The flange is refused rather than constructed away: whether a hull's footprint fits the face depends
+on all its vertices, and a mesh scale range cut so that the worst hull fits the box lid would end at
+about 28 mm of 15-60 mm for every hull (random hulls start not to fit at 37-40 mm).
 
 Primitive and handle designs pass every rule by construction of their ranges (the largest fits the
 smallest face, the box lid); the rules are evaluated for them all the same.
@@ -244,14 +245,17 @@ def sharpest_edge_deg(hull: ConvexHull) -> float:
 
 
 def sharpest_split_wedge_deg(hull: ConvexHull) -> float:
-    """The smallest angle (deg) at which a face of the hull crosses the split plane y = 0 of a rod
-    mount: the edge of one half there is a wedge that sharp (90 if no face crosses it)."""
+    """The smallest angle (deg) between the split plane y = 0 of a rod mount and a face of the hull
+    that crosses it, or that comes within MIN_WALL_M of it with the solid between them: the edge of
+    one half there is a wedge that sharp, or a slab thinner than a wall (90 if there is none)."""
     y = hull.points[hull.simplices, 1]
+    n_y = hull.equations[:, 1]
     crossing = (y.min(axis=1) < 0.0) & (y.max(axis=1) > 0.0)
-    if not crossing.any():
+    # A face on one side faces away from the plane if the solid lies between them.
+    near = (np.abs(y).min(axis=1) < MIN_WALL_M) & (np.sign(n_y) == np.sign(y.mean(axis=1)))
+    if not (crossing | near).any():
         return 90.0
-    n_y = np.abs(hull.equations[crossing, 1])
-    return float(np.degrees(np.arccos(np.clip(n_y.max(), 0.0, 1.0))))
+    return float(np.degrees(np.arccos(np.clip(np.abs(n_y[crossing | near]).max(), 0.0, 1.0))))
 
 
 def sharpest_neck_fin_deg(hull: ConvexHull, neck_m: np.ndarray, dims: FaceMountDims = FACE_MOUNT) -> float:

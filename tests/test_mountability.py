@@ -107,3 +107,14 @@ def test_each_wall_rule_refuses_what_fab_finds_too_thin():
                     break
     assert [task for task, _ in cases] == ["drawer", "bucket"], cases
     assert "upright fin" in cases[0][1] and "split on" in cases[1][1]
+
+
+def test_a_hull_face_nearer_the_split_plane_than_a_wall_is_refused():
+    """A bail hull whose edge runs 0.6 mm from the split plane, under a face at 21 deg to it: one half
+    keeps a slab thinner than a wall there, though no face crosses the plane at less than 30 deg."""
+    a = np.random.default_rng(0).uniform(-1, 1, (200, 39))[188]
+    params = get_design_space("mesh_axes").decode(a).params
+    assert "split on (y = 0) at 21.0 deg" in mount_problem(params, SITES["bucket"])
+    checked, _ = build_and_check(Design("bucket", "panda", "mesh_axes", tuple(a), params, load_object("bucket")),
+                                 FabOptions())
+    assert {c.name for _, c in checked.failures()} == {"min_wall"}

@@ -5,7 +5,10 @@ on episodes before it), once with `learn` imported from a checkout of the old co
 this tree, each in its own subprocess. Prints per environment the returns' mean, the largest and
 the mean absolute difference, and how many episodes' success flags differ.
 
-    python benchmarks/return_check.py --baseline ../wt-base [--episodes 8]
+    python benchmarks/return_check.py --baseline ../wt-base [--episodes 8] [--designs primitive handle]
+
+`--designs` runs the six environments (three tasks, two hands) with each of the given design spaces
+instead of the default cases.
 
 Random actions rarely touch the object, so these returns mostly measure the approach (r_obj); the
 scripted demonstrations (`learn demo`) check the manipulation.
@@ -71,10 +74,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", type=Path, required=True, help="a checkout of the old code")
     parser.add_argument("--episodes", type=int, default=8)
+    parser.add_argument("--designs", nargs="+", help="design spaces to run on all six environments")
     args = parser.parse_args()
+    cases = CASES if not args.designs else [(task, hand, design) for design in args.designs
+                                            for task in ("bucket", "drawer", "box") for hand in ("panda", "barrett")]
     print(f"old: {args.baseline.resolve()}  new: {REPO}  ({args.episodes} episodes each, fresh env per episode)")
     print(f"{'environment':<26}{'mean old':>10}{'mean new':>10}{'max |d|':>10}{'mean |d|':>10}{'success differs':>17}")
-    for task, hand, design in CASES:
+    for task, hand, design in cases:
         old = run_in(args.baseline, task, hand, design, args.episodes)
         new = run_in(REPO, task, hand, design, args.episodes)
         r_old, r_new = np.array([r for r, _ in old]), np.array([r for r, _ in new])

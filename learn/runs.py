@@ -82,8 +82,11 @@ def load_config(run_dir: Path):
     env = data.get("env")
     if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
         env["mass"] = to_jsonable(SOLID)
-    if isinstance(env, dict) and "refuse_unmountable" not in env:  # written before the design step checked mounts
-        env["refuse_unmountable"] = False
+    if isinstance(env, dict) and "refuse_unmountable" not in env:
+        # Written before the design step checked mounts: the check can only refuse a hull (mesh spaces),
+        # so the other spaces' folders load as today's configs (a sweep compares them, and their
+        # episodes are the same either way).
+        env["refuse_unmountable"] = env.get("design_space") in ("none", "primitive", "handle")
     ppo = data.get("ppo")
     if isinstance(ppo, dict) and "design_init_centre" not in ppo:
         # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,

@@ -80,14 +80,17 @@ def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_pa
     assert runs.load_config(tmp_path).env.mass == SOLID
 
 
-def test_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp_path):  # noqa: F811
+def test_mesh_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert cfg.env.refuse_unmountable and runs.load_config(run_dir) == cfg
     data = json.loads((run_dir / "config.json").read_text())
     del data["env"]["refuse_unmountable"]
     (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path) == cfg  # a handle run: the check never refuses one, same config
+    data["env"]["design_space"] = "mesh"
+    (tmp_path / "config.json").write_text(json.dumps(data))
     assert not runs.load_config(tmp_path).env.refuse_unmountable
-    assert not runs.load_config(Path(__file__).parent / "data" / "runs" / "drawer_primitive").env.refuse_unmountable
+    assert runs.load_config(Path(__file__).parent / "data" / "runs" / "drawer_primitive").env.refuse_unmountable
 
 
 def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run, tmp_path):  # noqa: F811

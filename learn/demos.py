@@ -13,7 +13,15 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn.design_spaces import HandleParams, MeshAxesParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.design_spaces import (
+    ChainParams,
+    HandleParams,
+    MeshAxesParams,
+    MeshParams,
+    NoneParams,
+    Params,
+    PrimitiveParams,
+)
 from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
@@ -42,6 +50,8 @@ def grasp_offset_m(params: Params, site_kind: str) -> float:
         return 0.5 * params.scale_m if site_kind == "face" else 0.0
     if isinstance(params, MeshAxesParams):
         return 0.5 * params.scale_xyz_m[2] if site_kind == "face" else 0.0
+    if isinstance(params, ChainParams):  # the chain's highest sphere
+        return max(z for _, z, _ in params.spheres_xzr_m)
     assert isinstance(params, NoneParams)
     return 0.0
 

@@ -170,7 +170,52 @@ class MeshAxesParams:
                                   f"[{self.SCALE_AXIS_M.low}, {self.SCALE_AXIS_M.high}]")
 
 
-Params = NoneParams | PrimitiveParams | HandleParams | MeshParams | MeshAxesParams
+@dataclass(frozen=True)
+class ChainParams:
+    """A chain of spheres, consecutive ones hulled pairwise: a bent, tapered bar that can stand as a
+    knob, arch back to the site as a handle, or curl into a hook (not convex, unlike the meshes).
+
+    `spheres_xzr_m` holds N_SPHERES rows (x, z, r): the centres lie in the attachment frame's plane
+    y = 0 (the plane of the handle's arch, and on a rod the plane its printed halves are split on),
+    x along the face or the rod, z the height above the site's base plane (`learn.geometry`: the
+    face; on a rod a plane just above the rod). The first sphere is the mount and sits on the site
+    (z = 0): on a face it is cut there, a hemisphere on its flat foot; on a rod it is a bead around
+    the rod. Every other sphere is at least a hemisphere above the base plane, so the chain is one
+    connected body for every action; where it dips below that plane it is cut flat there (another
+    foot on a face). Any pieces may touch or cross one another: a chain closing on itself is still
+    one solid (with a loop), which the printing stage accounts for.
+    """
+
+    space: ClassVar[str] = "chain"
+    N_SPHERES: ClassVar[int] = 5
+    X_M: ClassVar[Bounds] = Bounds(-0.07, 0.07)  # the chain's shadow stays <= 172 mm: its flange fits the box lid
+    Z_M: ClassVar[Bounds] = Bounds(0.0, 0.08)
+    R_FIRST_M: ClassVar[Bounds] = Bounds(0.010, 0.016)  # on a rod, room for the rod and two alignment pins
+    RADIUS_M: ClassVar[Bounds] = Bounds(0.004, 0.012)  # 8-24 mm thick, as the handle's tube
+
+    spheres_xzr_m: tuple[tuple[float, float, float], ...]
+
+    def validate(self) -> None:
+        spheres = np.asarray(self.spheres_xzr_m, dtype=float) if _is_rows(self.spheres_xzr_m) else None
+        if spheres is None or spheres.shape != (self.N_SPHERES, 3):
+            raise DesignError(f"chain spheres_xzr_m must be {self.N_SPHERES} rows of (x, z, r), "
+                              f"got {self.spheres_xzr_m!r}")
+        if not np.all(np.isfinite(spheres)):
+            raise DesignError("chain spheres_xzr_m contain NaN or infinite values")
+        if spheres[0, 1] != 0.0:
+            raise DesignError(f"the chain's first sphere sits on the site (z = 0), got z = {spheres[0, 1]:.6g}")
+        for i, (x, z, r) in enumerate(spheres):
+            radius = self.R_FIRST_M if i == 0 else self.RADIUS_M
+            for name, value, bounds in (("x", x, self.X_M), ("z", z, self.Z_M), ("r", r, radius)):
+                if not bounds.contains(value):
+                    raise DesignError(f"chain sphere {i} {name} = {value:.6g} is outside [{bounds.low}, {bounds.high}]")
+
+
+def _is_rows(value) -> bool:
+    return isinstance(value, (tuple, list)) and all(isinstance(row, (tuple, list)) for row in value)
+
+
+Params = NoneParams | PrimitiveParams | HandleParams | MeshParams | MeshAxesParams | ChainParams
 
 
 def _check_in(params: object, field: str, bounds: Bounds) -> None:
@@ -354,10 +399,55 @@ class MeshAxesSpace(DesignSpace):
                 + [MeshAxesParams.SCALE_AXIS_M.encode(v) for v in params.scale_xyz_m])
 
 
+class ChainSpace(DesignSpace):
+    """a[0], a[1]: the first sphere's x and radius; a[2 + 3 (i - 1) : 5 + 3 (i - 1)]: sphere i's (x, z, r).
+
+    The centre of [-1, 1]^d is a tapered post (every sphere but the first at x = 0, 40 mm up): a
+    knob. A learned chain starts instead as an arch like the handle's (`initial_action`: the
+    spheres on a half circle of INITIAL_ARCH_R_M about the site's origin, both ends on the site),
+    the shape that hooks the box lid. Positions start with a third of the design Gaussian's spread
+    (7 mm along x, 4 mm in height, about 15 % of the arch as the handle's size varies at its
+    start), radii with all of it (1.2 mm).
+    """
+
+    name = "chain"
+    dim = 2 + 3 * (ChainParams.N_SPHERES - 1)
+    INITIAL_ARCH_R_M: ClassVar[float] = 0.045
+    INITIAL_FIRST_R_M: ClassVar[float] = 0.010
+    INITIAL_R_M: ClassVar[float] = 0.008
+    POSITION_SPREAD: ClassVar[float] = 1.0 / 3.0
+
+    def initial_action(self):
+        angles = np.linspace(np.pi, 0.0, ChainParams.N_SPHERES)
+        rows = [(self.INITIAL_ARCH_R_M * np.cos(a), self.INITIAL_ARCH_R_M * np.sin(a), self.INITIAL_R_M)
+                for a in angles]
+        rows[0] = (rows[0][0], 0.0, self.INITIAL_FIRST_R_M)
+        rows[-1] = (rows[-1][0], 0.0, self.INITIAL_R_M)  # sin(0) exactly: the far end rests on the site
+        return np.asarray(self._encode(ChainParams(spheres_xzr_m=tuple(rows))))
+
+    def initial_spread(self):
+        position, radius = self.POSITION_SPREAD, 1.0
+        return np.array([position, radius] + [position, position, radius] * (ChainParams.N_SPHERES - 1))
+
+    def _decode(self, a):
+        rows = [(ChainParams.X_M.decode(a[0]), 0.0, ChainParams.R_FIRST_M.decode(a[1]))]
+        for x, z, r in a[2:].reshape(-1, 3):
+            rows.append((ChainParams.X_M.decode(x), ChainParams.Z_M.decode(z), ChainParams.RADIUS_M.decode(r)))
+        return ChainParams(spheres_xzr_m=tuple(rows))
+
+    def _encode(self, params):
+        (x0, _, r0), *rest = params.spheres_xzr_m
+        action = [ChainParams.X_M.encode(x0), ChainParams.R_FIRST_M.encode(r0)]
+        for x, z, r in rest:
+            action += [ChainParams.X_M.encode(x), ChainParams.Z_M.encode(z), ChainParams.RADIUS_M.encode(r)]
+        return action
+
+
 DESIGN_SPACES: dict[str, DesignSpace] = {
-    s.name: s for s in (NoneSpace(), PrimitiveSpace(), HandleSpace(), MeshSpace(), MeshAxesSpace())
+    s.name: s for s in (NoneSpace(), PrimitiveSpace(), HandleSpace(), MeshSpace(), MeshAxesSpace(), ChainSpace())
 }
-PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams, MeshAxesParams)}
+PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams, MeshAxesParams,
+                                     ChainParams)}
 
 
 def get_design_space(name: str) -> DesignSpace:
@@ -367,11 +457,15 @@ def get_design_space(name: str) -> DesignSpace:
         raise DesignError(f"unknown design space {name!r}; choose one of {sorted(DESIGN_SPACES)}") from None
 
 
+ROW_FIELDS = frozenset({"deltas", "spheres_xzr_m"})
+"""Parameters that are a table (a tuple of rows of numbers): lists of lists in JSON."""
+
+
 def params_to_json(params: Params) -> dict:
     """A JSON-ready dict: {"space": name, <field>: value, ...}; lengths in metres."""
     body = dataclasses.asdict(params)
-    if "deltas" in body:
-        body["deltas"] = [list(row) for row in body["deltas"]]
+    for key in ROW_FIELDS.intersection(body):
+        body[key] = [list(row) for row in body[key]]
     if "scale_xyz_m" in body:
         body["scale_xyz_m"] = list(body["scale_xyz_m"])
     return {"space": params.space, **body}
@@ -393,11 +487,11 @@ def params_from_json(data: dict) -> Params:
             f"missing {sorted(fields - given)}, unknown {sorted(given - fields)}"
         )
     values = {k: data[k] for k in fields}
-    if "deltas" in values:
+    for key in ROW_FIELDS.intersection(values):
         try:
-            values["deltas"] = tuple(tuple(float(v) for v in row) for row in values["deltas"])
+            values[key] = tuple(tuple(float(v) for v in row) for row in values[key])
         except (TypeError, ValueError) as exc:
-            raise DesignError(f"mesh deltas must be a 12 x 3 list of numbers: {exc}") from None
+            raise DesignError(f"{space} {key} must be a list of rows of numbers: {exc}") from None
     if "scale_xyz_m" in values:
         if not isinstance(values["scale_xyz_m"], (list, tuple)):
             raise DesignError(f"scale_xyz_m must be a list of 3 numbers, got {values['scale_xyz_m']!r}")

@@ -1,7 +1,8 @@
 """The dual-MDP environment: one design step, then 40 control steps over 5 s (paper III-A, III-B).
 
 `AdaptationEnv(EnvConfig(task, hand, design_space))` covers the six environments of the paper
-(bucket | drawer | box) x (panda | barrett), for every design space (none | primitive | handle | mesh).
+(bucket | drawer | box) x (panda | barrett), for every design space (none | primitive | handle | mesh |
+mesh_axes | chain).
 
 Episode
     reset() -> observation with phase = 1 (design phase); nothing is simulated yet.

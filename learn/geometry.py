@@ -5,22 +5,34 @@ All functions are pure. Lengths are metres, in the attachment frame described in
 
 PyBullet treats a moving mesh as its convex hull, so `collision_parts` returns exact boxes and
 cylinders where the part is one, the swept segments of a half-torus (each the hull of two rings,
-hence convex) for handles, and the hull itself for mesh designs.
+hence convex) for handles, the hull itself for mesh designs, and for a chain its links (each the
+hull of two consecutive spheres cut at the base plane, hence convex): the chain's body is exactly
+the union of its collision pieces.
 
 `build_mesh` is also the printed body's surface: `fab.cad` builds the half-torus from
-`half_torus_mesh` and cylinders with `CYLINDER_SEGMENTS`, so the body the simulation uses and the
-body that is printed are one tessellation (sim-print parity; tests/test_body_parity.py).
+`half_torus_mesh`, the chain from `chain_mesh` and cylinders with `CYLINDER_SEGMENTS`, so the body
+the simulation uses and the body that is printed are one tessellation (sim-print parity;
+tests/test_body_parity.py).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import trimesh
 
-from learn.design_spaces import HandleParams, MeshAxesParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.design_spaces import (
+    ChainParams,
+    HandleParams,
+    MeshAxesParams,
+    MeshParams,
+    NoneParams,
+    Params,
+    PrimitiveParams,
+)
 from learn.objects import pose_matrix
 
 SITE_KINDS = ("face", "rod")
@@ -30,6 +42,17 @@ arc: the tessellated handle is within 2 x 0.05 = 0.1 mm of the true one (half an
 tolerance costs every environment's design step (the body is written and loaded per design)."""
 CYLINDER_SEGMENTS = 64  # cylinder primitives: within 0.04 mm of the true surface at the widest (60 mm)
 HANDLE_COLLISION_SEGMENTS = 8
+CHAIN_SPHERE_SUBDIVISIONS = 2
+"""A chain's spheres are level-2 icospheres (162 vertices on the true sphere, its faces at most 1.8 %
+of the radius inside): each link's hull has a few hundred vertices, a cheap collision piece, and the
+printed body is this same tessellation. The icosphere is turned so that faces point straight down
+and up: a sphere hanging in the air (a hook's tip) starts its first printed layer as a triangle
+0.19 radii across (0.75 mm at the smallest), not as a point thinner than one extrusion line."""
+ROD_BASE_M = 0.005
+"""On a rod, a chain's spheres after the first stand on the plane this far above the rod's axis and
+are cut there: only the first sphere (the bead around the rod) reaches the rod, so the rod's
+channel runs through that bead alone. Above a rod of radius + fit clearance + a wall (the bucket's
+2 mm wire: 2.3 + 0.8 mm); `fab.cad` refuses a rod it is not clear of."""
 
 
 @dataclass(frozen=True)
@@ -96,6 +119,8 @@ def build_mesh(params: Params, site_kind: str) -> trimesh.Trimesh | None:
         return half_torus_mesh(params.r_major_m, params.r_minor_m)
     if isinstance(params, (MeshParams, MeshAxesParams)):
         return trimesh.Trimesh(vertices=mesh_hull_points(params, site_kind)).convex_hull
+    if isinstance(params, ChainParams):
+        return chain_mesh(chain_piece_points(params.spheres_xzr_m, site_kind))
     raise TypeError(f"unknown parameter type {type(params).__name__}")
 
 
@@ -110,6 +135,8 @@ def collision_parts(params: Params, site_kind: str) -> list[ConvexPart]:
         return half_torus_parts(params.r_major_m, params.r_minor_m)
     if isinstance(params, (MeshParams, MeshAxesParams)):
         return [ConvexPart(kind="mesh", vertices_m=mesh_hull_points(params, site_kind))]
+    if isinstance(params, ChainParams):
+        return chain_parts(chain_piece_points(params.spheres_xzr_m, site_kind))
     raise TypeError(f"unknown parameter type {type(params).__name__}")
 
 
@@ -138,6 +165,70 @@ def _set_into_face(points_m: np.ndarray, fraction: float) -> np.ndarray:
     vertices = np.asarray(cut.convex_hull.vertices, dtype=float)
     vertices[:, 2] = np.maximum(vertices[:, 2] - depth_m, 0.0)  # the cap's vertices land on 0 exactly
     return vertices
+
+
+def chain_base_m(site_kind: str) -> float:
+    """Height of the plane the chain's spheres after the first stand on: the face, or ROD_BASE_M."""
+    _check_site(site_kind)
+    return 0.0 if site_kind == "face" else ROD_BASE_M
+
+
+def chain_piece_points(spheres_xzr_m, site_kind: str) -> list[np.ndarray]:
+    """Vertex sets (each (n, 3), metres, attachment frame) of the chain's convex pieces.
+
+    `spheres_xzr_m` (N, 3) as `ChainParams`; the radii may differ from a design's (`fab.cad`'s body
+    offset). Sphere i is centred at (x_i, 0, z_i + base) (the first at z = 0: on the face, or on the
+    rod's axis), base = `chain_base_m`. Pieces: the hull of each pair of consecutive spheres cut at
+    the base plane, and on a rod also the whole first sphere (the bead below that plane).
+    """
+    spheres = np.asarray(spheres_xzr_m, dtype=float)
+    base_m = chain_base_m(site_kind)
+    unit = _unit_sphere_vertices()
+    heights = np.concatenate([[0.0], spheres[1:, 1] + base_m])
+    balls = [np.array([x, 0.0, z]) + r * unit for (x, _, r), z in zip(spheres, heights, strict=True)]
+    pieces = [_hull_above(np.vstack([a, b]), base_m) for a, b in zip(balls[:-1], balls[1:], strict=True)]
+    return pieces if site_kind == "face" else [_hull_above(balls[0], -np.inf)] + pieces
+
+
+@functools.cache
+def _unit_sphere_vertices() -> np.ndarray:
+    base = trimesh.creation.icosphere(subdivisions=0)  # the subdivided sphere keeps its faces' directions
+    down = trimesh.geometry.align_vectors(base.triangles_center[0], [0.0, 0.0, -1.0])
+    sphere = trimesh.creation.icosphere(subdivisions=CHAIN_SPHERE_SUBDIVISIONS, radius=1.0)
+    vertices = trimesh.transform_points(sphere.vertices, down)
+    vertices.setflags(write=False)
+    return vertices
+
+
+def _hull_above(points_m: np.ndarray, z_m: float) -> np.ndarray:
+    """The vertices of hull(points) cut at the plane z = z_m (the part above it)."""
+    from manifold3d import Manifold
+
+    hull = Manifold.hull_points(points_m)
+    if hull.bounding_box()[2] < z_m:
+        hull = hull.trim_by_plane([0.0, 0.0, 1.0], z_m)
+    vertices = _vertices_and_faces(hull)[0]
+    vertices[:, 2] = np.maximum(vertices[:, 2], z_m)  # the cut's vertices land on the plane exactly
+    return vertices
+
+
+def chain_parts(pieces_m: list[np.ndarray]) -> list[ConvexPart]:
+    return [ConvexPart(kind="mesh", vertices_m=vertices) for vertices in pieces_m]
+
+
+def chain_mesh(pieces_m: list[np.ndarray]) -> trimesh.Trimesh:
+    """The union of the hulls of `pieces_m` (manifold3d, double precision): the chain's body. The
+    one definition of its surface: the simulation's body and the printed body (`fab.cad`)."""
+    from manifold3d import Manifold, OpType
+
+    solid = Manifold.batch_boolean([Manifold.hull_points(p) for p in pieces_m], OpType.Add)
+    vertices, faces = _vertices_and_faces(solid)
+    return trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
+
+
+def _vertices_and_faces(solid) -> tuple[np.ndarray, np.ndarray]:
+    mesh = solid.to_mesh64()
+    return np.array(mesh.vert_properties, dtype=float)[:, :3], np.asarray(mesh.tri_verts, dtype=np.int64)
 
 
 def half_torus_centreline(r_major_m: float, n: int) -> tuple[np.ndarray, np.ndarray]:

@@ -8,7 +8,8 @@ seconds: the only columns that differ between two runs of one seed).
 The design is one column per parameter, named as in `design.json` with its unit: `design/width_m`,
 `design/length_m` and `design/shape` (cylinder | cuboid) for primitives, `design/r_major_m` and
 `design/r_minor_m` for handles, `design/scale_m` and `design/deltas_<vertex>_<x|y|z>` for meshes,
-`design/scale_xyz_m_<x|y|z>` and the deltas for `mesh_axes` (none for the `none` space);
+`design/scale_xyz_m_<x|y|z>` and the deltas for `mesh_axes`, `design/spheres_xzr_m_<sphere>_<x|z|r>` for
+chains (none for the `none` space);
 `design/action` is the normalised vector as a JSON list.
 """
 
@@ -22,6 +23,7 @@ from learn.atomic_files import replace_into, write_text_atomic
 from learn.design_spaces import Params, params_to_json
 
 METRICS_FILE, CURVE_FILE = "metrics.csv", "curve.png"
+ROW_AXES = {"deltas": "xyz", "spheres_xzr_m": "xzr"}  # a table's columns, named per row and axis
 
 
 def design_columns(params: Params) -> dict:
@@ -30,9 +32,10 @@ def design_columns(params: Params) -> dict:
     for key, value in params_to_json(params).items():
         if key == "space":
             continue
-        if key == "deltas":
+        if key in ROW_AXES:
             for i, row in enumerate(value):
-                columns.update({f"design/deltas_{i:02d}_{axis}": float(v) for axis, v in zip("xyz", row, strict=True)})
+                columns.update({f"design/{key}_{i:02d}_{axis}": float(v)
+                                for axis, v in zip(ROW_AXES[key], row, strict=True)})
         elif isinstance(value, list):  # one value per axis (mesh_axes: scale_xyz_m)
             columns.update({f"design/{key}_{axis}": float(v) for axis, v in zip("xyz", value, strict=True)})
         else:

@@ -39,7 +39,7 @@ STYLES = {  # (method, design) -> colour per design space family, line style per
     "ours": "-", "random": "--", "cmaes": ":", "control-up": "-.", "up-cmaes": (0, (1, 1)),
 }
 SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:green", "mesh_axes": "tab:olive",
-                 "none": "tab:gray"}
+                 "chain": "tab:red", "none": "tab:gray"}
 
 
 class PlotError(ValueError):
@@ -220,7 +220,7 @@ def plot_results(results: Path, out: Path | None = None) -> dict[str, Path | Non
     curves = _free(curves)
     written |= {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
                "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
-    for space in ("primitive", "handle", "mesh", "mesh_axes"):
+    for space in ("primitive", "handle", "mesh", "mesh_axes", "chain"):
         name = f"fig5_designs_{space}.png"
         written[name] = plot_gallery(curves, space, out / name)
     return written

@@ -17,12 +17,32 @@ import numpy as np
 from manifold3d import Manifold
 
 from learn.design_spaces import Params
-from learn.geometry import CYLINDER_SEGMENTS, ConvexPart, half_torus_mesh, half_torus_parts
+from learn.geometry import (
+    CYLINDER_SEGMENTS,
+    ConvexPart,
+    chain_base_m,
+    chain_mesh,
+    chain_parts,
+    chain_piece_points,
+    half_torus_mesh,
+    half_torus_parts,
+)
 
 from . import mounts, solids
 from .errors import CadError
 from .options import MountDims
-from .units import BodyMM, HandleMM, MeshMM, PrimitiveMM, SiteMM, convex_part_m, m_to_mm, mm_to_m, params_to_mm
+from .units import (
+    BodyMM,
+    ChainMM,
+    HandleMM,
+    MeshMM,
+    PrimitiveMM,
+    SiteMM,
+    convex_part_m,
+    m_to_mm,
+    mm_to_m,
+    params_to_mm,
+)
 
 
 @dataclass(frozen=True)
@@ -78,7 +98,8 @@ def offset_body(body_mm: BodyMM, site_kind: str, offset_mm: float) -> BodyMM:
 
     A face primitive grows from its base on the face, so its length changes by one offset; a rod
     sleeve is free at both ends. A mesh hull has each face plane moved (a mitred offset, exact for
-    a convex body) and is placed back on the face.
+    a convex body) and is placed back on the face. A chain's spheres grow by the offset (exact for
+    each link, the hull of two spheres); it stays cut at its base plane.
     """
     if offset_mm == 0.0:
         return body_mm
@@ -97,6 +118,12 @@ def offset_body(body_mm: BodyMM, site_kind: str, offset_mm: float) -> BodyMM:
         if site_kind == "face":
             points[:, 2] -= points[:, 2].min()
         return MeshMM(points_mm=points)
+    if isinstance(body_mm, ChainMM):
+        spheres = np.array(body_mm.spheres_xzr_mm, dtype=float)
+        spheres[:, 2] += offset_mm
+        if spheres[:, 2].min() <= 0.0:
+            raise CadError(f"a body offset of {offset_mm} mm leaves nothing of the chain's thinnest sphere")
+        return ChainMM(spheres_xzr_mm=spheres)
     raise CadError(f"unknown body {type(body_mm).__name__}")
 
 
@@ -125,6 +152,8 @@ def build_body(body_mm: BodyMM, site_kind: str) -> tuple[Manifold, list[ConvexPa
         return build_half_torus(body_mm)
     if isinstance(body_mm, MeshMM):
         return build_hull(body_mm)
+    if isinstance(body_mm, ChainMM):
+        return build_chain(body_mm, site_kind)
     raise CadError(f"unknown body {type(body_mm).__name__}")
 
 
@@ -160,6 +189,14 @@ def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPart]]:
     return solid, [convex_part_m("mesh", vertices_mm=solids.vertices_mm(solid))]
 
 
+def build_chain(p: ChainMM, site_kind: str) -> tuple[Manifold, list[ConvexPart]]:
+    """The simulation's chain (`learn.geometry.chain_mesh` of its links) as a solid in mm."""
+    pieces_m = chain_piece_points(mm_to_m(p.spheres_xzr_mm), site_kind)
+    mesh_m = chain_mesh(pieces_m)
+    solid = solids.from_vertices_faces(m_to_mm(mesh_m.vertices), mesh_m.faces, "chain body")
+    return solid, chain_parts(pieces_m)  # the collision pieces, already in metres
+
+
 def _assemble_face(
     space: str, body_mm: BodyMM, body: Manifold, pieces: list[ConvexPart], site: SiteMM, dims: MountDims
 ) -> Part:
@@ -174,6 +211,8 @@ def _assemble_face(
     solid = solids.subtract(solid, cut, "clearance cut (face)")
     solid = solids.subtract(solid, mount.tool, "screw holes")
     loops = 1 if isinstance(body_mm, HandleMM) else 0
+    if isinstance(body_mm, ChainMM):  # it may close loops through the flange, and on itself
+        loops = mounts.count_flange_loops(standing, mount.pad)
     solids.check_solid(solid, f"{space} on a face", genus=len(mount.holes_mm) + loops)
     lo, hi, t = np.asarray(mount.pad_lo_mm), np.asarray(mount.pad_hi_mm), dims.flange_thickness_mm
     flange_piece = convex_part_m("box", tuple(hi - lo) + (t,), tuple(0.5 * (lo + hi)) + (0.5 * t,))
@@ -214,6 +253,10 @@ def _assemble_rod(
     sleeves = None
     sleeve_pieces: list[ConvexPart] = []
     is_handle = isinstance(body_mm, HandleMM)
+    loops = 0  # the body's own loops: a chain may close on itself (each half keeps the hole)
+    if isinstance(body_mm, ChainMM):
+        _check_chain_clears_rod(site, clearance_mm, min_wall_mm)
+        loops = body.genus()
     if is_handle:
         channel_r = site.rod_radius_mm + clearance_mm
         sleeves = mounts.build_handle_sleeves(body_mm.r_major_mm, body_mm.r_minor_mm, channel_r, dims)
@@ -232,14 +275,14 @@ def _assemble_rod(
     )
     solid = body if sleeves is None else solids.union(body, sleeves, "body + sleeves")
     solid = solids.subtract(solid, mount.channel, "clearance cut (rod channel)")
-    solids.check_solid(solid, f"{space} on a rod", genus=2 if is_handle else 1)
+    solids.check_solid(solid, f"{space} on a rod", genus=(2 if is_handle else 1) + loops)
     # The pin holes are closed voids in the assembled part (the pins fill them): cut them per half.
     upper, lower = solid.split_by_plane([0.0, 1.0, 0.0], 0.0)
     upper = solids.subtract(upper, mount.pin_holes, "pin holes, half y > 0")
     lower = solids.subtract(lower, mount.pin_holes, "pin holes, half y < 0")
     halves = (
-        Piece("half_pos_y", solids.check_solid(upper, "half y > 0", genus=0), (0.0, -1.0, 0.0)),
-        Piece("half_neg_y", solids.check_solid(lower, "half y < 0", genus=0), (0.0, 1.0, 0.0)),
+        Piece("half_pos_y", solids.check_solid(upper, "half y > 0", genus=loops), (0.0, -1.0, 0.0)),
+        Piece("half_neg_y", solids.check_solid(lower, "half y < 0", genus=loops), (0.0, 1.0, 0.0)),
     )
     r_pin_hole = 0.5 * dims.pin_diameter_mm + clearance_mm
     info = {
@@ -262,6 +305,15 @@ def _assemble_rod(
         collision_parts_m=tuple(pieces) + tuple(sleeve_pieces),
         mount_info=info,
     )
+
+
+def _check_chain_clears_rod(site: SiteMM, clearance_mm: float, min_wall_mm: float) -> None:
+    """A chain beyond its bead stands on a plane above the rod (`learn.geometry.ROD_BASE_M`): the
+    rod's channel and a wall must fit below it, or the channel would graze the links."""
+    base_mm = m_to_mm(chain_base_m("rod"))
+    if site.rod_radius_mm + clearance_mm + min_wall_mm > base_mm:
+        raise CadError(f"a chain stands {base_mm:.1f} mm above the rod's axis: too close for a rod of radius "
+                       f"{site.rod_radius_mm} mm with {clearance_mm} mm clearance and a {min_wall_mm} mm wall")
 
 
 def _split_area_mm2(solid: Manifold) -> float:

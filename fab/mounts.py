@@ -9,7 +9,8 @@ Face sites (drawer front, box lid; +z out of the face, the face is z = 0):
   pad rests on it); the clearance applies where the part wraps the object.
 Rod sites (bucket bail along x through the origin):
 - a sleeve around the rod at each place the body lands on it (the primitive and mesh bodies are
-  centred on the rod and are their own sleeve; a handle gets one sleeve per foot);
+  centred on the rod and are their own sleeve, a chain's first sphere is a bead around it; a handle
+  gets one sleeve per foot);
 - the clearance cut is the rod offset by the clearance: a channel of radius rod + clearance;
 - the solid is split on the plane y = 0, which contains the rod axis and the handle's arch, into two
   halves that close around a closed loop. Each half prints on its split face (no support under the
@@ -78,6 +79,15 @@ def build_neck(body: Manifold, dims: MountDims) -> Manifold:
     # sits exactly on it.
     footprint[:, 2] = -SUBMERGE_MM
     return solids.checked(Manifold.hull_points(np.vstack([points, footprint])), "neck hull")
+
+
+def count_flange_loops(body: Manifold, pad: Manifold) -> int:
+    """The loops of body + pad: the body's own, and one for each place past the first where it
+    meets the pad (each meeting is convex pieces cut by a box, so it adds no loop of its own)."""
+    meetings = len((body ^ pad).decompose())
+    if meetings == 0:
+        raise MountError("the body does not meet the flange")
+    return body.genus() + meetings - 1
 
 
 def footprint_islands(body: Manifold, dims: MountDims) -> list[tuple[np.ndarray, np.ndarray]]:

@@ -13,7 +13,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_spaces import HandleParams, MeshAxesParams, MeshParams, NoneParams, Params, PrimitiveParams
+from learn.design_spaces import (
+    ChainParams,
+    HandleParams,
+    MeshAxesParams,
+    MeshParams,
+    NoneParams,
+    Params,
+    PrimitiveParams,
+)
 from learn.geometry import ConvexPart, mesh_hull_points
 from learn.objects import Site
 
@@ -59,7 +67,12 @@ class MeshMM:
     points_mm: np.ndarray  # (n, 3) hull points placed on the site, attachment frame (n = 12 for "mesh")
 
 
-BodyMM = PrimitiveMM | HandleMM | MeshMM
+@dataclass(frozen=True)
+class ChainMM:
+    spheres_xzr_mm: np.ndarray  # (n, 3) x, z, r per sphere, as `ChainParams.spheres_xzr_m` (placed by `learn.geometry`)
+
+
+BodyMM = PrimitiveMM | HandleMM | MeshMM | ChainMM
 
 
 def convex_part_m(
@@ -95,4 +108,6 @@ def params_to_mm(params: Params, site_kind: str) -> BodyMM:
         return HandleMM(m_to_mm(params.r_major_m), m_to_mm(params.r_minor_m))
     if isinstance(params, (MeshParams, MeshAxesParams)):
         return MeshMM(points_mm=m_to_mm(mesh_hull_points(params, site_kind)))
+    if isinstance(params, ChainParams):
+        return ChainMM(spheres_xzr_mm=m_to_mm(np.asarray(params.spheres_xzr_m, dtype=float)))
     raise CadError(f"unknown parameter type {type(params).__name__}")

@@ -196,10 +196,10 @@ class ChainParams:
     spheres_xzr_m: tuple[tuple[float, float, float], ...]
 
     def validate(self) -> None:
-        spheres = np.asarray(self.spheres_xzr_m, dtype=float) if _is_rows(self.spheres_xzr_m) else None
-        if spheres is None or spheres.shape != (self.N_SPHERES, 3):
-            raise DesignError(f"chain spheres_xzr_m must be {self.N_SPHERES} rows of (x, z, r), "
-                              f"got {self.spheres_xzr_m!r}")
+        rows = self.spheres_xzr_m
+        if not (_is_rows(rows) and len(rows) == self.N_SPHERES and all(len(row) == 3 for row in rows)):
+            raise DesignError(f"chain spheres_xzr_m must be {self.N_SPHERES} rows of (x, z, r), got {rows!r}")
+        spheres = np.asarray(rows, dtype=float)
         if not np.all(np.isfinite(spheres)):
             raise DesignError("chain spheres_xzr_m contain NaN or infinite values")
         if spheres[0, 1] != 0.0:

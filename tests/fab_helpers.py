@@ -9,7 +9,7 @@ import numpy as np
 from learn.design_spaces import get_design_space
 
 TASKS = ("box", "drawer", "bucket")
-SPACES = ("primitive", "handle", "mesh", "mesh_axes")
+SPACES = ("primitive", "handle", "mesh", "mesh_axes", "chain")
 HAS_ADMESH = shutil.which("admesh") is not None
 HAS_PRUSA = shutil.which("prusa-slicer") is not None
 

@@ -2,7 +2,8 @@
 
 For every design space and both site kinds, the printed body (`fab.cad.build_body`, mm, before the
 mount is added) and the simulated body (`learn.geometry.build_mesh`, metres) agree within 0.05 mm,
-and the handle's tessellation is within 2 x CHORD_TOL_M of the true half-torus.
+the handle's tessellation is within 2 x CHORD_TOL_M of the true half-torus, and a chain's collision
+pieces are its printed body.
 """
 
 from __future__ import annotations
@@ -11,12 +12,13 @@ import numpy as np
 import pytest
 import trimesh
 from fab_helpers import SPACES, params
+from manifold3d import Manifold, OpType
 
 from fab.cad import build_body
 from fab.solids import to_trimesh
 from fab.units import m_to_mm, params_to_mm
 from learn.design_spaces import get_design_space
-from learn.geometry import CHORD_TOL_M, SITE_KINDS, build_mesh
+from learn.geometry import CHORD_TOL_M, SITE_KINDS, build_mesh, collision_parts
 
 PARITY_MM = 0.05
 SAMPLES = 1500
@@ -82,3 +84,20 @@ def test_handle_is_within_the_chord_tolerance_of_the_true_half_torus(point):
     lo, hi = mesh.bounds
     np.testing.assert_allclose(lo, [-r_major - r_minor, -r_minor, 0.0], atol=1e-9)
     np.testing.assert_allclose(hi, [r_major + r_minor, r_minor, r_major + r_minor], atol=1e-9)
+
+
+@pytest.mark.parametrize("site_kind", SITE_KINDS)
+def test_a_chains_collision_pieces_are_its_printed_body(site_kind):
+    """The chain's convex pieces in the simulation (learn) and in the export (fab) are one set, and
+    their union is the printed body: the simulation collides with the part that is printed."""
+    for name, p in _designs("chain") + [("start", params("chain", "start"))]:
+        sim_parts = collision_parts(p, site_kind)
+        body, fab_parts = build_body(params_to_mm(p, site_kind), site_kind)
+        assert len(fab_parts) == len(sim_parts)
+        for a, b in zip(sim_parts, fab_parts, strict=True):
+            np.testing.assert_array_equal(a.vertices_m, b.vertices_m)
+        union = Manifold.batch_boolean([Manifold.hull_points(m_to_mm(part.vertices_m)) for part in sim_parts],
+                                       OpType.Add)
+        distance = surface_distance_mm(to_trimesh(body), to_trimesh(union))
+        assert distance <= PARITY_MM, f"chain {name} on a {site_kind}: {distance:.4f} mm apart"
+        assert union.volume() == pytest.approx(body.volume(), rel=1e-9)

@@ -34,7 +34,7 @@ def test_random_designs_give_watertight_meshes_within_printable_size(name, site)
 
 
 def test_face_parts_stand_on_the_face():
-    for name in ("primitive", "handle", "mesh", "mesh_axes"):
+    for name in ("primitive", "handle", "mesh", "mesh_axes", "chain"):
         space = get_design_space(name)
         for a in (-np.ones(space.dim), np.ones(space.dim), np.zeros(space.dim)):
             assert build_mesh(space.decode(a).params, "face").bounds[0, 2] == pytest.approx(0.0, abs=1e-9)

@@ -18,7 +18,7 @@ def design_action(env, rng):
 @pytest.mark.parametrize("task,hand", SIX)
 def test_each_environment_resets_and_steps_with_every_design_space(task, hand):
     rng = np.random.default_rng(0)
-    for space in ("none", "primitive", "handle", "mesh", "mesh_axes"):
+    for space in ("none", "primitive", "handle", "mesh", "mesh_axes", "chain"):
         env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space))
         obs, _ = env.reset(seed=0)
         assert obs[0] == 1.0 and obs.shape == env.observation_space.shape

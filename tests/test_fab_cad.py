@@ -15,9 +15,10 @@ from fab.cad import build_part
 from fab.errors import CadError
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
-from fab.units import params_to_mm, site_to_mm
+from fab.units import SiteMM, m_to_mm, mm_to_m, params_to_mm, site_to_mm
 from learn.design_file import Design
-from learn.design_spaces import NoneParams, get_design_space
+from learn.design_spaces import ChainParams, NoneParams, get_design_space
+from learn.geometry import chain_piece_points
 from learn.objects import load_object
 
 TOL_MM = 0.05
@@ -45,6 +46,9 @@ def _expected_body_bounds(task, p, site_kind):
     if hasattr(b, "r_major_mm"):
         R, r = b.r_major_mm, b.r_minor_mm
         return np.array([-R - r, -r, 0.0]), np.array([R + r, r, R + r])
+    if hasattr(b, "spheres_xzr_mm"):  # the links' points, placed by learn.geometry
+        points = m_to_mm(np.vstack(chain_piece_points(mm_to_m(b.spheres_xzr_mm), site_kind)))
+        return points.min(axis=0), points.max(axis=0)
     return b.points_mm.min(axis=0), b.points_mm.max(axis=0)
 
 
@@ -63,7 +67,9 @@ def test_part_is_one_valid_volume_where_parameters_put_it(task, space, point):
     np.testing.assert_allclose(body_bb[:3], lo, atol=TOL_MM)
     np.testing.assert_allclose(body_bb[3:], hi, atol=TOL_MM)
     bb = np.asarray(part.solid.bounding_box())
-    assert np.all(bb[:3] <= lo + TOL_MM) and np.all(bb[3:] >= hi - TOL_MM)  # the mount only adds
+    # the mount only adds (to what the clearance cut leaves: a chain's bead is open where the rod runs)
+    kept = np.asarray((part.body - part.cut).bounding_box())
+    assert np.all(bb[:3] <= kept[:3] + TOL_MM) and np.all(bb[3:] >= kept[3:] - TOL_MM)
     if site.kind == "face":
         assert bb[2] == pytest.approx(0.0, abs=1e-6)  # rests on the face, nothing below it
         assert bb[5] == pytest.approx(hi[2], abs=TOL_MM)  # the top is the body's
@@ -131,9 +137,20 @@ def _grid(space):
         start = get_design_space(space).initial_action()
         random = np.hstack([rng.uniform(-0.5, 0.5, (4, 36)), rng.uniform(-1.0, -0.3, (4, 3))])
         return [start, -np.ones(dim), *random]
+    if space == "chain":
+        rng = np.random.default_rng(0)
+        return [get_design_space(space).initial_action(), *_corners(dim), *rng.uniform(-1, 1, (4, dim))]
     values = (-1.0, 0.0, 1.0) if dim == 3 else (-1.0, -0.5, 0.0, 0.5, 1.0)
     points = [np.array(a) for a in itertools.product(values, repeat=dim)]
     return points + [np.array(a) for a in itertools.product((-0.5, 0.5), repeat=dim)] if dim == 3 else points
+
+
+def params_at(space: str, a: np.ndarray):
+    return get_design_space(space).decode(a).params
+
+
+def _corners(dim: int) -> list[np.ndarray]:
+    return [np.zeros(dim), -np.ones(dim), np.ones(dim)]
 
 
 @pytest.mark.parametrize("space", SPACES)
@@ -154,3 +171,42 @@ def test_random_designs_pass_or_fail_only_as_known(task, space, seed):
     a = np.random.default_rng(seed).uniform(-1, 1, get_design_space(space).dim)
     failures = _failures(task, space, a)
     assert failures <= KNOWN_FAILURES.get((task, space), set()), (task, space, failures)
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_random_chains_build_and_pass_every_check(task):
+    """Every action of the chain space is a design that can be printed and mounted (none is refused:
+    benchmarks/chain_designs.py runs a few hundred per task)."""
+    for a in np.random.default_rng(7).uniform(-1, 1, (12, get_design_space("chain").dim)):
+        assert _failures(task, "chain", a) == set(), (task, a.tolist())
+
+
+@pytest.mark.parametrize("spheres, body_loops, flange_loops", [
+    # an arch whose middle dips onto the flange: three feet, two loops through the flange
+    (((-0.055, 0.0, 0.012), (-0.045, 0.05, 0.008), (-0.005, 0.0, 0.008), (0.035, 0.05, 0.008), (0.05, 0.0, 0.008)),
+     0, 2),
+    # a hook whose tip curls back onto its own first link, clear of the flange: a loop of its own
+    (((-0.05, 0.0, 0.012), (-0.04, 0.05, 0.008), (0.02, 0.05, 0.008), (0.03, 0.02, 0.008), (-0.03, 0.03, 0.008)),
+     1, 0),
+])
+def test_a_chain_closing_loops_through_the_flange_or_on_itself_builds(spheres, body_loops, flange_loops):
+    a = get_design_space("chain").encode(ChainParams(spheres_xzr_m=spheres))
+    part = build_part(params_at("chain", a), site_to_mm(load_object("box").site), 0.3, 0.8, MountDims())
+    holes = len(part.mount_info["screw_holes_mm"])
+    assert part.body.genus() == body_loops and part.solid.genus() == holes + body_loops + flange_loops
+    assert _failures("box", "chain", a) == set()
+
+
+def test_a_hook_curled_onto_itself_prints_on_a_rod_as_two_halves_with_the_hole():
+    spheres = ((-0.05, 0.0, 0.012), (-0.04, 0.05, 0.008), (0.02, 0.05, 0.008), (0.03, 0.02, 0.008),
+               (-0.03, 0.03, 0.008))
+    a = get_design_space("chain").encode(ChainParams(spheres_xzr_m=spheres))
+    part = build_part(params_at("chain", a), site_to_mm(load_object("bucket").site), 0.3, 0.8)
+    assert part.solid.genus() == 2 and [piece.solid.genus() for piece in part.pieces] == [1, 1]
+    assert _failures("bucket", "chain", a) == set()
+
+
+def test_a_chain_refuses_a_rod_too_thick_for_its_base_plane():
+    p = params("chain", "start")
+    with pytest.raises(CadError, match="too close"):
+        build_part(p, SiteMM(kind="rod", rod_radius_mm=4.0), 0.3, 0.8, MountDims())

@@ -11,7 +11,7 @@ from pathlib import Path
 import trimesh
 from fab_helpers import HAS_PRUSA, params
 
-from learn.design_file import write_design
+from learn.design_file import load_design, write_design
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -107,3 +107,21 @@ def test_export_into_a_file_fails_cleanly(tmp_path):
     assert "Traceback" not in done.stderr
     assert (tmp_path / "printouts").read_text() == "a file, not a folder"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["printouts", "runs"]
+
+
+def test_a_short_chain_training_run_exports(tmp_path):
+    """`learn train --design chain` for a few iterations, then `fab export` of what it learned."""
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    done = subprocess.run(
+        [sys.executable, "-m", "learn.cli", "train", "--task", "box", "--hand", "panda", "--design", "chain",
+         "--steps", "2000", "--num-envs", "1", "--out", "runs/box_chain"],
+        cwd=tmp_path, capture_output=True, text=True, env=env, timeout=900,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert load_design(tmp_path / "runs" / "box_chain").design_space == "chain"
+    done = fab("export", "--run", "runs/box_chain", "--out", "printouts", "--no-verify", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    report = json.loads((tmp_path / "printouts" / "box_chain" / "report.json").read_text())
+    assert report["design_space"] == "chain" and report["passed"]
+    assert report["simulation"]["collision"] == "exact convex pieces"
+    assert report["simulation"]["collision_parts"] == 4 + 1  # the four links and the flange

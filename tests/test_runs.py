@@ -104,6 +104,18 @@ def test_a_mesh_axes_run_writes_its_design_and_a_column_per_scale(tmp_path):
     assert float(row["design/deltas_11_z"]) == pytest.approx(design.params.deltas[11][2])
 
 
+def test_a_chain_run_writes_its_design_and_a_column_per_sphere_and_axis(tmp_path):
+    from learn.ppo import train
+
+    cfg = tiny_config(design="chain", steps=80)
+    train(cfg, tmp_path / "run", processes=False)
+    design = load_design(tmp_path / "run")
+    assert design.design_space == "chain" and len(design.action) == 14
+    row = read_metrics(tmp_path / "run")[-1]
+    columns = [[float(row[f"design/spheres_xzr_m_{i:02d}_{axis}"]) for axis in "xzr"] for i in range(5)]
+    assert columns == pytest.approx(np.asarray(design.params.spheres_xzr_m))
+
+
 def test_eval_writes_the_deterministic_result(tiny_run):  # noqa: F811
     run_dir, cfg = tiny_run
     a = evaluate(run_dir, episodes=2, processes=False)

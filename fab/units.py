@@ -13,15 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_spaces import (
-    ChainParams,
-    HandleParams,
-    MeshAxesParams,
-    MeshParams,
-    NoneParams,
-    Params,
-    PrimitiveParams,
-)
+from learn.design_spaces import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
 from learn.geometry import ConvexPart, mesh_hull_points
 from learn.objects import Site
 
@@ -106,7 +98,7 @@ def params_to_mm(params: Params, site_kind: str) -> BodyMM:
         return PrimitiveMM(params.shape, m_to_mm(params.width_m), m_to_mm(params.length_m))
     if isinstance(params, HandleParams):
         return HandleMM(m_to_mm(params.r_major_m), m_to_mm(params.r_minor_m))
-    if isinstance(params, (MeshParams, MeshAxesParams)):
+    if isinstance(params, HullParams):
         return MeshMM(points_mm=m_to_mm(mesh_hull_points(params, site_kind)))
     if isinstance(params, ChainParams):
         return ChainMM(spheres_xzr_mm=m_to_mm(np.asarray(params.spheres_xzr_m, dtype=float)))

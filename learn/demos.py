@@ -13,15 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn.design_spaces import (
-    ChainParams,
-    HandleParams,
-    MeshAxesParams,
-    MeshParams,
-    NoneParams,
-    Params,
-    PrimitiveParams,
-)
+from learn.design_spaces import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
 from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
@@ -46,10 +38,8 @@ def grasp_offset_m(params: Params, site_kind: str) -> float:
         return max(params.length_m - 0.015, 0.0) if site_kind == "face" else 0.0
     if isinstance(params, HandleParams):
         return params.r_major_m
-    if isinstance(params, MeshParams):
-        return 0.5 * params.scale_m if site_kind == "face" else 0.0
-    if isinstance(params, MeshAxesParams):
-        return 0.5 * params.scale_xyz_m[2] if site_kind == "face" else 0.0
+    if isinstance(params, HullParams):
+        return 0.5 * params.axis_scales_m()[2] if site_kind == "face" else 0.0
     if isinstance(params, ChainParams):  # the chain's highest sphere
         return max(z for _, z, _ in params.spheres_xzr_m)
     assert isinstance(params, NoneParams)

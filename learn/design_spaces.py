@@ -130,6 +130,10 @@ class MeshParams:
             )
         _check_in(self, "scale_m", self.SCALE_M)
 
+    def axis_scales_m(self) -> tuple[float, float, float]:
+        """The icosphere's scale along x, y, z (one for all three here)."""
+        return (self.scale_m,) * 3
+
 
 ICOSPHERE_HALF_WIDTH = 0.5 * (1.0 + math.sqrt(5.0)) / math.sqrt(1.0 + (0.5 * (1.0 + math.sqrt(5.0))) ** 2)
 """Half the extent of the unit level-0 icosphere along each axis (its vertices are the cyclic
@@ -168,6 +172,14 @@ class MeshAxesParams:
             if not self.SCALE_AXIS_M.contains(value):
                 raise DesignError(f"scale_xyz_m {axis} = {value:.6g} is outside "
                                   f"[{self.SCALE_AXIS_M.low}, {self.SCALE_AXIS_M.high}]")
+
+    def axis_scales_m(self) -> tuple[float, float, float]:
+        """The icosphere's scale along x, y, z."""
+        return self.scale_xyz_m
+
+
+HullParams = MeshParams | MeshAxesParams
+"""The deformed-icosphere spaces, whose body is the convex hull of its points (`isinstance` takes it)."""
 
 
 @dataclass(frozen=True)

@@ -27,8 +27,8 @@ import trimesh
 from learn.design_spaces import (
     ChainParams,
     HandleParams,
+    HullParams,
     MeshAxesParams,
-    MeshParams,
     NoneParams,
     Params,
     PrimitiveParams,
@@ -117,7 +117,7 @@ def build_mesh(params: Params, site_kind: str) -> trimesh.Trimesh | None:
         return _primitive_mesh(params, site_kind)
     if isinstance(params, HandleParams):
         return half_torus_mesh(params.r_major_m, params.r_minor_m)
-    if isinstance(params, (MeshParams, MeshAxesParams)):
+    if isinstance(params, HullParams):
         return trimesh.Trimesh(vertices=mesh_hull_points(params, site_kind)).convex_hull
     if isinstance(params, ChainParams):
         return chain_mesh(chain_piece_points(params.spheres_xzr_m, site_kind))
@@ -133,23 +133,21 @@ def collision_parts(params: Params, site_kind: str) -> list[ConvexPart]:
         return [_primitive_part(params, site_kind)]
     if isinstance(params, HandleParams):
         return half_torus_parts(params.r_major_m, params.r_minor_m)
-    if isinstance(params, (MeshParams, MeshAxesParams)):
+    if isinstance(params, HullParams):
         return [ConvexPart(kind="mesh", vertices_m=mesh_hull_points(params, site_kind))]
     if isinstance(params, ChainParams):
         return chain_parts(chain_piece_points(params.spheres_xzr_m, site_kind))
     raise TypeError(f"unknown parameter type {type(params).__name__}")
 
 
-def mesh_hull_points(params: MeshParams | MeshAxesParams, site_kind: str) -> np.ndarray:
+def mesh_hull_points(params: HullParams, site_kind: str) -> np.ndarray:
     """(n, 3) points whose convex hull is the mesh design, placed on the site (metres).
 
     `MeshParams`: the 12 deformed, scaled icosphere vertices; on a face lifted so that the lowest
     touches it. `MeshAxesParams` on a face: that hull set into the face by SET_IN_FRACTION of its
     height and cut there, so it stands on a flat base (the vertices of the cut hull, n varies).
     """
-    scales = (np.asarray(params.scale_xyz_m, dtype=float) if isinstance(params, MeshAxesParams)
-              else np.full(3, params.scale_m))
-    points = scales * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
+    points = np.asarray(params.axis_scales_m()) * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
     if site_kind == "face":
         points[:, 2] -= points[:, 2].min()
         if isinstance(params, MeshAxesParams):

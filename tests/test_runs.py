@@ -92,26 +92,24 @@ def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run,
     assert runs.load_config(tmp_path).ppo.design_init_centre
 
 
-def test_a_mesh_axes_run_writes_its_design_and_a_column_per_scale(tmp_path):
+def _tiny_run_of(tmp_path, design_space: str):
+    """A tiny in-process run of `design_space`: its design.json and its last metrics row."""
     from learn.ppo import train
 
-    cfg = tiny_config(design="mesh_axes", steps=80)
-    train(cfg, tmp_path / "run", processes=False)
-    design = load_design(tmp_path / "run")
+    train(tiny_config(design=design_space, steps=80), tmp_path / "run", processes=False)
+    return load_design(tmp_path / "run"), read_metrics(tmp_path / "run")[-1]
+
+
+def test_a_mesh_axes_run_writes_its_design_and_a_column_per_scale(tmp_path):
+    design, row = _tiny_run_of(tmp_path, "mesh_axes")
     assert design.design_space == "mesh_axes" and len(design.action) == 39
-    row = read_metrics(tmp_path / "run")[-1]
     assert [float(row[f"design/scale_xyz_m_{axis}"]) for axis in "xyz"] == pytest.approx(design.params.scale_xyz_m)
     assert float(row["design/deltas_11_z"]) == pytest.approx(design.params.deltas[11][2])
 
 
 def test_a_chain_run_writes_its_design_and_a_column_per_sphere_and_axis(tmp_path):
-    from learn.ppo import train
-
-    cfg = tiny_config(design="chain", steps=80)
-    train(cfg, tmp_path / "run", processes=False)
-    design = load_design(tmp_path / "run")
+    design, row = _tiny_run_of(tmp_path, "chain")
     assert design.design_space == "chain" and len(design.action) == 14
-    row = read_metrics(tmp_path / "run")[-1]
     columns = [[float(row[f"design/spheres_xzr_m_{i:02d}_{axis}"]) for axis in "xzr"] for i in range(5)]
     assert columns == pytest.approx(np.asarray(design.params.spheres_xzr_m))
 

@@ -83,7 +83,8 @@ def build_neck(body: Manifold, dims: MountDims) -> Manifold:
 
 def count_flange_loops(body: Manifold, pad: Manifold) -> int:
     """The loops of body + pad: the body's own, and one for each place past the first where it
-    meets the pad (each meeting is convex pieces cut by a box, so it adds no loop of its own)."""
+    meets the pad (a meeting is convex pieces cut by the pad's box: no loop of its own unless the
+    body closes on itself inside the flange, which a chain's links, 8 mm or more thick, hardly can)."""
     meetings = len((body ^ pad).decompose())
     if meetings == 0:
         raise MountError("the body does not meet the flange")

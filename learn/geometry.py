@@ -51,8 +51,9 @@ and up: a sphere hanging in the air (a hook's tip) starts its first printed laye
 ROD_BASE_M = 0.005
 """On a rod, a chain's spheres after the first stand on the plane this far above the rod's axis and
 are cut there: only the first sphere (the bead around the rod) reaches the rod, so the rod's
-channel runs through that bead alone. Above a rod of radius + fit clearance + a wall (the bucket's
-2 mm wire: 2.3 + 0.8 mm); `fab.cad` refuses a rod it is not clear of."""
+channel runs through that bead alone. It must exceed the rod's radius + fit clearance + a wall (the
+bucket's 2 mm wire: 3.1 mm at the default 0.3 mm clearance, 3.4 mm at the loosest); `fab.cad`
+refuses a rod it is not clear of."""
 
 
 @dataclass(frozen=True)

@@ -37,6 +37,7 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 from learn.design_spaces import (
+    ChainParams,
     DesignError,
     HandleParams,
     MeshAxesParams,
@@ -45,7 +46,7 @@ from learn.design_spaces import (
     Params,
     PrimitiveParams,
 )
-from learn.geometry import mesh_hull_points
+from learn.geometry import chain_piece_points, mesh_hull_points
 from learn.objects import Site
 
 MIN_WEDGE_DEG = 30.0
@@ -195,7 +196,25 @@ def face_footprint(params: Params, dims: FaceMountDims = FACE_MOUNT) -> Footprin
         return Footprint(feet, -reach, reach)
     if isinstance(params, (MeshParams, MeshAxesParams)):
         return hull_footprint(_hull_vertices(mesh_hull_points(params, "face")), dims)
+    if isinstance(params, ChainParams):
+        return chain_footprint(chain_piece_points(params.spheres_xzr_m, "face"), dims)
     raise MountabilityError(f"no footprint for {type(params).__name__} on a face")
+
+
+def chain_footprint(pieces_m: list[np.ndarray], dims: FaceMountDims = FACE_MOUNT) -> Footprint:
+    """The footprint of a chain (the union of its convex links, `learn.geometry.chain_piece_points`):
+    each connected group of the links' sections at the flange's mid-plane is an island, as
+    `fab.mounts.footprint_islands` finds them on the solid."""
+    z = 0.5 * dims.flange_thickness_m
+    polygons = [_hull_2d(s) for s in (_section_points(points, z) for points in pieces_m) if len(s)]
+    groups: list[list[np.ndarray]] = []
+    for polygon in polygons:
+        touching = [g for g in groups if any(_convex_polygons_overlap(polygon, other) for other in g)]
+        merged = [polygon] + [q for g in touching for q in g]
+        groups = [g for g in groups if all(g is not t for t in touching)] + [merged]
+    islands = tuple((np.vstack(g).min(axis=0), np.vstack(g).max(axis=0)) for g in groups)
+    every = np.vstack(pieces_m)
+    return Footprint(islands, every[:, :2].min(axis=0), every[:, :2].max(axis=0))
 
 
 def hull_footprint(body_points_m: np.ndarray, dims: FaceMountDims = FACE_MOUNT,
@@ -340,5 +359,6 @@ def is_mountable(params: Params, site: Site, dims: FaceMountDims = FACE_MOUNT) -
 
 
 __all__ = ["MIN_WEDGE_DEG", "MIN_WALL_M", "FaceMountDims", "FACE_MOUNT", "Footprint", "FlangeLayout",
-           "MountabilityError", "layout_flange", "neck_points_m", "face_footprint", "hull_footprint", "mount_problem",
+           "MountabilityError", "layout_flange", "neck_points_m", "face_footprint", "hull_footprint", "chain_footprint",
+           "mount_problem",
            "check_mountable", "is_mountable", "sharpest_edge_deg", "sharpest_split_wedge_deg", "sharpest_neck_fin_deg"]

@@ -38,6 +38,9 @@ import dataclasses
 import io
 import itertools
 import json
+import os
+import threading
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -275,18 +278,40 @@ def _run_cell_args(args) -> dict:
     return run_cell(*args)
 
 
+def _exit_with_parent(parent_pid: int) -> None:
+    """Pool worker initializer: stop when the sweep that started this worker is gone (killed even
+    with SIGKILL), instead of training on unseen as an orphan. The run resumes from its last
+    checkpoint next time; its environment workers stop when their pipes close."""
+
+    def watch():
+        while os.getppid() == parent_pid:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True, name="exit-with-sweep").start()
+
+
 def _run_local(jobs_in: list, jobs: int):
     if jobs == 1:
         for args in jobs_in:
             yield run_cell(*args)
         return
     from concurrent.futures import ProcessPoolExecutor, as_completed
-    from multiprocessing import get_context
+    from multiprocessing import active_children, get_context
 
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"),
+                               initializer=_exit_with_parent, initargs=(os.getpid(),))
+    try:
         futures = [pool.submit(_run_cell_args, args) for args in jobs_in]
         for future in as_completed(futures):
             yield future.result()
+    except BaseException:
+        # Stopped (Ctrl-C, SIGTERM, a failed run): do not wait for the other runs to finish.
+        pool.shutdown(wait=False, cancel_futures=True)
+        for process in active_children():
+            process.terminate()
+        raise
+    pool.shutdown(wait=True)
 
 
 def _run_ray(jobs_in: list, address: str | None):

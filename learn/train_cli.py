@@ -14,6 +14,8 @@ these commands only, so `learn render` and `learn demo` start without it.
 from __future__ import annotations
 
 import json
+import signal
+import sys
 from pathlib import Path
 
 import click
@@ -136,6 +138,8 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_onl
     """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
     from learn.sweep import SweepError, load_spec, run_sweep, summarize_sweep
 
+    # `kill` (SIGTERM) stops a sweep as Ctrl-C does: its runs stop too and resume next time.
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     try:
         spec = load_spec(spec_path)
         out = out or Path("results") / spec.name
@@ -152,6 +156,9 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_onl
             rows = run_sweep(spec, out, report=click.echo, backend=backend, jobs=jobs, address=address)
     except (*library_errors(), SweepError) as exc:
         raise click.ClickException(str(exc)) from None
+    except KeyboardInterrupt:
+        click.echo("stopped: the same command resumes the unfinished runs from their checkpoints", err=True)
+        sys.exit(130)
     click.echo(f"{len(rows)} runs; summary: {out / 'summary.csv'}")
 
 

@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import csv
+import os
+import signal
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
 from _ppo_support import TINY, deterministic_metrics
@@ -118,3 +122,49 @@ def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
     kept = _other_specs_rows(tmp_path / "summary.csv", {"a-run"})
     assert [r["run"] for r in kept] == ["b-run"]
     assert _other_specs_rows(tmp_path / "missing.csv", {"a-run"}) == []
+
+
+def _descendants(pid: int) -> set[int]:
+    """Every live process below `pid` (read from /proc: Linux)."""
+    parents = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        parents[int(stat.parent.name)] = int(fields[1])
+    found, frontier = set(), {pid}
+    while frontier:
+        frontier = {child for child, parent in parents.items() if parent in frontier} - found
+        found |= frontier
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the process tree from /proc")
+def test_stopping_a_sweep_stops_its_runs(tmp_path):
+    """`kill` on a sweep with --jobs 2 leaves no training process behind (they resume next time)."""
+    (tmp_path / "long.toml").write_text(SPEC.replace("steps = 160", "steps = 1000000"))
+    sweep_proc = subprocess.Popen([sys.executable, "-m", "learn.cli", "sweep", "long.toml", "--jobs", "2"],
+                                  cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    runs_dir = tmp_path / "results" / "tiny" / "runs"
+    deadline = time.time() + 300
+    while len(list(runs_dir.glob("*/metrics.csv"))) < 2 and time.time() < deadline:
+        time.sleep(1.0)
+    assert len(list(runs_dir.glob("*/metrics.csv"))) == 2, "both runs should be training"
+    below = _descendants(sweep_proc.pid)
+    assert len(below) >= 2
+    os.kill(sweep_proc.pid, signal.SIGTERM)
+    _, err = sweep_proc.communicate(timeout=60)
+    assert sweep_proc.returncode != 0 and "resumes" in err
+    deadline = time.time() + 30
+    while any(_alive(pid) for pid in below) and time.time() < deadline:
+        time.sleep(0.5)
+    assert not [pid for pid in below if _alive(pid)], "training processes outlived the sweep"

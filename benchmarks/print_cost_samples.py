@@ -1,9 +1,12 @@
 """Slicer figures for a sample of designs: what `learn.print_cost` is calibrated and tested against.
 
-    python benchmarks/print_cost_samples.py [--per-space 6] [--out tests/data/print_cost_samples.json]
+    python benchmarks/print_cost_samples.py [--per-space 6] [--small-per-space 6]
+                                            [--out tests/data/print_cost_samples.json]
 
-For every task x design space it exports the default design and `--per-space` - 1 uniformly drawn
-ones (seeded), slices every piece with PrusaSlicer on the Ender-3 profile and records the design,
+For every task x design space it exports the default design, `--per-space` - 1 uniformly drawn
+ones and `--small-per-space` small ones (the smallest bodies of 500 uniform draws: a print-time
+budget is about small parts, which uniform draws rarely are), all seeded, slices every
+piece with PrusaSlicer on the Ender-3 profile and records the design,
 the body's geometry features (`learn.print_cost.features`) and the slicer's grams and minutes (all
 pieces). Designs that cannot be exported are skipped (and counted). Takes some minutes: each slice
 runs PrusaSlicer once.
@@ -28,12 +31,20 @@ from learn.objects import load_object
 from learn.print_cost import features
 
 TASKS = ("box", "drawer", "bucket")
-SPACES = ("primitive", "handle", "mesh")
+SPACES = ("primitive", "handle", "mesh", "chain")
+
+
+def small_designs(space, site_kind: str, count: int, rng, draws: int = 500) -> list[np.ndarray]:
+    """The `count` smallest bodies (by volume) of `draws` uniform draws of the space."""
+    actions = rng.uniform(-1, 1, (draws, space.dim))
+    volumes = [features(space.decode(a).params, site_kind)["volume_cm3"] for a in actions]
+    return [actions[i] for i in np.argsort(volumes, kind="stable")[:count]]
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-space", type=int, default=6)
+    parser.add_argument("--small-per-space", type=int, default=6)
     parser.add_argument("--out", type=Path, default=Path("tests/data/print_cost_samples.json"))
     args = parser.parse_args()
     rng = np.random.default_rng(0)
@@ -44,6 +55,7 @@ def main() -> None:
             for space_name in SPACES:
                 space = get_design_space(space_name)
                 actions = [np.zeros(space.dim)] + [rng.uniform(-1, 1, space.dim) for _ in range(args.per_space - 1)]
+                actions += small_designs(space, site, args.small_per_space, rng)
                 for k, action in enumerate(actions):
                     run = Path(tmp) / "runs" / f"{task}_{space_name}_{k}"
                     params = space.decode(action).params
@@ -57,7 +69,8 @@ def main() -> None:
                         continue
                     grams = sum(r.filament_g for r in sliced)
                     minutes = sum(r.print_time_s for r in sliced) / 60.0
-                    samples.append({"task": task, "space": space_name, "action": [float(a) for a in action],
+                    samples.append({"task": task, "site": site, "space": space_name,
+                                    "action": [float(a) for a in action],
                                     "features": features(params, site), "slicer_g": round(grams, 3),
                                     "slicer_min": round(minutes, 2), "pieces": len(sliced)})
                     print(f"{run.name}: {grams:.1f} g, {minutes:.0f} min", flush=True)

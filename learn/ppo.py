@@ -44,10 +44,12 @@ from learn.design_file import write_design
 from learn.design_spaces import Params, get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.objects import load_object
+from learn.print_cost import start_within_budget
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, episode_return
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
-from learn.train_config import PPOConfig, TrainConfig
+from learn.train_config import ConfigError, PPOConfig, TrainConfig
 
 log = logging.getLogger(__name__)
 
@@ -208,6 +210,16 @@ def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, Params]:
     return decoded.action, decoded.params
 
 
+def budget_start(cfg: TrainConfig, start: np.ndarray) -> np.ndarray:
+    """Where a budgeted design starts (see `learn.print_cost.start_within_budget`)."""
+    site_kind = load_object(cfg.env.task).site.kind
+    try:
+        return start_within_budget(get_design_space(cfg.env.design_space), site_kind,
+                                   cfg.env.cost.max_print_min, start)
+    except ValueError as exc:
+        raise ConfigError(f"--max-print-min {cfg.env.cost.max_print_min:g}: {exc}") from None
+
+
 def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState):
     generator = torch.Generator().manual_seed(derive_seed(cfg.seed, STREAM_DESIGN, state.iteration))
     design_actions, design_logprobs = agent.sample_designs(cfg.ppo.episodes_per_iter, generator)
@@ -233,6 +245,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     probe.close()
     torch.manual_seed(derive_seed(cfg.seed, STREAM_INIT))  # the network initialisation
     agent = Agent(cfg, obs_dim)
+    if not resume and agent.learns_design and cfg.env.cost.max_print_min > 0.0 and cfg.ppo.design_start_in_budget:
+        agent.start_design_at(budget_start(cfg, agent.design_mean()))
     optimizer = agent.make_optimizer(cfg.ppo)
     state = TrainState()
     if resume:

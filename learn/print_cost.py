@@ -4,8 +4,8 @@
 layers, 2 perimeters, 40 % infill), from a few features of the simulated body (`features`): its
 volume, surface area, bounding box and footprint, plus the mount that the fabrication stage adds
 (a flange on a face, a sleeve on a rod), which grows with the footprint. The model is linear in
-those features, one set of coefficients per site kind, fitted by least squares to PrusaSlicer's own
-figures for sample designs of every design space and task (`benchmarks/print_cost_samples.py`
+those features, one set of coefficients per site kind and design space, fitted by least squares to
+PrusaSlicer's own figures for sample designs of every design space and task (`benchmarks/print_cost_samples.py`
 writes them to `tests/data/print_cost_samples.json`; `fit` recomputes the coefficients below from
 that file, and a test holds the estimator to its error targets on it).
 """
@@ -20,15 +20,33 @@ from learn.design_spaces import NoneParams, Params
 from learn.geometry import build_mesh
 
 FEATURES = ("volume_cm3", "area_cm2", "footprint_cm2", "height_cm", "one")
-# Fitted by `fit` on tests/data/print_cost_samples.json (see the module docstring).
-# 53 designs; median absolute error in sample 4.5 % (grams), 4.3 % (minutes); leave-one-out 5.0 %, 5.4 %
-# (benchmarks/print_cost_fit.py).
+# Fitted by `fit` on tests/data/print_cost_samples.json (see the module docstring), one model per site
+# kind and design space: the spaces' mounts differ (a handle's two feet, a chain's loops), and one model
+# per site kind missed handles by -10 to -30 %. 143 designs; median absolute error leave-one-out 2.1 %
+# (grams), 3.0 % (minutes), 90th percentile 13 % (benchmarks/print_cost_fit.py).
 COEFFICIENTS: dict[str, dict[str, tuple[float, ...]]] = {
-    "face": {"grams": (0.247546, 0.14734, 0.853641, 0.935714, -5.5978),
-             "minutes": (2.042761, 0.478313, 6.209017, 10.592842, -37.506865)},
-    "rod": {"grams": (0.436844, 0.058247, 0.144507, -0.618982, 4.683726),
-            "minutes": (3.446984, -0.261665, 1.157224, 1.774021, 36.485589)},
+    "face/chain": {"grams": (0.533737, 0.056652, 0.411075, 0.568674, -2.36867),
+                  "minutes": (3.13656, 0.944004, 2.047737, 3.782713, -14.799671)},
+    "face/handle": {"grams": (0.106895, 1.72847, -5.046168, -3.237478, 5.866864),
+                   "minutes": (2.056412, 6.652482, -18.782366, -4.045418, 20.718861)},
+    "face/mesh": {"grams": (0.441434, 0.169153, 0.235619, -0.870607, 2.183543),
+                 "minutes": (3.029476, 0.801647, 2.50488, -0.11742, 5.876464)},
+    "face/primitive": {"grams": (0.50201, 0.019454, 0.268205, 0.258222, 1.159472),
+                      "minutes": (3.717367, -0.178468, 1.769603, 4.416038, 8.473317)},
+    "rod/chain": {"grams": (0.473419, 0.147194, -0.008597, 0.031807, -0.446707),
+                 "minutes": (3.228516, 1.177913, -0.119501, 0.454426, 3.847707)},
+    "rod/handle": {"grams": (0.726877, 0.038748, -0.034825, 0.841131, 4.944925),
+                  "minutes": (5.148983, 0.222537, -0.28381, 7.172339, 41.853535)},
+    "rod/mesh": {"grams": (0.440096, 0.155337, 0.013101, -0.284873, 0.281608),
+                "minutes": (3.001265, 1.164193, 0.24644, -1.464809, 7.408735)},
+    "rod/primitive": {"grams": (0.476379, 0.032978, 0.150027, 0.390075, -0.220982),
+                     "minutes": (3.439472, -0.509014, 1.825096, 10.471672, -2.516538)},
 }
+
+
+def model_key(space: str, site_kind: str) -> str:
+    """Which fitted model prices a design: mesh_axes hulls are priced as mesh hulls (same mount)."""
+    return f"{site_kind}/{'mesh' if space == 'mesh_axes' else space}"
 
 
 @dataclass(frozen=True)
@@ -73,17 +91,26 @@ def features(params: Params, site_kind: str) -> dict[str, float]:
             "footprint_cm2": float(footprint), "height_cm": float(height), "one": 1.0}
 
 
-def estimate(params: Params, site_kind: str) -> PrintCost:
+def estimate(params: Params, site_kind: str, coefficients: dict | None = None) -> PrintCost:
+    """Grams and minutes of `params` on a site of `site_kind` (`coefficients`: COEFFICIENTS by default)."""
     if isinstance(params, NoneParams):
         return PrintCost(0.0, 0.0)
     f = np.array([features(params, site_kind)[k] for k in FEATURES])
-    c = COEFFICIENTS[site_kind]
+    c = (COEFFICIENTS if coefficients is None else coefficients)[model_key(params.space, site_kind)]
     return PrintCost(grams=max(float(f @ np.asarray(c["grams"])), 0.0),
                      minutes=max(float(f @ np.asarray(c["minutes"])), 0.0))
 
 
-def fit(samples: list[dict], site_kind: str) -> dict[str, tuple[float, ...]]:
-    """Least-squares coefficients of grams and minutes for one site kind from slicer samples."""
+def fit(samples: list[dict]) -> dict[str, dict[str, tuple[float, ...]]]:
+    """Least-squares coefficients of grams and minutes per model (`model_key`) from slicer samples
+    (each with its "site" kind, "space", "features" and the slicer's "slicer_g" and "slicer_min")."""
+    groups: dict[str, list[dict]] = {}
+    for sample in samples:
+        groups.setdefault(model_key(sample["space"], sample["site"]), []).append(sample)
+    return {key: _fit_group(group) for key, group in sorted(groups.items())}
+
+
+def _fit_group(samples: list[dict]) -> dict[str, tuple[float, ...]]:
     rows = np.array([[s["features"][k] for k in FEATURES] for s in samples])
     out = {}
     for target, key in (("grams", "slicer_g"), ("minutes", "slicer_min")):
@@ -93,3 +120,36 @@ def fit(samples: list[dict], site_kind: str) -> dict[str, tuple[float, ...]]:
         coef, *_ = np.linalg.lstsq(rows * weights[:, None], y * weights, rcond=None)
         out[target] = tuple(round(float(v), 6) for v in coef)
     return out
+
+
+# A budgeted design starts this far inside its budget, so that most of the initial Gaussian's
+# samples fit and the control policy has designs to learn on from the first iteration.
+START_BUDGET_FRACTION = 0.75
+START_CANDIDATES = 1024
+
+
+def start_within_budget(space, site_kind: str, max_print_min: float, start: np.ndarray) -> np.ndarray:
+    """Where a budgeted design Gaussian begins: the design action nearest to `start` whose estimated
+    print time is at most START_BUDGET_FRACTION of `max_print_min`, else (a budget near the space's
+    smallest part) the quickest design within the budget.
+
+    The design spaces' usual starts (their centres) are big parts: under a 90 min budget none of the
+    initial samples fits, every episode is refused, and the only signal the design policy gets is
+    "smaller", which drives it to the smallest part before the control policy has learned anything.
+    Starting inside the budget lets success and the budget pull against each other from the start.
+    The candidates are a fixed sample of the space (the same start for every seed); `start` itself
+    is kept when it fits. Raises ValueError if no candidate fits the budget."""
+    start = np.asarray(start, dtype=float)
+    candidates = np.random.default_rng(0).uniform(-1.0, 1.0, (START_CANDIDATES, space.dim))
+    candidates = np.vstack([start, candidates])
+    order = np.argsort(np.linalg.norm(candidates - start, axis=1), kind="stable")
+    minutes = np.full(len(candidates), np.inf)
+    for index in order:
+        minutes[index] = estimate(space.decode(candidates[index]).params, site_kind).minutes
+        if minutes[index] <= START_BUDGET_FRACTION * max_print_min:
+            return candidates[index]
+    quickest = int(np.argmin(minutes))
+    if minutes[quickest] <= max_print_min:
+        return candidates[quickest]
+    raise ValueError(f"no {space.name} design is estimated to print within the {max_print_min:g} min budget "
+                     f"(the quickest of {len(candidates)} candidates takes {minutes[quickest]:.0f} min)")

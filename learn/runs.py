@@ -92,6 +92,11 @@ def load_config(run_dir: Path):
         # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,
         # so the other spaces' folders load as today's configs (a sweep compares them).
         ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
+    if isinstance(ppo, dict) and "design_start_in_budget" not in ppo:
+        # Written before budgeted designs started inside their budget; without a budget the setting
+        # changes nothing, so those folders load as today's configs.
+        cost = env.get("cost", {}) if isinstance(env, dict) else {}
+        ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
     try:
         return from_jsonable(TrainConfig, data)
     except (TypeError, ValueError) as exc:

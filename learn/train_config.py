@@ -36,6 +36,10 @@ class PPOConfig:
     """start the design Gaussian at the centre of [-1, 1]^d with `design_init_std` on every entry,
     instead of at the design space's `initial_action` and `initial_spread` (they differ for meshes
     only); run folders written before issue 12 start so"""
+    design_start_in_budget: bool = True
+    """under a print-time budget, start the design Gaussian at the design nearest to its usual start
+    that is estimated to fit well inside the budget (`learn.print_cost.start_within_budget`); run
+    folders with a budget written before this start at the usual start"""
     gamma: float = 0.99
     """discount factor"""
     gae_lambda: float = 0.95

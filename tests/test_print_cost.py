@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 from pathlib import Path
 
@@ -17,6 +18,7 @@ from learn.envs import AdaptationEnv, EnvConfig
 from learn.ppo import train
 from learn.print_cost import PrintCostConfig
 from learn.rollouts import EpisodeJob, episode_return, run_episode
+from learn.train_config import ConfigError
 
 SAMPLES = json.loads((Path(__file__).parent / "data" / "print_cost_samples.json").read_text())["samples"]
 SITES = {"box": "face", "drawer": "face", "bucket": "rod"}
@@ -32,15 +34,18 @@ def _relative_errors(key: str, target: str) -> np.ndarray:
 
 
 def test_estimator_meets_its_error_targets_on_the_slicer_samples():
-    assert len(SAMPLES) >= 40 and {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh"}
+    assert len(SAMPLES) >= 100 and {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh", "chain"}
+    assert sum(s["slicer_min"] < 90.0 for s in SAMPLES) >= 10  # parts a 90 min budget allows
     assert np.median(_relative_errors("grams", "slicer_g")) <= 0.05
     assert np.median(_relative_errors("minutes", "slicer_min")) <= 0.15
 
 
-@pytest.mark.parametrize("site", ["face", "rod"])
-def test_coefficients_are_the_fit_of_the_samples(site):
-    samples = [s for s in SAMPLES if SITES[s["task"]] == site]
-    assert print_cost.fit(samples, site) == pytest.approx(print_cost.COEFFICIENTS[site], rel=1e-4)
+def test_coefficients_are_the_fit_of_the_samples():
+    fitted = print_cost.fit(SAMPLES)
+    assert set(fitted) == set(print_cost.COEFFICIENTS)
+    for key, coefficients in fitted.items():
+        for target in ("grams", "minutes"):
+            assert coefficients[target] == pytest.approx(print_cost.COEFFICIENTS[key][target], rel=1e-4), key
 
 
 def test_the_design_step_charges_and_refuses():
@@ -82,3 +87,25 @@ def test_the_material_weight_lowers_the_learned_design_mass(tmp_path):
         design = load_design(tmp_path / f"w{weight}")
         grams[weight] = print_cost.estimate(design.params, "face").grams
     assert grams[2.0] < grams[0.0]
+
+
+def test_a_budgeted_design_starts_inside_its_budget():
+    space = get_design_space("primitive")
+    start = print_cost.start_within_budget(space, "face", 90.0, space.initial_action())
+    assert print_cost.estimate(space.decode(start).params, "face").minutes <= 0.75 * 90.0
+    # the usual start is over this budget, so the start moved; a budget the usual start fits keeps it
+    assert print_cost.estimate(space.decode(space.initial_action()).params, "face").minutes > 90.0
+    kept = print_cost.start_within_budget(space, "face", 10_000.0, space.initial_action())
+    assert np.array_equal(kept, space.initial_action())
+
+
+def test_training_under_a_budget_starts_inside_it_and_a_budget_no_design_meets_is_a_clear_error(tmp_path):
+    cfg = tiny_config(task="drawer", design="primitive", steps=200, cost=PrintCostConfig(max_print_min=90.0))
+    train(cfg, tmp_path / "budget", processes=False)
+    with open(tmp_path / "budget" / "metrics.csv", newline="") as f:
+        start = np.asarray(json.loads(next(csv.DictReader(f))["design/action"]))
+    assert print_cost.estimate(get_design_space("primitive").decode(start).params, "face").minutes < 90.0
+    tiny = tiny_config(task="drawer", design="primitive", steps=200, cost=PrintCostConfig(max_print_min=1.0))
+    with pytest.raises(ConfigError, match="no primitive design"):
+        train(tiny, tmp_path / "tiny", processes=False)
+    assert not (tmp_path / "tiny" / "metrics.csv").exists()

@@ -27,6 +27,7 @@ import torch
 from learn.adapted_urdf import SOLID
 from learn.atomic_files import replace_into, write_json_atomic
 from learn.json_files import read_json
+from learn.metrics import read_metrics
 from learn.train_config import TrainConfig
 
 RUN_FORMAT = "robot-adaptations/run@1"
@@ -120,8 +121,11 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
                 same = load_config(run_dir) == cfg
             except RunError:
                 same = False
-            if same and not list_checkpoints(run_dir):
+            if same and not list_checkpoints(run_dir) and not reached_its_steps(run_dir, cfg):
                 return  # killed before its first checkpoint: starting again loses nothing
+            if same and not list_checkpoints(run_dir):
+                raise RunError(f"{run_dir} holds this run, finished (its checkpoints are not kept): "
+                               "nothing to train; choose another --out to train it again")
             if same:
                 raise RunError(f"{run_dir} already holds this run; continue it with --resume {run_dir}")
             raise RunError(f"{run_dir} already holds a different run; choose another --out")
@@ -130,6 +134,16 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
         save_config(run_dir, cfg)
     except OSError as exc:
         raise RunError(f"cannot write the run folder {run_dir}: {exc}") from None
+
+
+def reached_its_steps(run_dir: Path, cfg) -> bool:
+    """Has the run in `run_dir` logged `cfg.total_steps`? (A finished run whose checkpoints and policy
+    were not kept, as in results/, still has its metrics.)"""
+    try:
+        rows = read_metrics(run_dir)
+    except (OSError, ValueError):
+        return False
+    return bool(rows) and int(float(rows[-1].get("env_steps") or 0)) >= cfg.total_steps
 
 
 # ---------------------------------------------------------------------------------------- checkpoints

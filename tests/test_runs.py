@@ -211,3 +211,15 @@ def test_cli_trains_resumes_and_evaluates(tmp_path):
     printed = json.loads(result.stdout.strip().splitlines()[-1])
     assert set(printed) == {"run", "episodes", "success_rate", "mean_return"}
     assert np.isfinite(json.loads((out / "eval.json").read_text())["mean_return"])
+
+
+def test_a_finished_run_kept_without_checkpoints_is_not_trained_over(tmp_path):
+    """results/ keeps a run's config, metrics and evaluation but not its checkpoints: training into that
+    folder again must not overwrite it; a run killed before its first checkpoint may start again."""
+    cfg = tiny_config(task="box", design="handle", steps=200)
+    runs.prepare_run_dir(tmp_path, cfg, resume=False)
+    (tmp_path / "metrics.csv").write_text("iteration,env_steps\n1,120\n")
+    runs.prepare_run_dir(tmp_path, cfg, resume=False)  # killed early: starting again loses nothing
+    (tmp_path / "metrics.csv").write_text("iteration,env_steps\n1,120\n2,240\n")
+    with pytest.raises(runs.RunError, match="finished"):
+        runs.prepare_run_dir(tmp_path, cfg, resume=False)

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 from _ppo_support import TINY, deterministic_metrics
 
+from learn import runs
 from learn.sweep import SweepError
 
 SPEC = """
@@ -57,6 +58,16 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     done = sweep("tiny.toml", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert (ours / "policy.pt").is_file() and deterministic_metrics(ours) == metrics_before
+
+    # A finished run kept as results/ keeps it (no policy, no checkpoints): it is done, not retrained.
+    for _, checkpoint in runs.list_checkpoints(ours):
+        checkpoint.unlink()
+    (ours / "policy.pt").unlink()
+    metrics_text = (ours / "metrics.csv").read_text()
+    done = sweep("tiny.toml", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (ours / "metrics.csv").read_text() == metrics_text and not (ours / "policy.pt").exists()
+    assert list(csv.DictReader((out / "summary.csv").open())) == rows
 
 
 def test_grid_order_per_task_designs_and_waves(tmp_path):

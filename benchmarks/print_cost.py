@@ -8,9 +8,11 @@ sweeps/print_aware.toml) and its free counterpart (the same name without the tag
 learned part (Ender-3 defaults, which runs `fab verify` with --episodes), slices it with PrusaSlicer
 and prints one row per run: the design, PrusaSlicer's grams and print time, the design step's estimate
 (learn.print_cost), evaluation success (the run's eval.json, 50 deterministic episodes in a sweep),
-parity ratio and robust success. Targets (issue 10): the priced designs print in <= 90 min and
-<= 20 g with evaluation success >= 0.95 and parity unchanged. A pair whose runs are not both finished
-is listed as missing.
+parity ratio, robust success and the strength margin (the smallest safety factor of fab's strength
+checks under the verification rollouts' load, required 3). A finished run kept without its policy
+(as results/ keeps them in git) is exported and sliced, but cannot be verified: no parity, no strength.
+Targets (issue 10): the priced designs print in <= 90 min and <= 20 g with evaluation success >= 0.95
+and parity unchanged. A run that is not finished is listed as skipped.
 """
 
 from __future__ import annotations
@@ -36,7 +38,10 @@ MAX_MINUTES, MAX_GRAMS, MIN_SUCCESS = 90.0, 20.0, 0.95
 def measure(run_dir: Path, out: Path, episodes: int) -> dict:
     design = load_design(run_dir)
     folder = export_run(run_dir, out).out_dir
-    parity = verify_export(folder, run_dir, VerifyOptions(episodes=episodes), gif=False).parity
+    parity, strength = None, None
+    if (run_dir / runs.POLICY_FILE).is_file():
+        verified = verify_export(folder, run_dir, VerifyOptions(episodes=episodes), gif=False)
+        parity, strength = verified.parity, verified.report["strength"]
     sliced = slice_export(folder, "ender3")
     predicted = estimate(design.params, design.spec.site.kind)
     eval_path = run_dir / "eval.json"
@@ -49,9 +54,20 @@ def measure(run_dir: Path, out: Path, episodes: int) -> dict:
         "estimate_g": round(predicted.grams, 1),
         "estimate_min": round(predicted.minutes, 1),
         "eval_success": json.loads(eval_path.read_text())["success_rate"] if eval_path.is_file() else None,
-        "parity_ratio": parity.ratio,
-        "robust_success": parity.robust_success,
+        "parity_ratio": None if parity is None else parity.ratio,
+        "robust_success": None if parity is None else parity.robust_success,
+        "strength_margin": strength_margin(strength),
     }
+
+
+def strength_margin(strength: dict | None) -> dict | None:
+    """The weakest strength check: its safety factor, name and load (None: no load case)."""
+    checks = [] if strength is None else strength.get("checks", [])
+    if not checks:
+        return None
+    weakest = min(checks, key=lambda c: c["value"])
+    return {"safety_factor": weakest["value"], "check": weakest["name"],
+            "load_n": strength["load"]["magnitude_n"] if strength.get("load") else None}
 
 
 def main() -> None:
@@ -68,19 +84,25 @@ def main() -> None:
     for run_dir in priced:
         free_dir = run_dir.with_name(run_dir.name[: -len(args.tag) - 1])
         for which, folder in (("free", free_dir), (args.tag, run_dir)):
-            if not (folder / runs.POLICY_FILE).is_file():
+            if not ((folder / runs.POLICY_FILE).is_file() or (folder / "eval.json").is_file()):
                 print(f"{folder.name}: not finished, skipped")
                 continue
             row = {"price": which, **measure(folder, args.out, args.episodes)}
             rows.append(row)
             print(json.dumps(row))
-    print("\n| run | price | design | PrusaSlicer g | min | estimate g | min | eval success | parity | robust |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("\n| run | price | design | PrusaSlicer g | min | estimate g | min | eval success | parity | robust "
+          "| strength (safety factor) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        ratio = "undefined" if r["parity_ratio"] is None else f"{r['parity_ratio']:.2f}"
+        verified = r["robust_success"] is not None
+        ratio = ("undefined" if r["parity_ratio"] is None else f"{r['parity_ratio']:.2f}") if verified else "-"
+        robust = f"{r['robust_success']:.2f}" if verified else "-"
+        margin = r["strength_margin"]
+        strong = "-" if margin is None else \
+            f"{margin['safety_factor']:.2f} ({margin['check']}, {margin['load_n']:.0f} N)"
         success = "-" if r["eval_success"] is None else f"{r['eval_success']:.2f}"
         print(f"| {r['run']} | {r['price']} | {r['design']} | {r['grams']} | {r['minutes']} | {r['estimate_g']} | "
-              f"{r['estimate_min']} | {success} | {ratio} | {r['robust_success']:.2f} |")
+              f"{r['estimate_min']} | {success} | {ratio} | {robust} | {strong} |")
     for r in rows:
         if r["price"] != "free":
             met = (r["minutes"] <= MAX_MINUTES and r["grams"] <= MAX_GRAMS

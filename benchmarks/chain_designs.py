@@ -23,7 +23,8 @@ from fab.errors import FabError
 from fab.export import build_and_check
 from fab.options import FabOptions
 from learn.design_file import Design
-from learn.design_spaces import DesignError, get_design_space
+from learn.design_params import DesignError
+from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.objects import TASKS
 

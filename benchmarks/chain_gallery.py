@@ -17,7 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from learn.design_file import load_design
-from learn.design_spaces import ChainParams, get_design_space
+from learn.design_params import ChainParams
+from learn.design_spaces import get_design_space
 from learn.geometry import build_mesh, chain_base_m
 
 TO_XZ = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])

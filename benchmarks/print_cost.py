@@ -27,7 +27,7 @@ from fab.slice import slice_export
 from fab.verify import VerifyOptions
 from learn import runs
 from learn.design_file import load_design
-from learn.design_spaces import params_to_json
+from learn.design_params import params_to_json
 from learn.print_cost import estimate
 
 MAX_MINUTES, MAX_GRAMS, MIN_SUCCESS = 90.0, 20.0, 0.95

@@ -3,7 +3,7 @@
 Pure functions, one builder per design space, each assembled from named parts:
   body (from the learned parameters) + mount (flange or sleeves, `fab.mounts`) - clearance cut
   (the object at the site, offset by the clearance) - fastener holes.
-The frame is the attachment frame of `learn.design_spaces`, in millimetres: on a face +z leaves the
+The frame is the attachment frame of `learn.design_params`, in millimetres: on a face +z leaves the
 face (z = 0); on a rod the rod runs along x through the origin. The assembled solid is what the
 simulation sees; `pieces` are what is printed (the solid itself on a face, two halves on a rod),
 each with the outward normal of the face that goes on the bed.
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from manifold3d import Manifold
 
-from learn.design_spaces import Params
+from learn.design_params import Params
 from learn.geometry import (
     CYLINDER_SEGMENTS,
     ConvexPart,

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import click
 
-from learn.design_spaces import DesignError
+from learn.design_params import DesignError
 from learn.objects import ObjectError
 
 from . import orient, printability

@@ -35,7 +35,7 @@ import trimesh
 from learn.adapted_urdf import PLA_DENSITY_KG_M3
 from learn.atomic_files import write_bytes_atomic, write_json_atomic
 from learn.design_file import Design, load_design
-from learn.design_spaces import params_to_json
+from learn.design_params import params_to_json
 from learn.objects import ObjectSpec
 
 from . import orient, pictures, printability, solids, urdf

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
-from learn.design_spaces import DesignError
+from learn.design_params import DesignError
 from learn.objects import ObjectError
 from learn.results_data import ENVS, ResultsError, RunRecord, load_results
 

@@ -1,6 +1,6 @@
 """The one place where metres become millimetres.
 
-The learning side speaks metres in the attachment frame (`learn.design_spaces`, `learn.geometry`);
+The learning side speaks metres in the attachment frame (`learn.design_params`, `learn.geometry`);
 the CAD stage, the printability checks and every STL written for a printer speak millimetres. The
 dataclasses below are the design parameters and the site converted once, at the boundary, so that no
 other module multiplies by 1000. STL files carry no units: files meant for a printer are in mm, the
@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_spaces import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
+from learn.design_params import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
 from learn.geometry import ConvexPart, mesh_hull_points
 from learn.objects import Site
 

@@ -39,7 +39,7 @@ from learn import runs
 from learn.adapted_urdf import write_moved_adaptation
 from learn.agent import ControlPolicy, NetSpec
 from learn.design_file import Design, DesignFileError, load_design
-from learn.design_spaces import DesignError
+from learn.design_params import DesignError
 from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
 from learn.hands import HandCommand
 from learn.json_files import read_json

@@ -14,7 +14,8 @@ import click
 import numpy as np
 
 from learn.atomic_files import replace_into
-from learn.design_spaces import DESIGN_SPACES, DesignError
+from learn.design_params import DesignError
+from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
 

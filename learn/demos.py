@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn.design_spaces import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
+from learn.design_params import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
 from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.

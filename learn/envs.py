@@ -55,7 +55,8 @@ from scipy.spatial.transform import Rotation
 
 from learn import bullet_records as bullet
 from learn.adapted_urdf import ADAPTATION_LINK, Adaptation, PrintedMass, write_adapted_urdf
-from learn.design_spaces import DesignError, Params, get_design_space, params_to_json
+from learn.design_params import DesignError, Params, params_to_json
+from learn.design_spaces import get_design_space
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
 from learn.mountability import check_mountable

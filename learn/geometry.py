@@ -1,7 +1,7 @@
 """Simulation geometry of an adaptation: parameters in, watertight mesh and convex parts out.
 
 All functions are pure. Lengths are metres, in the attachment frame described in
-`learn.design_spaces` (face sites: part in z >= 0; rod sites: rod along x through the origin).
+`learn.design_params` (face sites: part in z >= 0; rod sites: rod along x through the origin).
 
 PyBullet treats a moving mesh as its convex hull, so `collision_parts` returns exact boxes and
 cylinders where the part is one, the swept segments of a half-torus (each the hull of two rings,
@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from learn.design_spaces import (
+from learn.design_params import (
     ChainParams,
     HandleParams,
     HullParams,

@@ -20,7 +20,7 @@ import io
 from pathlib import Path
 
 from learn.atomic_files import replace_into, write_text_atomic
-from learn.design_spaces import Params, params_to_json
+from learn.design_params import Params, params_to_json
 
 METRICS_FILE, CURVE_FILE = "metrics.csv", "curve.png"
 ROW_AXES = {"deltas": "xyz", "spheres_xzr_m": "xzr"}  # a table's columns, named per row and axis

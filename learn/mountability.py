@@ -24,7 +24,7 @@ about 28 mm of 15-60 mm for every hull (random hulls start not to fit at 37-40 m
 Primitive and handle designs pass every rule by construction of their ranges (the largest fits the
 smallest face, the box lid); the rules are evaluated for them all the same.
 
-Metres, attachment frame (`learn.design_spaces`): on a face +z leaves the face (z = 0); on a rod the
+Metres, attachment frame (`learn.design_params`): on a face +z leaves the face (z = 0); on a rod the
 rod runs along x through the origin and the printed part is split on the plane y = 0.
 """
 
@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from learn.design_spaces import (
+from learn.design_params import (
     ChainParams,
     DesignError,
     HandleParams,

@@ -41,7 +41,8 @@ from torch import nn
 from learn import runs
 from learn.agent import Agent
 from learn.design_file import write_design
-from learn.design_spaces import Params, get_design_space
+from learn.design_params import Params
+from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.objects import load_object

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_spaces import NoneParams, Params
+from learn.design_params import NoneParams, Params
 from learn.geometry import build_mesh
 
 FEATURES = ("volume_cm3", "area_cm2", "footprint_cm2", "height_cm", "one")

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from learn.agent import CONTROL_DIM, ControlPolicy, NetSpec
-from learn.design_spaces import DesignError
+from learn.design_params import DesignError
 from learn.envs import AdaptationEnv, EnvConfig, PrintBudgetError
 
 

@@ -20,7 +20,8 @@ from pathlib import Path
 
 import click
 
-from learn.design_spaces import DESIGN_SPACES, DesignError
+from learn.design_params import DesignError
+from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
 from learn.train_config import ConfigError

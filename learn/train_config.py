@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 
-from learn.design_spaces import DesignError
+from learn.design_params import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError

@@ -3,17 +3,16 @@ import math
 import numpy as np
 import pytest
 
-from learn.design_spaces import (
-    DESIGN_SPACES,
+from learn.design_params import (
     ICOSPHERE_HALF_WIDTH,
     DesignError,
     HandleParams,
     MeshAxesParams,
     PrimitiveParams,
-    get_design_space,
     params_from_json,
     params_to_json,
 )
+from learn.design_spaces import DESIGN_SPACES, get_design_space
 from learn.geometry import SITE_KINDS, build_mesh, collision_parts
 
 

@@ -4,7 +4,8 @@ from gymnasium.utils.env_checker import check_env
 
 from learn import bullet_records as bullet
 from learn.agent import NetSpec
-from learn.design_spaces import DesignError, get_design_space
+from learn.design_params import DesignError
+from learn.design_spaces import get_design_space
 from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
 from learn.hands import HANDS
 from learn.mountability import MountabilityError, is_mountable

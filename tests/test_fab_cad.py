@@ -17,7 +17,8 @@ from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
 from fab.units import SiteMM, m_to_mm, mm_to_m, params_to_mm, site_to_mm
 from learn.design_file import Design
-from learn.design_spaces import ChainParams, NoneParams, get_design_space
+from learn.design_params import ChainParams, NoneParams
+from learn.design_spaces import get_design_space
 from learn.geometry import chain_piece_points
 from learn.mountability import is_mountable, mount_problem
 from learn.objects import load_object

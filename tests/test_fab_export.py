@@ -19,7 +19,8 @@ from fab.export import export_run, load_stl_bytes
 from fab.options import FabOptions, MountDims, Printer
 from fab.slice import slice_export
 from learn.design_file import DesignFileError, load_design, write_design
-from learn.design_spaces import get_design_space, params_to_json
+from learn.design_params import params_to_json
+from learn.design_spaces import get_design_space
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -266,7 +266,7 @@ def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_p
     from fab.export import build_and_check
     from fab.options import FabOptions
     from learn.design_file import load_design, write_design
-    from learn.design_spaces import PrimitiveParams
+    from learn.design_params import PrimitiveParams
 
     def checks(params, force_n):
         run = tmp_path / f"r{len(list(tmp_path.iterdir()))}"

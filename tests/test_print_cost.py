@@ -13,7 +13,8 @@ from _ppo_support import tiny_config
 from learn import print_cost
 from learn.agent import NetSpec
 from learn.design_file import load_design
-from learn.design_spaces import DesignError, get_design_space
+from learn.design_params import DesignError
+from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.ppo import train
 from learn.print_cost import PrintCostConfig

@@ -32,7 +32,9 @@ CASES = [("bucket", "panda", "primitive"), ("bucket", "barrett", "primitive"), (
 
 
 def rollouts(task: str, hand: str, design: str, episodes: int) -> list[tuple[float, bool]]:
-    """(return, success) of `episodes` episodes: seed i, design and 40 actions drawn from seed 1000 + i."""
+    """(return, success) of `episodes` episodes: seed i, design and 40 actions drawn from seed 1000 + i;
+    a design the design step refuses (e.g. unmountable) gives (-inf, False) on both sides."""
+    from learn.design_params import DesignError
     from learn.envs import AdaptationEnv, EnvConfig
 
     results = []
@@ -40,9 +42,16 @@ def rollouts(task: str, hand: str, design: str, episodes: int) -> list[tuple[flo
         env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design))
         rng = np.random.default_rng(1000 + i)
         env.reset(seed=i)
-        env.step({"design": rng.uniform(-1, 1, max(env.space.dim, 1))})
+        design_action = rng.uniform(-1, 1, max(env.space.dim, 1))
+        actions = rng.uniform(-1, 1, (env.config.control_steps, 7))
+        try:
+            env.step({"design": design_action})
+        except DesignError:
+            env.close()
+            results.append((float("-inf"), False))
+            continue
         total, success = 0.0, False
-        for action in rng.uniform(-1, 1, (env.config.control_steps, 7)):
+        for action in actions:
             _, reward, terminated, truncated, info = env.step({"control": action})
             total += reward
             if terminated or truncated:
@@ -84,7 +93,7 @@ def main() -> None:
         old = run_in(args.baseline, task, hand, design, args.episodes)
         new = run_in(REPO, task, hand, design, args.episodes)
         r_old, r_new = np.array([r for r, _ in old]), np.array([r for r, _ in new])
-        d = np.abs(r_new - r_old)
+        d = np.where(r_old == r_new, 0.0, np.abs(r_new - r_old))  # refused on both sides: equal
         flips = sum(a[1] != b[1] for a, b in zip(old, new, strict=True))
         print(f"{f'{task}-{hand}-{design}':<26}{r_old.mean():>10.3f}{r_new.mean():>10.3f}{d.max():>10.2e}{d.mean():>10.2e}"
               f"{flips:>17d}", flush=True)

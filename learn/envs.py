@@ -150,14 +150,19 @@ class EnvConfig:
 class PrintBudgetError(DesignError):
     """A design refused because its estimated print time is over the budget (`EnvConfig.cost`)."""
 
-    def __init__(self, minutes: float, budget_min: float):
+    def __init__(self, minutes: float, budget_min: float, refusal_at_budget: float = 1.0):
         super().__init__(f"the design prints in about {minutes:.0f} min, over the {budget_min:g} min budget")
-        self.minutes, self.budget_min = minutes, budget_min
+        self.minutes, self.budget_min, self.refusal_at_budget = minutes, budget_min, refusal_at_budget
 
     @property
     def excess(self) -> float:
         """How far over the budget, as a fraction of it (0.5 = half as long again)."""
         return self.minutes / self.budget_min - 1.0
+
+    @property
+    def refusal_scale(self) -> float:
+        """The multiple of the invalid-design return this refusal gets (`PrintCostConfig.refusal_at_budget`)."""
+        return self.refusal_at_budget + self.excess
 
 
 @dataclass(frozen=True)
@@ -268,7 +273,7 @@ class AdaptationEnv(gym.Env):
             return 0.0, None
         cost = estimate_print_cost(params, self.spec_obj.site.kind)
         if cost_config.max_print_min > 0.0 and cost.minutes > cost_config.max_print_min:
-            raise PrintBudgetError(cost.minutes, cost_config.max_print_min)
+            raise PrintBudgetError(cost.minutes, cost_config.max_print_min, cost_config.refusal_at_budget)
         return -cost_config.material_weight_per_g * cost.grams, cost
 
     def replay_step(self, command: HandCommand):

@@ -63,7 +63,12 @@ class PrintCostConfig:
     """design-step reward per gram of PLA (subtracted; unscaled reward units)"""
     max_print_min: float = 0.0
     """print-time budget: a design estimated over it is refused like an invalid one, its return scaled
-    by 1 + how far over (`learn.rollouts.episode_return`); 0: no budget"""
+    by `refusal_at_budget` + how far over (`learn.rollouts.episode_return`); 0: no budget"""
+    refusal_at_budget: float = 1.0
+    """the multiple of the invalid-design return that a design just over the budget gets (it grows by
+    one per budget further over). 1: a full invalid design from the first minute over, far below a
+    failed episode, so the design keeps clear of the budget; 0: a design just over scores like a failed
+    episode, and success can pull the design up to the budget"""
 
     @property
     def active(self) -> bool:
@@ -74,6 +79,8 @@ class PrintCostConfig:
             raise ValueError(f"material_weight_per_g must be >= 0, got {self.material_weight_per_g}")
         if not (np.isfinite(self.max_print_min) and self.max_print_min >= 0.0):
             raise ValueError(f"max_print_min must be >= 0 (0: no budget), got {self.max_print_min}")
+        if not (np.isfinite(self.refusal_at_budget) and self.refusal_at_budget >= 0.0):
+            raise ValueError(f"refusal_at_budget must be >= 0, got {self.refusal_at_budget}")
 
 
 def features(params: Params, site_kind: str) -> dict[str, float]:

@@ -64,16 +64,17 @@ class EpisodeRecord(NamedTuple):
     design_error: str | None
     design_reward: float = 0.0  # the design step's own reward (the print's cost, when priced)
     over_budget: float = 0.0  # refused over the print-time budget: by this fraction of the budget
+    refusal_scale: float = 1.0  # a refused design's return, in invalid-design returns
 
 
 def episode_return(record: EpisodeRecord, invalid_design_return: float, gamma: float = 1.0) -> float:
     """The dual MDP's return of one episode: the design step's reward plus the control rewards
     (discounted by `gamma`), or for a refused design the invalid-design return. A design refused for
-    its print time gets that return scaled by 1 + the excess (twice the budget: twice the penalty):
-    every design the initial distribution draws can be over a tight budget, and a flat penalty would
-    leave the design policy no direction to move in."""
+    its print time gets that return scaled by `refusal_at_budget` + the excess (by default 1 + the
+    excess: twice the budget, twice the penalty): a tight budget can refuse every design the initial
+    distribution draws, and a flat penalty would leave the design policy no direction to move in."""
     if record.design_error is not None:
-        return invalid_design_return * (1.0 + record.over_budget)
+        return invalid_design_return * record.refusal_scale
     discounts = gamma ** np.arange(len(record.rewards))
     return record.design_reward + float(np.sum(discounts * record.rewards))
 
@@ -87,7 +88,8 @@ def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> E
         empty = np.zeros(0, dtype=np.float32)
         return EpisodeRecord(np.zeros((0, env.obs_dim), np.float32), np.zeros((0, CONTROL_DIM), np.float32),
                              empty, empty, empty, True, False, False, None, str(exc),
-                             over_budget=exc.excess if isinstance(exc, PrintBudgetError) else 0.0)
+                             over_budget=exc.excess if isinstance(exc, PrintBudgetError) else 0.0,
+                             refusal_scale=exc.refusal_scale if isinstance(exc, PrintBudgetError) else 1.0)
     design = info["design"]
     steps = {"obs": [], "actions": [], "logprobs": [], "values": [], "rewards": []}
     terminated = success = held = False

@@ -93,6 +93,9 @@ def load_config(run_dir: Path):
         # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,
         # so the other spaces' folders load as today's configs (a sweep compares them).
         ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
+    cost = env.get("cost") if isinstance(env, dict) else None
+    if isinstance(cost, dict) and "refusal_at_budget" not in cost:
+        cost["refusal_at_budget"] = 1.0  # written before the setting: a refusal cost 1 + the excess
     if isinstance(ppo, dict) and "design_start_in_budget" not in ppo:
         # Written before budgeted designs started inside their budget; without a budget the setting
         # changes nothing, so those folders load as today's configs.

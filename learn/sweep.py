@@ -68,9 +68,12 @@ class SweepError(ValueError):
 
 
 def price_tag(cost: PrintCostConfig) -> str:
-    """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget);
-    "" when the print is free."""
-    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}" if cost.active else ""
+    """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget,
+    then "-r0" if a refusal just over the budget is not a full invalid design); "" when the print is free."""
+    if not cost.active:
+        return ""
+    refusal = f"-r{cost.refusal_at_budget:g}" if cost.refusal_at_budget != 1.0 else ""
+    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}"
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@
 # checkpoint). Then the figures and docs/RESULTS.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-for spec in campaign_core print_budget print_aware print_aware_light campaign_baselines campaign_low_friction \
+for spec in campaign_core print_budget print_budget_soft print_aware print_aware_light campaign_baselines campaign_low_friction \
             campaign_spaces; do
   learn sweep "sweeps/$spec.toml" --out results/campaign "$@"
 done

@@ -110,3 +110,21 @@ def test_training_under_a_budget_starts_inside_it_and_a_budget_no_design_meets_i
     with pytest.raises(ConfigError, match="no primitive design"):
         train(tiny, tmp_path / "tiny", processes=False)
     assert not (tmp_path / "tiny" / "metrics.csv").exists()
+
+
+def test_a_refusal_just_over_the_budget_can_cost_no_more_than_a_failed_episode():
+    """refusal_at_budget = 0: the return of a refused design starts at zero at the budget and falls by
+    one invalid-design return per budget further over; the default (1) starts at a full one."""
+    returns = {}
+    for at_budget in (1.0, 0.0):
+        cost = PrintCostConfig(max_print_min=90.0, refusal_at_budget=at_budget)
+        env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", cost=cost))
+        policy = NetSpec(env.obs_dim, (8,), (8,), 0.3).build()
+        record = run_episode(env, policy, EpisodeJob(np.zeros(3), 0, 0, True))
+        env.close()
+        returns[at_budget] = episode_return(record, -50.0)
+        assert record.design_error is not None and record.over_budget > 0.0
+        assert returns[at_budget] == pytest.approx(-50.0 * (at_budget + record.over_budget))
+    assert returns[1.0] == pytest.approx(returns[0.0] - 50.0)
+    with pytest.raises(ValueError, match="refusal_at_budget"):
+        PrintCostConfig(max_print_min=90.0, refusal_at_budget=-1.0).validate()

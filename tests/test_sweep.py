@@ -96,6 +96,9 @@ def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
     spec = load_spec(tmp_path / "cost.toml")
     assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
     assert spec.cost_config.max_print_min == 90
+    (tmp_path / "soft.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
+                                        'refusal_at_budget = 0\n')
+    assert [c.name for c in load_spec(tmp_path / "soft.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0"]
     (tmp_path / "bad.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
     with pytest.raises(SweepError, match="cost"):
         load_spec(tmp_path / "bad.toml")

@@ -99,7 +99,6 @@ def load_config(run_dir: Path):
     if isinstance(ppo, dict) and "design_start_in_budget" not in ppo:
         # Written before budgeted designs started inside their budget; without a budget the setting
         # changes nothing, so those folders load as today's configs.
-        cost = env.get("cost", {}) if isinstance(env, dict) else {}
         ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
     try:
         return from_jsonable(TrainConfig, data)

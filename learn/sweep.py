@@ -193,16 +193,16 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
                           cost=spec.cost_config, **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
-    has_policy = (run_dir / runs.POLICY_FILE).is_file()
+    eval_path = run_dir / "eval.json"
     # A finished run kept without its policy and checkpoints (results/ holds only the small files)
     # is done as well: training it again would overwrite its results.
-    finished = has_policy or ((run_dir / "eval.json").is_file() and (run_dir / runs.CONFIG_FILE).is_file()
-                              and not runs.list_checkpoints(run_dir) and runs.reached_its_steps(run_dir, cfg))
+    finished = (run_dir / runs.POLICY_FILE).is_file() or (
+        eval_path.is_file() and (run_dir / runs.CONFIG_FILE).is_file()
+        and not runs.list_checkpoints(run_dir) and runs.reached_its_steps(run_dir, cfg))
     if not finished:
         train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
     elif runs.load_config(run_dir) != cfg:
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
-    eval_path = run_dir / "eval.json"
     result = json.loads(eval_path.read_text()) if eval_path.is_file() else None
     if result is None or result.get("episodes") != spec.eval_episodes:
         if not (run_dir / runs.POLICY_FILE).is_file():

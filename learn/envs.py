@@ -225,6 +225,7 @@ class AdaptationEnv(gym.Env):
             "control": gym.spaces.Box(-1.0, 1.0, (7,), dtype=np.float32),
         })
         self._phase_design = True
+        self._budget_min = self.config.cost.max_print_min
         self._design_action = np.zeros(design_dim)
         self.params: Params | None = None
 
@@ -238,7 +239,16 @@ class AdaptationEnv(gym.Env):
         self._phase_design = True
         self._design_action = np.zeros(self.space.dim)
         self._t = 0
+        self._budget_min = self._episode_budget(options)
         return self._design_phase_obs(), {"phase": "design"}
+
+    def _episode_budget(self, options: dict | None) -> float:
+        """This episode's print-time budget: the config's, or `options["max_print_min"]` (training
+        with an annealed budget sets it per episode; 0 means none)."""
+        budget = (options or {}).get("max_print_min", self.config.cost.max_print_min)
+        if isinstance(budget, bool) or not isinstance(budget, (int, float)) or not np.isfinite(budget) or budget < 0:
+            raise ValueError(f"options['max_print_min'] must be a number of minutes >= 0, got {budget!r}")
+        return float(budget)
 
     def step(self, action):
         if self._phase_design:
@@ -269,11 +279,11 @@ class AdaptationEnv(gym.Env):
         """The design step's reward (minus the material weight times the estimated grams) and the
         estimate; a design over the print-time budget is refused (PrintBudgetError)."""
         cost_config = self.config.cost
-        if not cost_config.active:
+        if not (cost_config.active or self._budget_min > 0.0):
             return 0.0, None
         cost = estimate_print_cost(params, self.spec_obj.site.kind)
-        if cost_config.max_print_min > 0.0 and cost.minutes > cost_config.max_print_min:
-            raise PrintBudgetError(cost.minutes, cost_config.max_print_min, cost_config.refusal_at_budget)
+        if self._budget_min > 0.0 and cost.minutes > self._budget_min:
+            raise PrintBudgetError(cost.minutes, self._budget_min, cost_config.refusal_at_budget)
         return -cost_config.material_weight_per_g * cost.grams, cost
 
     def replay_step(self, command: HandCommand):

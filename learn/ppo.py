@@ -46,7 +46,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.objects import load_object
-from learn.print_cost import start_within_budget
+from learn.print_cost import annealed_budget_min, estimate, start_within_budget
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, episode_return
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
@@ -221,11 +221,22 @@ def budget_start(cfg: TrainConfig, start: np.ndarray) -> np.ndarray:
         raise ConfigError(f"--max-print-min {cfg.env.cost.max_print_min:g}: {exc}") from None
 
 
-def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState):
+def anneal_start_min(cfg: TrainConfig, agent: Agent) -> float:
+    """The estimated print time of the design an annealed budget starts from (`agent`'s initial design
+    mean: called before a checkpoint is loaded, so a resumed run anneals as it did); 0 without annealing."""
+    if cfg.env.cost.budget_anneal_steps <= 0:
+        return 0.0
+    if not agent.learns_design:
+        raise ConfigError("an annealed print budget needs a learned design (method ours, a design space)")
+    _, params = design_summary(agent, cfg)
+    return estimate(params, load_object(cfg.env.task).site.kind).minutes
+
+
+def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState, budget_min: float | None):
     generator = torch.Generator().manual_seed(derive_seed(cfg.seed, STREAM_DESIGN, state.iteration))
     design_actions, design_logprobs = agent.sample_designs(cfg.ppo.episodes_per_iter, generator)
     jobs = [EpisodeJob(design_actions[i], derive_seed(cfg.seed, STREAM_ENV, state.episodes + i),
-                       derive_seed(cfg.seed, STREAM_NOISE, state.episodes + i), False)
+                       derive_seed(cfg.seed, STREAM_NOISE, state.episodes + i), False, budget_min)
             for i in range(cfg.ppo.episodes_per_iter)]
     return pool.run(agent.control, jobs), design_actions, design_logprobs
 
@@ -246,8 +257,11 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     probe.close()
     torch.manual_seed(derive_seed(cfg.seed, STREAM_INIT))  # the network initialisation
     agent = Agent(cfg, obs_dim)
-    if not resume and agent.learns_design and cfg.env.cost.max_print_min > 0.0 and cfg.ppo.design_start_in_budget:
+    annealing = cfg.env.cost.budget_anneal_steps > 0
+    if (not resume and agent.learns_design and cfg.env.cost.max_print_min > 0.0 and cfg.ppo.design_start_in_budget
+            and not annealing):  # an annealed budget starts loose around the usual start instead
         agent.start_design_at(budget_start(cfg, agent.design_mean()))
+    start_min = anneal_start_min(cfg, agent)
     optimizer = agent.make_optimizer(cfg.ppo)
     state = TrainState()
     if resume:
@@ -257,7 +271,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
         while state.env_steps < cfg.total_steps:
             t_iter = time.time()
-            records, design_actions, design_logprobs = collect(agent, pool, cfg, state)
+            budget_min = annealed_budget_min(cfg.env.cost, start_min, state.env_steps) if annealing else None
+            records, design_actions, design_logprobs = collect(agent, pool, cfg, state, budget_min)
             batch = make_batch(records, design_actions, design_logprobs, horizon, obs_dim, cfg.ppo)
             rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_MINIBATCH, state.iteration))
             losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng)
@@ -266,7 +281,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             state.env_steps += steps
             state.episodes += len(records)
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
-                              time.time() - t_start)
+                              time.time() - t_start, budget_min)
             state.log(run_dir, row, steps, bar)
             if state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps):
                 runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
@@ -280,7 +295,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
 
 
 def metrics_row(agent: Agent, cfg: TrainConfig, state: TrainState, records: list[EpisodeRecord],
-                losses: dict, sps: float, wall_s: float) -> dict:
+                losses: dict, sps: float, wall_s: float, budget_min: float | None = None) -> dict:
     action, params = design_summary(agent, cfg)
     row = {
         "iteration": state.iteration, "env_steps": state.env_steps, "episodes": state.episodes,
@@ -292,6 +307,7 @@ def metrics_row(agent: Agent, cfg: TrainConfig, state: TrainState, records: list
         **design_columns(params),
         "design/std": agent.design.log_std.exp().mean().item() if agent.learns_design else 0.0,
         "design/refused": int(sum(r.design_error is not None for r in records)),
+        **({} if budget_min is None else {"cost/budget_min": round(budget_min, 3)}),
         "charts/control_std": agent.control.log_std.exp().mean().item(),
     }
     row.update({f"losses/{k}": v for k, v in losses.items()})

@@ -69,6 +69,11 @@ class PrintCostConfig:
     one per budget further over). 1: a full invalid design from the first minute over, far below a
     failed episode, so the design keeps clear of the budget; 0: a design just over scores like a failed
     episode, and success can pull the design up to the budget"""
+    budget_anneal_steps: int = 0
+    """training only: the budget starts loose (ANNEAL_START_FACTOR x the start design's estimate) and
+    tightens linearly to `max_print_min` over this many environment steps (`annealed_budget_min`), so
+    control learns on a part it can handle and follows the design as it shrinks; 0: the budget holds
+    from the first step"""
 
     @property
     def active(self) -> bool:
@@ -81,6 +86,11 @@ class PrintCostConfig:
             raise ValueError(f"max_print_min must be >= 0 (0: no budget), got {self.max_print_min}")
         if not (np.isfinite(self.refusal_at_budget) and self.refusal_at_budget >= 0.0):
             raise ValueError(f"refusal_at_budget must be >= 0, got {self.refusal_at_budget}")
+        if isinstance(self.budget_anneal_steps, bool) or not isinstance(self.budget_anneal_steps, int) \
+                or self.budget_anneal_steps < 0:
+            raise ValueError(f"budget_anneal_steps must be a whole number >= 0, got {self.budget_anneal_steps!r}")
+        if self.budget_anneal_steps and self.max_print_min <= 0.0:
+            raise ValueError("budget_anneal_steps needs a print-time budget (max_print_min > 0)")
 
 
 def features(params: Params, site_kind: str) -> dict[str, float]:
@@ -127,6 +137,23 @@ def _fit_group(samples: list[dict]) -> dict[str, tuple[float, ...]]:
         coef, *_ = np.linalg.lstsq(rows * weights[:, None], y * weights, rcond=None)
         out[target] = tuple(round(float(v), 6) for v in coef)
     return out
+
+
+# An annealed budget starts this much above the start design's estimate: the initial Gaussian's
+# samples (about +-1 std around the start) nearly all fit, and the design may grow a little while
+# control learns.
+ANNEAL_START_FACTOR = 1.5
+
+
+def annealed_budget_min(cost: PrintCostConfig, start_min: float, env_steps: int) -> float:
+    """The print-time budget after `env_steps` of training: from max(ANNEAL_START_FACTOR x
+    `start_min`, the budget) down to `cost.max_print_min`, linearly over `cost.budget_anneal_steps`
+    (the budget itself when there is no annealing)."""
+    if cost.budget_anneal_steps <= 0:
+        return cost.max_print_min
+    loose = max(ANNEAL_START_FACTOR * start_min, cost.max_print_min)
+    left = max(0.0, 1.0 - env_steps / cost.budget_anneal_steps)
+    return cost.max_print_min + (loose - cost.max_print_min) * left
 
 
 # A budgeted design starts this far inside its budget, so that most of the initial Gaussian's

@@ -47,6 +47,7 @@ class EpisodeJob(NamedTuple):
     env_seed: int
     noise_seed: int
     deterministic: bool
+    budget_min: float | None = None  # this episode's print-time budget; None: the env config's
 
 
 class EpisodeRecord(NamedTuple):
@@ -80,7 +81,8 @@ def episode_return(record: EpisodeRecord, invalid_design_return: float, gamma: f
 
 
 def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> EpisodeRecord:
-    obs, _ = env.reset(seed=job.env_seed)
+    obs, _ = env.reset(seed=job.env_seed,
+                       options=None if job.budget_min is None else {"max_print_min": job.budget_min})
     generator = torch.Generator().manual_seed(job.noise_seed)
     try:
         obs, design_reward, _, _, info = env.step({"design": np.asarray(job.design_action, dtype=np.float64)})

@@ -96,6 +96,8 @@ def load_config(run_dir: Path):
     cost = env.get("cost") if isinstance(env, dict) else None
     if isinstance(cost, dict) and "refusal_at_budget" not in cost:
         cost["refusal_at_budget"] = 1.0  # written before the setting: a refusal cost 1 + the excess
+    if isinstance(cost, dict) and "budget_anneal_steps" not in cost:
+        cost["budget_anneal_steps"] = 0  # written before annealed budgets: the budget held throughout
     if isinstance(ppo, dict) and "design_start_in_budget" not in ppo:
         # Written before budgeted designs started inside their budget; without a budget the setting
         # changes nothing, so those folders load as today's configs.

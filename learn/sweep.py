@@ -69,11 +69,13 @@ class SweepError(ValueError):
 
 def price_tag(cost: PrintCostConfig) -> str:
     """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget,
-    then "-r0" if a refusal just over the budget is not a full invalid design); "" when the print is free."""
+    then "-r0" if a refusal just over the budget is not a full invalid design, "-a80000" if the budget
+    anneals over 80000 steps); "" when the print is free."""
     if not cost.active:
         return ""
     refusal = f"-r{cost.refusal_at_budget:g}" if cost.refusal_at_budget != 1.0 else ""
-    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}"
+    anneal = f"-a{cost.budget_anneal_steps}" if cost.budget_anneal_steps else ""
+    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}"
 
 
 @dataclass(frozen=True)

@@ -37,7 +37,7 @@ def library_errors() -> tuple[type[Exception], ...]:
 
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
-               "material_weight", "max_print_min", "refusal_at_budget")
+               "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps")
 
 
 @click.command("train")
@@ -58,6 +58,9 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--refusal-at-budget", type=click.FloatRange(min=0.0),
               help="a design just over --max-print-min returns this many invalid-design returns, plus one "
                    "per budget further over; 0 scores it like a failed episode  [default: 1]")
+@click.option("--budget-anneal-steps", type=click.IntRange(min=0),
+              help="start --max-print-min loose (1.5 x the start design's estimate) and tighten it to its "
+                   "value over this many steps  [default: 0, the budget from the first step]")
 @click.option("--seed", type=int, help="run seed  [default: 0]")
 @click.option("--steps", type=click.IntRange(min=1), help="environment steps  [default: 200000]")
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
@@ -68,7 +71,7 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
 @click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
 def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run,
-                  material_weight, max_print_min, refusal_at_budget):
+                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
@@ -93,7 +96,8 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               cost=PrintCostConfig(material_weight_per_g=material_weight or 0.0,
                                                    max_print_min=max_print_min or 0.0,
                                                    refusal_at_budget=1.0 if refusal_at_budget is None
-                                                   else refusal_at_budget))
+                                                   else refusal_at_budget,
+                                                   budget_anneal_steps=budget_anneal_steps or 0))
             run_dir = out
         final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:

@@ -128,3 +128,48 @@ def test_a_refusal_just_over_the_budget_can_cost_no_more_than_a_failed_episode()
     assert returns[1.0] == pytest.approx(returns[0.0] - 50.0)
     with pytest.raises(ValueError, match="refusal_at_budget"):
         PrintCostConfig(max_print_min=90.0, refusal_at_budget=-1.0).validate()
+
+
+def test_an_annealed_budget_tightens_from_loose_to_the_budget():
+    cost = PrintCostConfig(max_print_min=90.0, refusal_at_budget=0.0, budget_anneal_steps=1000)
+    budgets = [print_cost.annealed_budget_min(cost, 200.0, steps) for steps in (0, 500, 1000, 5000)]
+    assert budgets == pytest.approx([300.0, 195.0, 90.0, 90.0])
+    assert print_cost.annealed_budget_min(cost, 20.0, 0) == 90.0  # never looser than needed, never tighter
+    held = PrintCostConfig(max_print_min=90.0)
+    assert print_cost.annealed_budget_min(held, 200.0, 0) == 90.0
+    for bad in (PrintCostConfig(budget_anneal_steps=1000), PrintCostConfig(max_print_min=90.0, budget_anneal_steps=-1),
+                PrintCostConfig(max_print_min=90.0, budget_anneal_steps=1.5)):
+        with pytest.raises(ValueError, match="budget_anneal_steps"):
+            bad.validate()
+
+
+def test_an_episode_can_carry_its_own_budget():
+    """The annealed budget reaches the design step through the episode (reset options), and a bad
+    one is a clear error."""
+    env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", cost=PrintCostConfig(max_print_min=90.0)))
+    policy = NetSpec(env.obs_dim, (8,), (8,), 0.3).build()
+    held = run_episode(env, policy, EpisodeJob(np.zeros(3), 0, 0, True))
+    loose = run_episode(env, policy, EpisodeJob(np.zeros(3), 0, 0, True, 100_000.0))
+    assert held.design_error is not None and loose.design_error is None and len(loose.rewards) > 0
+    with pytest.raises(ValueError, match="max_print_min"):
+        env.reset(seed=0, options={"max_print_min": float("nan")})
+    env.close()
+
+
+def test_training_with_an_annealed_budget_logs_it_shrinking(tmp_path):
+    cost = PrintCostConfig(max_print_min=90.0, refusal_at_budget=0.0, budget_anneal_steps=400)
+    cfg = tiny_config(task="drawer", design="primitive", steps=600, cost=cost)
+    train(cfg, tmp_path / "anneal", processes=False)
+    with open(tmp_path / "anneal" / "metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    budgets = [float(r["cost/budget_min"]) for r in rows]
+    space = get_design_space("primitive")
+    start_min = print_cost.estimate(space.decode(space.initial_action()).params, "face").minutes
+    assert budgets[0] == pytest.approx(1.5 * start_min, rel=1e-3)  # loose around the usual start
+    # refused episodes take no steps, so an iteration that refuses everything leaves the budget as it is
+    assert np.all(np.diff(budgets) <= 0) and budgets[0] > budgets[-1] == 90.0
+    start = np.asarray(json.loads(rows[0]["design/action"]))
+    assert print_cost.estimate(space.decode(start).params, "face").minutes > 90.0  # not moved inside
+    with pytest.raises(ConfigError, match="learned design"):
+        train(tiny_config(task="drawer", design="primitive", method="random", steps=200, cost=cost),
+              tmp_path / "random", processes=False)

@@ -99,6 +99,10 @@ def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
     (tmp_path / "soft.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
                                         'refusal_at_budget = 0\n')
     assert [c.name for c in load_spec(tmp_path / "soft.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0"]
+    (tmp_path / "anneal.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
+                                          'refusal_at_budget = 0\nbudget_anneal_steps = 80000\n')
+    assert [c.name for c in load_spec(tmp_path / "anneal.toml").cells()] == [
+        "box-panda-primitive-ours-s0-f1-w0-b90-r0-a80000"]
     (tmp_path / "bad.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
     with pytest.raises(SweepError, match="cost"):
         load_spec(tmp_path / "bad.toml")

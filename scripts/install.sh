@@ -8,4 +8,5 @@ if ! command -v admesh >/dev/null || ! command -v prusa-slicer >/dev/null; then
 fi
 # The CPU build of torch from this machine's disk first: a looser requirement pulls a CUDA build.
 python -m pip install -q torch==2.13.0
-python -m pip install -q -e ".[test]"
+# The versions the suite passed with (constraints.txt, scripts/lock_versions.py), not the newest of the day.
+python -m pip install -q -c constraints.txt -e ".[test]"

@@ -88,7 +88,7 @@ def rank_key(run: RunRecord) -> tuple:
 
 def with_design(runs: list[RunRecord], task: str, hand: str) -> list[RunRecord]:
     """The free runs of an environment with a printable design of their own, best first."""
-    return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand) and not r.priced
+    return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand) and not r.cell.cost_tag
                    and r.cell.design != "none" and r.cell.method not in NO_DESIGN_METHODS), key=rank_key)
 
 

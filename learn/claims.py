@@ -113,7 +113,7 @@ class _Groups:
     """Free (unpriced) groups of seeds by their key."""
 
     def __init__(self, groups: dict[GroupKey, list[RunRecord]]):
-        self.groups = {k: v for k, v in groups.items() if not k.price}
+        self.groups = {k: v for k, v in groups.items() if not k.variant}
 
     def get(self, task, hand, design, method="ours", friction=NOMINAL_FRICTION) -> list[RunRecord] | None:
         return self.groups.get(GroupKey(task, hand, design, "ours" if design == "none" else method,

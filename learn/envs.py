@@ -129,6 +129,10 @@ class EnvConfig:
     refuse_unmountable: bool = True
     """refuse, in the design step, a design that `fab export` could not mount or print
     (`learn.mountability`); run folders written before it load with False, as they were trained"""
+    gripper_deadband: float = 0.0
+    """the gripper action's hysteresis: above +band it closes, below -band it opens, in between the
+    gripper keeps its state. 0: the paper's binary command (closes when the action is > 0), which a
+    policy whose gripper mean sits near 0 turns into a close/open flicker"""
 
     def validate(self) -> None:
         load_object(self.task)
@@ -139,6 +143,8 @@ class EnvConfig:
             raise ValueError(f"friction must be in [0, 5], got {self.friction}")
         if self.init_noise_m < 0:
             raise ValueError("init_noise_m must be >= 0")
+        if not (0.0 <= self.gripper_deadband < 1.0):
+            raise ValueError(f"gripper_deadband must be in [0, 1), got {self.gripper_deadband}")
         self.cost.validate()
         self.mass.validate()
 
@@ -286,6 +292,13 @@ class AdaptationEnv(gym.Env):
             raise PrintBudgetError(cost.minutes, self._budget_min, cost_config.refusal_at_budget)
         return -cost_config.material_weight_per_g * cost.grams, cost
 
+    def _gripper_closes(self, action: float, closed: bool) -> bool:
+        """The gripper command for a gripper action in [-1, 1] (`EnvConfig.gripper_deadband`)."""
+        band = self.config.gripper_deadband
+        if band == 0.0:
+            return action > 0.0
+        return True if action > band else False if action < -band else closed
+
     def replay_step(self, command: HandCommand):
         """A control step that re-sends a recorded low-level hand command instead of a policy action
         (the open-loop protocol); returns what `step` returns."""
@@ -305,7 +318,8 @@ class AdaptationEnv(gym.Env):
         a = np.clip(a, -1.0, 1.0)
         state = self.hand.state()
         target_pos = np.clip(state.position_m + a[:3] * MAX_DP_M, WORKSPACE_M[0], WORKSPACE_M[1])
-        self.hand.command(target_pos, self._turned(state.orientation_xyzw, a[3:6] * MAX_DROT_RAD), bool(a[6] > 0.0))
+        self.hand.command(target_pos, self._turned(state.orientation_xyzw, a[3:6] * MAX_DROT_RAD),
+                          self._gripper_closes(float(a[6]), state.gripper_closed))
         self.sim.step(self.config.substeps)
         self._t += 1
         return self._evaluate()

@@ -7,11 +7,11 @@
   Control UP + CMA-ES.
 - `fig5_designs_<space>.png`: a 2 x 3 gallery per design space, the learned design of the first
   seed of method "ours" in each environment, rendered from its `design.json`.
-- `results.md`: one row per group of seeds (environment, design space, method, friction, print
-  price): evaluation success mean +- standard error, final training success, steps to 80 % training
+- `results.md`: one row per group of seeds (environment, design space, method, friction, setting):
+  evaluation success mean +- standard error, final training success, steps to 80 % training
   success, wall time.
-Runs whose design step was priced (`[cost]`, names ending -w<weight>-b<budget>) are in the table, not
-in the figures. A figure whose runs are not in the results is skipped (and said so); curves are
+Variants of the paper's setting (a priced design step, names ending -w<weight>-b<budget>; gripper
+hysteresis, -g<band>) are in the table, not in the figures. A figure whose runs are not in the results is skipped (and said so); curves are
 interpolated on a common step grid up to the shortest run of their group.
 """
 
@@ -68,7 +68,11 @@ def load_curves(results: Path) -> list[RunCurve]:
                 rows = list(csv.DictReader(metrics))
             cell = Cell(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
                         float(row["friction"]), int(row["steps"]))
-            cell = dataclasses.replace(cell, cost_tag=row["run"][len(cell.name) + 1:])
+            # What the run's name adds to its cell's: the variant of the paper's setting (g<band>, the cost tag).
+            suffix = row["run"][len(cell.name) + 1:]
+            deadband = suffix.split("-")[0] if suffix.startswith("g") else ""
+            cell = dataclasses.replace(cell, cost_tag=suffix[len(deadband):].lstrip("-"),
+                                       gripper_deadband=float(deadband[1:]) if deadband else 0.0)
             curves.append(RunCurve(cell, np.array([float(r["env_steps"]) for r in rows]),
                                    np.array([float(r["charts/success_rate"]) for r in rows]), run_dir,
                                    row))
@@ -77,7 +81,7 @@ def load_curves(results: Path) -> list[RunCurve]:
 
 def _free(curves: list[RunCurve]) -> list[RunCurve]:
     """The runs whose design step did not pay for the print (the paper's setting)."""
-    return [c for c in curves if not c.cell.cost_tag]
+    return [c for c in curves if not c.cell.variant]
 
 
 def _mean_se(values: list[float]) -> str:
@@ -91,8 +95,8 @@ def results_table(curves: list[RunCurve]) -> str:
     """Markdown: one row per group of seeds (see the module docstring)."""
     groups: dict[tuple, list[RunCurve]] = defaultdict(list)
     for c in curves:
-        groups[(c.cell.task, c.cell.hand, c.cell.design, c.cell.method, c.cell.friction, c.cell.cost_tag)].append(c)
-    lines = ["| environment | design | method | friction | price | seeds | eval success | final train success "
+        groups[(c.cell.task, c.cell.hand, c.cell.design, c.cell.method, c.cell.friction, c.cell.variant)].append(c)
+    lines = ["| environment | design | method | friction | setting | seeds | eval success | final train success "
              "| steps to 80 % (median of those reaching it) | wall min |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for (task, hand, design, method, friction, tag), members in sorted(groups.items()):

@@ -52,9 +52,10 @@ class RunRecord:
         return self.run_dir.name
 
     @property
-    def priced(self) -> bool:
-        """The design step paid for the print (`[cost]`): a print-aware run, not the paper's setting."""
-        return bool(self.cell.cost_tag)
+    def variant(self) -> bool:
+        """Not the paper's setting: the design step paid for the print (`[cost]`) or the gripper has
+        hysteresis (`gripper_deadband`)."""
+        return bool(self.cell.variant)
 
     @property
     def final_success(self) -> float:
@@ -113,7 +114,7 @@ def read_run(run_dir: Path) -> RunRecord:
         env = config["env"]
         cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
                     float(env["friction"]), int(config["total_steps"]),
-                    price_tag(PrintCostConfig(**env.get("cost", {}))))
+                    price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)))
         steps = np.array([float(r["env_steps"]) for r in rows])
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
@@ -135,7 +136,7 @@ class GroupKey:
     design: str
     method: str
     friction: float
-    price: str  # the cost tag, "" for a free design step
+    variant: str  # `Cell.variant`, "" for the paper's setting
 
     @property
     def env(self) -> str:
@@ -144,7 +145,7 @@ class GroupKey:
 
 def key_of(record: RunRecord) -> GroupKey:
     c = record.cell
-    return GroupKey(c.task, c.hand, c.design, c.method, c.friction, c.cost_tag)
+    return GroupKey(c.task, c.hand, c.design, c.method, c.friction, c.variant)
 
 
 def group_runs(records) -> dict[GroupKey, list[RunRecord]]:

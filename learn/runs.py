@@ -83,6 +83,8 @@ def load_config(run_dir: Path):
     env = data.get("env")
     if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
         env["mass"] = to_jsonable(SOLID)
+    if isinstance(env, dict) and "gripper_deadband" not in env:
+        env["gripper_deadband"] = 0.0  # written before the setting: the binary gripper command
     if isinstance(env, dict) and "refuse_unmountable" not in env:
         # Written before the design step checked mounts: the check can only refuse a hull (mesh spaces),
         # so the other spaces' folders load as today's configs (a sweep compares them, and their

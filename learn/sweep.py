@@ -13,6 +13,7 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     steps = 160000                 # environment steps per run
     eval_episodes = 50
     preset = "default"
+    gripper_deadband = 0.5         # optional: EnvConfig.gripper_deadband; run names then gain -g0.5
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
     [cost]                         # optional: the print's price in the design step (PrintCostConfig),
@@ -56,7 +57,7 @@ from learn.print_cost import PrintCostConfig
 from learn.train_config import METHODS
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
-             "preset", "steps_per_env", "ppo", "cost"}
+             "preset", "steps_per_env", "ppo", "cost", "gripper_deadband"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
@@ -90,11 +91,19 @@ class Cell:
     friction: float
     steps: int
     cost_tag: str = ""
+    gripper_deadband: float = 0.0
 
     @property
     def name(self) -> str:
         name = f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
-        return f"{name}-{self.cost_tag}" if self.cost_tag else name
+        return f"{name}-{self.variant}" if self.variant else name
+
+    @property
+    def variant(self) -> str:
+        """How the run departs from the paper's setting: "g<band>" for gripper hysteresis, then the
+        cost tag ("w0-b90-r0"); "" for none."""
+        deadband = f"g{self.gripper_deadband:g}" if self.gripper_deadband else ""
+        return "-".join(t for t in (deadband, self.cost_tag) if t)
 
 
 @dataclass(frozen=True)
@@ -110,6 +119,7 @@ class SweepSpec:
     eval_episodes: int = 50
     preset: str = "default"
     steps_per_env: dict = field(default_factory=dict)
+    gripper_deadband: float = 0.0
     ppo: dict = field(default_factory=dict)
     cost: dict = field(default_factory=dict)
 
@@ -134,7 +144,7 @@ class SweepSpec:
             for design in self.designs_of(task):
                 if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
                     out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
-                                    float(friction), steps, self.cost_tag))
+                                    float(friction), steps, self.cost_tag, float(self.gripper_deadband)))
         return out
 
     def waves(self) -> list[list[Cell]]:
@@ -175,6 +185,8 @@ def load_spec(path: Path) -> SweepSpec:
         spec.cost_config.validate()
     except (TypeError, ValueError) as exc:
         raise SweepError(f"{path}: the [cost] table: {exc}") from None
+    if not (isinstance(spec.gripper_deadband, (int, float)) and 0.0 <= spec.gripper_deadband < 1.0):
+        raise SweepError(f"{path}: gripper_deadband must be in [0, 1), got {spec.gripper_deadband!r}")
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -192,7 +204,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
                           preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
-                          cost=spec.cost_config, **spec.ppo)
+                          cost=spec.cost_config, gripper_deadband=cell.gripper_deadband, **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     eval_path = run_dir / "eval.json"

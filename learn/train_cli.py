@@ -37,7 +37,8 @@ def library_errors() -> tuple[type[Exception], ...]:
 
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
-               "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps")
+               "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps",
+               "gripper_deadband")
 
 
 @click.command("train")
@@ -70,8 +71,10 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
 @click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
+@click.option("--gripper-deadband", type=click.FloatRange(0.0, 1.0, max_open=True),
+              help="gripper hysteresis: close above +B, open below -B, keep the state between  [default: 0]")
 def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run,
-                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps):
+                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
@@ -92,6 +95,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               seed=0 if seed is None else seed, steps=steps or 200_000,
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
+                              gripper_deadband=gripper_deadband or 0.0,
                               cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
                               cost=PrintCostConfig(material_weight_per_g=material_weight or 0.0,
                                                    max_print_min=max_print_min or 0.0,

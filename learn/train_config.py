@@ -146,12 +146,12 @@ def validate_env_config(config: EnvConfig) -> None:
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
                 friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,
-                **ppo_overrides) -> TrainConfig:
+                gripper_deadband: float = 0.0, **ppo_overrides) -> TrainConfig:
     if preset not in PRESETS:
         raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
     ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
     env = EnvConfig(task=task, hand=hand, design_space=design, friction=friction,
-                    cost=PrintCostConfig() if cost is None else cost)
+                    cost=PrintCostConfig() if cost is None else cost, gripper_deadband=gripper_deadband)
     cfg = TrainConfig(env=env,
                       method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
                       cmaes=CmaesConfig() if cmaes is None else cmaes)

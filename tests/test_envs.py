@@ -196,3 +196,25 @@ def test_the_design_step_refuses_a_hull_wider_than_the_box_lid():
     old.reset(seed=0)
     old.step({"design": np.ones(37)})  # run folders written before the check train as they did
     old.close()
+
+
+@pytest.mark.parametrize("hand", HANDS)
+def test_the_gripper_deadband_keeps_the_gripper_between_its_thresholds(hand):
+    """With hysteresis a gripper action inside +-band leaves the gripper as it is; without it (the
+    paper's command) the sign decides at every step."""
+    def closed_after(gripper_actions, band):
+        env = AdaptationEnv(EnvConfig(task="bucket", hand=hand, design_space="primitive", gripper_deadband=band))
+        env.reset(seed=0)
+        env.step({"design": np.zeros(3)})
+        states = []
+        for g in gripper_actions:
+            obs, *_ = env.step({"control": np.array([0, 0, 0, 0, 0, 0, g])})
+            states.append(bool(obs[env.obs_layout.slices()["gripper_closed"]][0] > 0.5))
+        env.close()
+        return states
+
+    actions = [0.8, 0.2, -0.2, 0.3, -0.8, -0.2, 0.4]
+    assert closed_after(actions, 0.5) == [True, True, True, True, False, False, False]
+    assert closed_after(actions, 0.0) == [True, True, False, True, False, False, True]
+    with pytest.raises(ValueError, match="gripper_deadband"):
+        EnvConfig(gripper_deadband=1.0).validate()

@@ -50,7 +50,7 @@ def test_report_verdicts_follow_the_numbers(results):
     assert verdicts["Meshes are worst"] == "not yet run"
     assert "1 of 17 comparisons run, 3 seed(s) per side: 1 agree" in text
     assert "| `tiny.toml` | 8 | 6 | 1 | 1 |" in text  # seeds 0-2 finished, seed 3's ours training, its random not
-    priced = text.split("## Print-aware runs")[1]
+    priced = text.split("## Variants of the paper's setting")[1]
     assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced
     assert (results / "docs" / "fig3_success.png").is_file() and "![fig3_success](fig3_success.png)" in text
     assert "skipped fig4_low_friction.png" in done.stdout and "not drawn, none of its runs" in text

@@ -186,3 +186,15 @@ def test_stopping_a_sweep_stops_its_runs(tmp_path):
     while any(_alive(pid) for pid in below) and time.time() < deadline:
         time.sleep(0.5)
     assert not [pid for pid in below if _alive(pid)], "training processes outlived the sweep"
+
+
+def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
+    from learn.sweep import load_spec
+
+    (tmp_path / "g.toml").write_text('name = "g"\ntasks = ["bucket"]\nhands = ["barrett"]\ngripper_deadband = 0.5\n'
+                                     '[cost]\nmax_print_min = 90\n')
+    (cell,) = load_spec(tmp_path / "g.toml").cells()
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-w0-b90" and cell.variant == "g0.5-w0-b90"
+    (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["bucket"]\ngripper_deadband = 1.5\n')
+    with pytest.raises(SweepError, match="gripper_deadband"):
+        load_spec(tmp_path / "bad.toml")

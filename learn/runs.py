@@ -201,6 +201,11 @@ def load_policy(run_dir: Path, agent) -> None:
     path = Path(run_dir) / POLICY_FILE
     if not path.is_file():
         raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with --resume {run_dir}")
+    load_weights(path, agent)
+
+
+def load_weights(path: Path, agent) -> None:
+    """The agent's weights (design Gaussian included) from a policy or checkpoint file."""
     try:
         agent.load_state_dict(_load_torch(path, "agent")["agent"])
     except RuntimeError as exc:  # weights of another network shape

@@ -122,7 +122,10 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
               help="the mesh's frame relative to the attach link, {xyz_m, rpy_rad} or a design.json "
                    "[default: the object's attachment frame]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="worker processes [default: the run's]")
-def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
+@click.option("--checkpoints", is_flag=True,
+              help="evaluate every checkpoint (its design mean and policy) instead of the final policy; "
+                   "writes eval_curve.json and eval_curve.png")
+def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
     """Success rate and mean return of the deterministic policy with the learned design."""
     from learn.evaluate import evaluate
     from learn.mesh_file import load_frame
@@ -130,6 +133,20 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs):
     errors = library_errors()
     if frame_json is not None and mesh is None:
         raise click.UsageError("--frame-json only applies with --mesh")
+    if checkpoints:
+        if mesh is not None:
+            raise click.UsageError("--checkpoints evaluates the learned designs; it takes no --mesh")
+        from learn.eval_curve import evaluate_checkpoints
+
+        def report(point):
+            click.echo(f"{point['env_steps']:>8} steps: success {point['success_rate']:.2f}, "
+                       f"mean return {point['mean_return']:.1f}")
+        try:
+            evaluate_checkpoints(run_dir, episodes, num_envs=num_envs, report=report)
+        except errors as exc:
+            raise click.ClickException(str(exc)) from None
+        click.echo(f"{run_dir / 'eval_curve.json'}, {run_dir / 'eval_curve.png'}")
+        return
     try:
         frame = load_frame(frame_json) if frame_json is not None else None
         result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs)

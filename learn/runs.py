@@ -142,6 +142,23 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
         raise RunError(f"cannot write the run folder {run_dir}: {exc}") from None
 
 
+def is_finished(run_dir: Path, cfg) -> bool:
+    """Has the run in `run_dir` (of `cfg`) finished: its final policy is there, or it was kept without
+    policy and checkpoints (results/ holds only the small files) evaluated and at its steps?"""
+    run_dir = Path(run_dir)
+    return (run_dir / POLICY_FILE).is_file() or (
+        (run_dir / "eval.json").is_file() and (run_dir / CONFIG_FILE).is_file()
+        and not list_checkpoints(run_dir) and reached_its_steps(run_dir, cfg))
+
+
+def folder_is_finished(run_dir: Path) -> bool:
+    """`is_finished` with the folder's own config (False without a readable one)."""
+    try:
+        return is_finished(run_dir, load_config(run_dir))
+    except RunError:
+        return False
+
+
 def reached_its_steps(run_dir: Path, cfg) -> bool:
     """Has the run in `run_dir` logged `cfg.total_steps`? (A finished run whose checkpoints and policy
     were not kept, as in results/, still has its metrics.)"""

@@ -208,12 +208,9 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     eval_path = run_dir / "eval.json"
-    # A finished run kept without its policy and checkpoints (results/ holds only the small files)
-    # is done as well: training it again would overwrite its results.
-    finished = (run_dir / runs.POLICY_FILE).is_file() or (
-        eval_path.is_file() and (run_dir / runs.CONFIG_FILE).is_file()
-        and not runs.list_checkpoints(run_dir) and runs.reached_its_steps(run_dir, cfg))
-    if not finished:
+    # A finished run kept without its policy and checkpoints is done as well: training it again would
+    # overwrite its results.
+    if not runs.is_finished(run_dir, cfg):
         train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
     elif runs.load_config(run_dir) != cfg:
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
@@ -281,7 +278,7 @@ def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
     for cell in spec.cells():
         run_dir = out / "runs" / cell.name
         eval_path = run_dir / "eval.json"
-        if (run_dir / runs.POLICY_FILE).is_file() and eval_path.is_file():
+        if runs.folder_is_finished(run_dir) and eval_path.is_file():
             result = json.loads(eval_path.read_text())
             if result.get("episodes") == spec.eval_episodes:
                 rows.append(summary_row(cell, run_dir, result))

@@ -167,6 +167,7 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
 @click.option("--summary-only", is_flag=True, help="rebuild summary.csv from the finished runs, train nothing")
 def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_only):
     """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
+    from learn import runs
     from learn.sweep import SweepError, load_spec, run_sweep, summarize_sweep
 
     # `kill` (SIGTERM) stops a sweep as Ctrl-C does: its runs stop too and resume next time.
@@ -177,8 +178,7 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_onl
         if list_only:
             for cell in spec.cells():
                 run_dir = out / "runs" / cell.name
-                state = "done" if (run_dir / "policy.pt").is_file() else (
-                    "started" if run_dir.is_dir() else "to do")
+                state = "done" if runs.folder_is_finished(run_dir) else ("started" if run_dir.is_dir() else "to do")
                 click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
             return
         if summary_only:

@@ -68,6 +68,11 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     assert done.returncode == 0, done.stderr
     assert (ours / "metrics.csv").read_text() == metrics_text and not (ours / "policy.pt").exists()
     assert list(csv.DictReader((out / "summary.csv").open())) == rows
+    (out / "summary.csv").unlink()
+    done = sweep("tiny.toml", "--summary-only", cwd=tmp_path)  # kept runs are in the summary too
+    assert done.returncode == 0 and list(csv.DictReader((out / "summary.csv").open())) == rows
+    listed = sweep("tiny.toml", "--list", cwd=tmp_path)
+    assert listed.returncode == 0 and all(line.endswith("done") for line in listed.stdout.splitlines()), listed.stdout
 
 
 def test_grid_order_per_task_designs_and_waves(tmp_path):

@@ -30,6 +30,36 @@ class DemoResult:
     steps: int
     episode_return: float
     final_state: float
+    observations: np.ndarray  # (steps, obs_dim) the observation before each control action
+    actions: np.ndarray  # (steps, 7) the script's action there (before any execution noise)
+    rewards: np.ndarray  # (steps,)
+
+
+class _Episode:
+    """Steps the environment with the script's actions, optionally executed with Gaussian noise on the
+    arm (never on the gripper: a flicker of the binary command is not an error the script recovers
+    from), and keeps (observation, script action, reward) of every control step."""
+
+    def __init__(self, env: AdaptationEnv, obs: np.ndarray, noise_std: float, rng: np.random.Generator):
+        self.env, self.obs, self.noise_std, self.rng = env, obs, noise_std, rng
+        self.observations, self.actions, self.rewards = [], [], []
+        self.info: dict = {}
+        self.done = False
+
+    def step(self, action: np.ndarray) -> None:
+        executed = action.copy()
+        if self.noise_std > 0.0:
+            executed[:6] = np.clip(executed[:6] + self.noise_std * self.rng.standard_normal(6), -1.0, 1.0)
+        self.observations.append(self.obs)
+        self.actions.append(action)
+        self.obs, reward, terminated, truncated, self.info = self.env.step({"control": executed})
+        self.rewards.append(reward)
+        self.done = terminated or truncated
+
+    def result(self) -> DemoResult:
+        return DemoResult(bool(self.info["success"]), len(self.rewards), float(np.sum(self.rewards)),
+                          self.info["task_state"], np.asarray(self.observations, np.float32),
+                          np.asarray(self.actions, np.float32), np.asarray(self.rewards, np.float32))
 
 
 def grasp_offset_m(params: Params, site_kind: str) -> float:
@@ -56,32 +86,31 @@ def action_toward(env: AdaptationEnv, position_m, rotation: Rotation | None, clo
     return np.clip(np.concatenate([dp, drot, [1.0 if close else -1.0]]), -1.0, 1.0)
 
 
-def run_demo(env: AdaptationEnv, design_action, seed: int = 0) -> DemoResult:
-    """Run one scripted episode with the given design action."""
+def run_demo(env: AdaptationEnv, design_action, seed: int = 0, noise_std: float = 0.0,
+             noise_seed: int = 0) -> DemoResult:
+    """Run one scripted episode with the given design action; `noise_std` > 0 executes the script's
+    arm actions with that much Gaussian noise (`learn.demo_start` clones such episodes)."""
     env.reset(seed=seed)
-    _, _, _, _, info = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
-                                 else np.zeros(1)})
+    obs, _, _, _, _ = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
+                                else np.zeros(1)})
+    episode = _Episode(env, obs, noise_std, np.random.default_rng(noise_seed))
     site = env.site_pose()
     normal, origin = site[:3, 2], site[:3, 3]
     grasp = origin + normal * grasp_offset_m(env.params, env.spec_obj.site.kind)
     start_rot = Rotation.from_quat(env.hand.state().orientation_xyzw)
     approach = start_rot.as_matrix()[:, 2]
     plan = [(grasp - approach * 0.10, False, 8), (grasp, False, 6), (grasp, True, 3)]
-    total, steps = 0.0, 0
     for target, close, n in plan:
         for _ in range(n):
-            _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, start_rot, close)})
-            total, steps = total + reward, steps + 1
-            if terminated or truncated:
-                return DemoResult(bool(info["success"]), steps, total, info["task_state"])
+            episode.step(action_toward(env, target, start_rot, close))
+            if episode.done:
+                return episode.result()
     motion = TASK_MOTIONS[env.config.task]
     grasped_at_rad = env.joint_angle(env.first_moving_joint)
-    while True:
+    while not episode.done:
         target, rotation = motion(env, start_rot, grasped_at_rad)
-        _, reward, terminated, truncated, info = env.step({"control": action_toward(env, target, rotation, True)})
-        total, steps = total + reward, steps + 1
-        if terminated or truncated:
-            return DemoResult(bool(info["success"]), steps, total, info["task_state"])
+        episode.step(action_toward(env, target, rotation, True))
+    return episode.result()
 
 
 def _pull_drawer(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):

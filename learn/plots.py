@@ -69,15 +69,19 @@ def load_curves(results: Path) -> list[RunCurve]:
                 rows = list(csv.DictReader(metrics))
             cell = Cell(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
                         float(row["friction"]), int(row["steps"]))
-            # What the run's name adds to its cell's: the variant of the paper's setting (g<band>, the cost tag).
-            suffix = row["run"][len(cell.name) + 1:]
-            deadband = suffix.split("-")[0] if suffix.startswith("g") else ""
-            cell = dataclasses.replace(cell, cost_tag=suffix[len(deadband):].lstrip("-"),
-                                       gripper_deadband=float(deadband[1:]) if deadband else 0.0)
+            cell = variant_cell(cell, row["run"][len(cell.name) + 1:])
             curves.append(RunCurve(cell, np.array([float(r["env_steps"]) for r in rows]),
                                    np.array([float(r["charts/success_rate"]) for r in rows]), run_dir,
                                    row))
     return curves
+
+
+def variant_cell(cell: Cell, suffix: str) -> Cell:
+    """`cell` with the variant its run name adds (`Cell.variant`: g<band>, d<demos>, then the cost tag)."""
+    tokens = suffix.split("-") if suffix else []
+    deadband = float(tokens.pop(0)[1:]) if tokens and tokens[0].startswith("g") else 0.0
+    demos = int(tokens.pop(0)[1:]) if tokens and tokens[0].startswith("d") else 0
+    return dataclasses.replace(cell, cost_tag="-".join(tokens), gripper_deadband=deadband, demo_episodes=demos)
 
 
 def _free(curves: list[RunCurve]) -> list[RunCurve]:

@@ -15,6 +15,9 @@ Episodes end at the 40-step limit; the observation carries t / 5 s, so the limit
 MDP and the value after the last step is 0 (no bootstrap). Rewards are multiplied by
 `reward_scale` for the values and advantages; reported returns are unscaled.
 
+With `cfg.demo` the control actor (and critic) start as a clone of scripted demonstrations
+(`learn.demo_start`); their steps count as training steps.
+
 Methods (paper IV-B): "ours" learns the design; "random" draws one design uniformly from the
 design space (from the run seed) and keeps it; design space "none" has no design policy at all.
 
@@ -29,6 +32,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import logging
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -40,6 +44,7 @@ from torch import nn
 
 from learn import runs
 from learn.agent import Agent
+from learn.demo_start import seed_from_demonstrations
 from learn.design_file import write_design
 from learn.design_params import Params
 from learn.design_spaces import get_design_space
@@ -251,7 +256,6 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     cfg.validate()
     torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
     run_dir = Path(run_dir)
-    runs.prepare_run_dir(run_dir, cfg, resume)
     probe = AdaptationEnv(cfg.env)
     obs_dim, horizon = probe.obs_dim, cfg.env.control_steps
     probe.close()
@@ -261,9 +265,18 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     if (not resume and agent.learns_design and cfg.env.cost.max_print_min > 0.0 and cfg.ppo.design_start_in_budget
             and not annealing):  # an annealed budget starts loose around the usual start instead
         agent.start_design_at(budget_start(cfg, agent.design_mean()))
+    state = TrainState()
+    if cfg.demo.active and not resume:
+        if progress:
+            print(f"recording {cfg.demo.episodes} scripted demonstrations to clone ...", file=sys.stderr)
+        demos = seed_from_demonstrations(cfg, agent)
+        if progress:
+            print(f"control actor cloned from {demos.episodes} demonstrations ({demos.successes} successful, "
+                  f"{demos.steps} steps)", file=sys.stderr)
+        state.env_steps = demos.steps  # the robot took them: they count
+    runs.prepare_run_dir(run_dir, cfg, resume)  # after the demonstrations: a run they cannot start leaves no folder
     start_min = anneal_start_min(cfg, agent)
     optimizer = agent.make_optimizer(cfg.ppo)
-    state = TrainState()
     if resume:
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
     bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)

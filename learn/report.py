@@ -10,7 +10,8 @@ so the folder matches the document) and `RESULTS.md`:
 - the figures;
 - per environment (task x hand), the free runs grouped over seeds: evaluation success, final
   training success (mean +- standard error over seeds), steps to 80 % training success;
-- the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>)
+- the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
+  a control actor cloned from n demonstrations, -d<n>)
   in their own table, beside their counterparts in the paper's setting: not part of its comparison.
 Every run is read from its run folder (`learn.results_data`). The document has no date or absolute
 path, so regenerating it from the same runs changes nothing.
@@ -222,10 +223,11 @@ def _environments_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
 
 def _variants_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
     variants = {k: m for k, m in groups.items() if k.variant}
-    lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis)\n",
+    lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis, demonstrations)\n",
              "The design step paid for the print (`[cost]` of the spec: w<reward per gram>-b<print-minute budget>, "
              "-r<refusal at the budget>, -a<steps the budget anneals over>; issue 10), or the gripper action had "
-             "hysteresis (g<deadband>; issue 8). Not part of the paper's comparison above.\n"]
+             "hysteresis (g<deadband>; issue 8), or the control actor started as a clone of n scripted "
+             "demonstrations (d<n>, `learn.demo_start`; issue 8). Not part of the paper's comparison above.\n"]
     if not variants:
         return "\n".join(lines + ["None finished yet.\n"])
     lines += ["| environment | design | method | setting | seeds | eval success | final train success | steps to 80 % "

@@ -53,8 +53,8 @@ class RunRecord:
 
     @property
     def variant(self) -> bool:
-        """Not the paper's setting: the design step paid for the print (`[cost]`) or the gripper has
-        hysteresis (`gripper_deadband`)."""
+        """Not the paper's setting: the design step paid for the print (`[cost]`), the gripper has
+        hysteresis (`gripper_deadband`) or control started from demonstrations (`demo_episodes`)."""
         return bool(self.cell.variant)
 
     @property
@@ -114,7 +114,8 @@ def read_run(run_dir: Path) -> RunRecord:
         env = config["env"]
         cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
                     float(env["friction"]), int(config["total_steps"]),
-                    price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)))
+                    price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)),
+                    int(config.get("demo", {}).get("episodes", 0)))
         steps = np.array([float(r["env_steps"]) for r in rows])
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])

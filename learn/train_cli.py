@@ -38,7 +38,7 @@ def library_errors() -> tuple[type[Exception], ...]:
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
                "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps",
-               "gripper_deadband")
+               "gripper_deadband", "demo_episodes")
 
 
 @click.command("train")
@@ -73,13 +73,17 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
 @click.option("--gripper-deadband", type=click.FloatRange(0.0, 1.0, max_open=True),
               help="gripper hysteresis: close above +B, open below -B, keep the state between  [default: 0]")
+@click.option("--demo-episodes", type=click.IntRange(min=0),
+              help="start the control actor as a clone of this many scripted demonstrations (executed with "
+                   "noise, learn.demo_start); they count as training steps  [default: 0, a random actor]")
 def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run,
-                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband):
+                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband,
+                  demo_episodes):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
     from learn.print_cost import PrintCostConfig
-    from learn.train_config import CmaesConfig, make_config
+    from learn.train_config import CmaesConfig, DemoStartConfig, make_config
 
     errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
@@ -96,6 +100,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
                               gripper_deadband=gripper_deadband or 0.0,
+                              demo=DemoStartConfig(episodes=demo_episodes or 0),
                               cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
                               cost=PrintCostConfig(material_weight_per_g=material_weight or 0.0,
                                                    max_print_min=max_print_min or 0.0,

@@ -101,6 +101,34 @@ class CmaesConfig:
 
 
 @dataclass(frozen=True)
+class DemoStartConfig:
+    """A control actor cloned from scripted demonstrations before PPO starts (`learn.demo_start`).
+
+    The demonstrations (`learn.demos`) execute their arm actions with Gaussian noise and record the
+    script's clean action at every state they reach, so the clone has seen how the script recovers
+    from the errors its own actions will make (DART, Laskey et al. 2017). Barrett bucket, deterministic
+    episodes of the clone alone: 24 clean demonstrations 1 success in 10; 48 with noise 0.3, 12 in 20;
+    48 with noise 0.6 (only 6 of them successful themselves), 18 in 20."""
+
+    episodes: int = 0
+    """scripted demonstrations to clone from (0: PPO starts from a random control actor)"""
+    noise: float = 0.6
+    """standard deviation of the noise on the demonstrations' executed arm actions (normalised units)"""
+    epochs: int = 400
+    """passes of the cloning regression over the demonstrations"""
+
+    @property
+    def active(self) -> bool:
+        return self.episodes > 0
+
+    def validate(self) -> None:
+        if isinstance(self.episodes, bool) or not isinstance(self.episodes, int) or self.episodes < 0:
+            raise ConfigError(f"demonstration episodes must be a whole number >= 0, got {self.episodes!r}")
+        if not (0.0 <= self.noise <= 1.0) or self.epochs < 1:
+            raise ConfigError(f"demonstration noise must be in [0, 1] and epochs >= 1, got {self.noise}, {self.epochs}")
+
+
+@dataclass(frozen=True)
 class TrainConfig:
     """Everything that defines a run; `config.json` of the run folder."""
 
@@ -116,6 +144,8 @@ class TrainConfig:
     ppo: PPOConfig = field(default_factory=PPOConfig)
     cmaes: CmaesConfig = field(default_factory=CmaesConfig)
     """method "cmaes" only"""
+    demo: DemoStartConfig = field(default_factory=DemoStartConfig)
+    """methods trained by PPO with a fixed or learned design: a demonstration-seeded control actor"""
 
     def validate(self) -> None:
         """Raises ConfigError (or the DesignError / ObjectError / HandError of an unknown name)."""
@@ -128,6 +158,10 @@ class TrainConfig:
             raise ConfigError("method up-cmaes needs the Control UP run (--up-run), and only it takes one")
         if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
             raise ConfigError("total_steps, num_envs and episodes_per_iter must be positive")
+        self.demo.validate()
+        if self.demo.active and (self.method not in ("ours", "random") or self.env.design_space == "none"):
+            raise ConfigError("a demonstration-seeded start needs an adaptation and method ours or random "
+                              "(the script holds the adaptation; other methods draw or search their designs)")
 
 
 def validate_env_config(config: EnvConfig) -> None:
@@ -146,7 +180,8 @@ def validate_env_config(config: EnvConfig) -> None:
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
                 friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,
-                gripper_deadband: float = 0.0, **ppo_overrides) -> TrainConfig:
+                gripper_deadband: float = 0.0, demo: DemoStartConfig | None = None,
+                **ppo_overrides) -> TrainConfig:
     if preset not in PRESETS:
         raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
     ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
@@ -154,6 +189,7 @@ def make_config(task: str, hand: str, design: str, method: str = "ours", seed: i
                     cost=PrintCostConfig() if cost is None else cost, gripper_deadband=gripper_deadband)
     cfg = TrainConfig(env=env,
                       method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
-                      cmaes=CmaesConfig() if cmaes is None else cmaes)
+                      cmaes=CmaesConfig() if cmaes is None else cmaes,
+                      demo=DemoStartConfig() if demo is None else demo)
     cfg.validate()
     return cfg

@@ -187,6 +187,9 @@ def test_cli_refuses_bad_input_and_overwrites_nothing(tiny_run, tmp_path):  # no
     result = cli("train", "--task", "drawer", "--design", "primitive", "--out", str(run_dir), cwd=tmp_path)
     assert result.returncode == 1 and "different run" in result.stderr and "Traceback" not in result.stderr
     assert {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()} == before
+    result = cli("train", "--design", "none", "--demo-episodes", "4", "--out", str(tmp_path / "x"), cwd=tmp_path)
+    assert result.returncode == 1 and "demonstration-seeded start needs an adaptation" in result.stderr
+    assert "Traceback" not in result.stderr and not (tmp_path / "x").exists()
 
 
 def test_resume_needs_a_checkpoint(tmp_path):

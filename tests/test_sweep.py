@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import csv
 import os
 import signal
@@ -202,4 +203,19 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
     assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-w0-b90" and cell.variant == "g0.5-w0-b90"
     (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["bucket"]\ngripper_deadband = 1.5\n')
     with pytest.raises(SweepError, match="gripper_deadband"):
+        load_spec(tmp_path / "bad.toml")
+
+
+def test_a_demonstration_spec_names_its_runs_apart_and_plots_read_the_name_back(tmp_path):
+    from learn.plots import variant_cell
+    from learn.sweep import load_spec
+
+    (tmp_path / "d.toml").write_text('name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\ndemo_episodes = 48\n'
+                                     'gripper_deadband = 0.5\n[cost]\nmax_print_min = 90\n')
+    (cell,) = load_spec(tmp_path / "d.toml").cells()
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48-w0-b90" and cell.variant == "g0.5-d48-w0-b90"
+    plain = dataclasses.replace(cell, cost_tag="", gripper_deadband=0.0, demo_episodes=0)
+    assert variant_cell(plain, cell.variant) == cell
+    (tmp_path / "bad.toml").write_text('name = "d"\ntasks = ["bucket"]\ndemo_episodes = -1\n')
+    with pytest.raises(SweepError, match="demo_episodes"):
         load_spec(tmp_path / "bad.toml")

@@ -1,0 +1,91 @@
+"""The demonstration-seeded start (learn.demo_start): noisy scripted episodes, cloned into the actor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from _ppo_support import deterministic_metrics, tiny_config
+
+from learn import demo_start
+from learn.agent import Agent
+from learn.demo_start import clone, record_demonstrations
+from learn.demos import DEMO_DESIGNS, DemoResult, run_demo
+from learn.design_spaces import get_design_space
+from learn.envs import AdaptationEnv
+from learn.ppo import train
+from learn.train_config import ConfigError, DemoStartConfig
+
+
+def _config(episodes=2, noise=0.3, **kw):
+    return tiny_config("drawer", "panda", "primitive", demo=DemoStartConfig(episodes=episodes, noise=noise,
+                                                                            epochs=30), **kw)
+
+
+def _drawer_action():
+    space, params = DEMO_DESIGNS["drawer"]
+    return get_design_space(space).encode(params)
+
+
+def test_a_demonstration_records_every_control_step_and_its_clean_action():
+    env = AdaptationEnv(_config().env)
+    clean = run_demo(env, _drawer_action(), seed=3)
+    noisy = run_demo(env, _drawer_action(), seed=3, noise_std=0.5, noise_seed=1)
+    env.close()
+    for result in (clean, noisy):
+        assert result.observations.shape == (result.steps, env.obs_dim)
+        assert result.actions.shape == (result.steps, 7) and result.rewards.shape == (result.steps,)
+        assert np.all(np.abs(result.actions) <= 1.0)
+        assert result.episode_return == pytest.approx(float(result.rewards.sum()), rel=1e-5)
+    assert clean.success
+    # Same reset: the first observation is the same, the noise moves the arm elsewhere afterwards.
+    np.testing.assert_array_equal(clean.observations[0], noisy.observations[0])
+    assert not np.array_equal(clean.observations[5], noisy.observations[5])
+
+
+def test_recording_is_deterministic_and_cloning_fits_the_script():
+    cfg = _config()
+    first, second = record_demonstrations(cfg, _drawer_action()), record_demonstrations(cfg, _drawer_action())
+    np.testing.assert_array_equal(first.observations, second.observations)
+    np.testing.assert_array_equal(first.actions, second.actions)
+    assert first.successes >= 1 and first.steps == len(first.returns)
+    torch.manual_seed(0)
+    agent = Agent(cfg, first.observations.shape[1])
+    obs, actions = torch.as_tensor(first.observations), torch.as_tensor(first.actions)
+    with torch.no_grad():
+        before = float(((agent.control.actor(obs) - actions) ** 2).mean())
+    after = clone(agent, first, epochs=60, seed=0)
+    assert after < 0.5 * before, (before, after)
+
+
+def test_training_from_demonstrations_counts_their_steps_and_starts_at_the_scripts_design(tmp_path):
+    cfg = _config(steps=120)
+    train(cfg, tmp_path / "run", processes=False)
+    rows = deterministic_metrics(tmp_path / "run")
+    demos = record_demonstrations(cfg, _drawer_action())
+    first_iteration = int(rows[0]["env_steps"]) - demos.steps
+    assert 0 < first_iteration <= cfg.ppo.episodes_per_iter * cfg.env.control_steps
+    # The design Gaussian starts at the script's cylinder and moves only a little in one iteration.
+    assert rows[0]["design/shape"] == "cylinder"
+    assert float(rows[0]["design/width_m"]) == pytest.approx(DEMO_DESIGNS["drawer"][1].width_m, abs=0.005)
+    train(cfg, tmp_path / "again", processes=False)
+    assert deterministic_metrics(tmp_path / "again") == rows
+
+
+def test_demonstrations_that_never_succeed_stop_before_a_run_folder_is_written(tmp_path, monkeypatch):
+    def failing_demo(env, design_action, seed=0, noise_std=0.0, noise_seed=0):
+        return DemoResult(False, 1, 0.0, 0.0, np.zeros((1, env.obs_dim), np.float32), np.zeros((1, 7), np.float32),
+                          np.zeros(1, np.float32))
+
+    monkeypatch.setattr(demo_start, "run_demo", failing_demo)
+    with pytest.raises(ConfigError, match="none of 2 scripted drawer demonstrations"):
+        train(_config(), tmp_path / "run", processes=False)
+    assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize("design, method", [("none", "ours"), ("primitive", "cmaes"), ("primitive", "control-up")])
+def test_a_demonstration_start_needs_a_held_adaptation_and_a_ppo_method(design, method):
+    with pytest.raises(ConfigError, match="demonstration-seeded start"):
+        tiny_config("drawer", "panda", design, method=method, demo=DemoStartConfig(episodes=4))
+    with pytest.raises(ConfigError, match="whole number"):
+        tiny_config("drawer", "panda", "primitive", demo=DemoStartConfig(episodes=-1))

@@ -17,10 +17,9 @@ import numpy as np
 from learn import runs
 from learn.agent import Agent
 from learn.atomic_files import write_json_atomic
-from learn.evaluate import evaluation_designs
+from learn.evaluate import evaluation_jobs
 from learn.metrics import read_metrics
-from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
-from learn.seeds import STREAM_EVAL, derive_seed
+from learn.rollouts import ConfigEnvFactory, EpisodePool
 
 CURVE_FORMAT = "robot-adaptations/eval-curve@1"
 CURVE_FILE = "eval_curve.json"
@@ -45,13 +44,11 @@ def evaluate_checkpoints(run_dir: Path, episodes: int = 20, num_envs: int | None
     probe = factory.make()
     agent = Agent(cfg, probe.obs_dim)
     probe.close()
-    seeds = [derive_seed(cfg.seed, STREAM_EVAL, i) for i in range(episodes)]
     points, t0 = [], time.time()
     with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
         for steps, path in found:
             runs.load_weights(path, agent)
-            designs = evaluation_designs(cfg, agent.design_mean(), episodes)
-            records = pool.run(agent.control, [EpisodeJob(designs[i], seeds[i], 0, True) for i in range(episodes)])
+            records = pool.run(agent.control, evaluation_jobs(cfg, agent.design_mean(), episodes))
             point = {"env_steps": steps, "success_rate": float(np.mean([r.success for r in records])),
                      "mean_return": float(np.mean([r.rewards.sum() for r in records])),
                      "refused": int(sum(r.design_error is not None for r in records))}

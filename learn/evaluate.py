@@ -69,6 +69,14 @@ def evaluation_designs(cfg: TrainConfig, action: np.ndarray, episodes: int) -> n
     return np.repeat((np.zeros(1) if action.size == 0 else action)[None], episodes, axis=0)
 
 
+def evaluation_jobs(cfg: TrainConfig, action: np.ndarray, episodes: int) -> list[EpisodeJob]:
+    """The evaluation episodes of a run with design `action` (deterministic, no action noise): episode i
+    starts from seed derive_seed(run seed, STREAM_EVAL, i), disjoint from training's; the same episodes
+    for the final policy (`evaluate`) and for every checkpoint (`learn.eval_curve`)."""
+    designs = evaluation_designs(cfg, action, episodes)
+    return [EpisodeJob(designs[i], derive_seed(cfg.seed, STREAM_EVAL, i), 0, True) for i in range(episodes)]
+
+
 def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame: Frame | None = None,
              num_envs: int | None = None, processes: bool = True) -> dict:
     """Success rate and mean return of the deterministic policy, and each episode's success and return
@@ -90,11 +98,9 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
     agent = Agent(cfg, obs_dim)
     runs.load_policy(run_dir, agent)
     action = learned_design_action(run_dir, cfg)
-    designs = evaluation_designs(cfg, action, episodes)
-    jobs = [EpisodeJob(designs[i], derive_seed(cfg.seed, STREAM_EVAL, i), 0, True) for i in range(episodes)]
     t0 = time.time()
     with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
-        records = pool.run(agent.control, jobs)
+        records = pool.run(agent.control, evaluation_jobs(cfg, action, episodes))
     returns = np.array([r.rewards.sum() for r in records], dtype=float)
     successes = [bool(r.success) for r in records]
     result = {

@@ -17,6 +17,7 @@ regression's minibatch order from a torch generator seeded from the run seed.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,4 +119,7 @@ def seed_from_demonstrations(cfg: TrainConfig, agent: Agent) -> Demonstrations:
     """Record the demonstrations and clone them into `agent` (before PPO's optimiser is built)."""
     demos = record_demonstrations(cfg, demo_design_action(cfg, agent))
     clone(agent, demos, cfg.demo.epochs, cfg.seed)
+    if cfg.demo.control_std > 0.0:
+        with torch.no_grad():
+            agent.control.log_std.fill_(math.log(cfg.demo.control_std))
     return demos

@@ -80,8 +80,8 @@ def variant_cell(cell: Cell, suffix: str) -> Cell:
     """`cell` with the variant its run name adds (`Cell.variant`: g<band>, d<demos>, then the cost tag)."""
     tokens = suffix.split("-") if suffix else []
     deadband = float(tokens.pop(0)[1:]) if tokens and tokens[0].startswith("g") else 0.0
-    demos = int(tokens.pop(0)[1:]) if tokens and tokens[0].startswith("d") else 0
-    return dataclasses.replace(cell, cost_tag="-".join(tokens), gripper_deadband=deadband, demo_episodes=demos)
+    demo = tokens.pop(0) if tokens and tokens[0].startswith("d") else ""
+    return dataclasses.replace(cell, cost_tag="-".join(tokens), gripper_deadband=deadband, demo_tag=demo)
 
 
 def _free(curves: list[RunCurve]) -> list[RunCurve]:

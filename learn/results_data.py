@@ -24,7 +24,8 @@ from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
 from learn.runs import CONFIG_FILE, POLICY_FILE
-from learn.sweep import SUCCESS_MARK, Cell, price_tag
+from learn.sweep import SUCCESS_MARK, Cell, demo_tag, price_tag
+from learn.train_config import DemoStartConfig
 
 EVAL_FILE = "eval.json"
 RUNS_DIR = "runs"
@@ -54,7 +55,7 @@ class RunRecord:
     @property
     def variant(self) -> bool:
         """Not the paper's setting: the design step paid for the print (`[cost]`), the gripper has
-        hysteresis (`gripper_deadband`) or control started from demonstrations (`demo_episodes`)."""
+        hysteresis (`gripper_deadband`) or control started from demonstrations (`demo`)."""
         return bool(self.cell.variant)
 
     @property
@@ -115,7 +116,7 @@ def read_run(run_dir: Path) -> RunRecord:
         cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
                     float(env["friction"]), int(config["total_steps"]),
                     price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)),
-                    int(config.get("demo", {}).get("episodes", 0)))
+                    demo_tag(DemoStartConfig(**config.get("demo", {}))))
         steps = np.array([float(r["env_steps"]) for r in rows])
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])

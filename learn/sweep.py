@@ -14,8 +14,9 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     eval_episodes = 50
     preset = "default"
     gripper_deadband = 0.5         # optional: EnvConfig.gripper_deadband; run names then gain -g0.5
-    demo_episodes = 48             # optional: a control actor cloned from scripted demonstrations
-                                   # (learn.demo_start); run names then gain -d48
+    demo = { episodes = 48 }       # optional: a control actor cloned from scripted demonstrations
+                                   # (DemoStartConfig: episodes, noise, epochs, control_std); run names
+                                   # gain -d48 (-d48n0.2s0.1 for settings other than the defaults)
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
     [cost]                         # optional: the print's price in the design step (PrintCostConfig),
@@ -56,10 +57,10 @@ from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
-from learn.train_config import METHODS
+from learn.train_config import METHODS, DemoStartConfig
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
-             "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo_episodes"}
+             "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
@@ -81,6 +82,17 @@ def price_tag(cost: PrintCostConfig) -> str:
     return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}"
 
 
+def demo_tag(demo: DemoStartConfig) -> str:
+    """The run-name token of a demonstration-seeded start, e.g. "d48" (48 demonstrations at the default
+    noise and epochs, the preset's control std), "d48n0.2e200s0.1" otherwise; "" without one."""
+    if not demo.active:
+        return ""
+    noise = f"n{demo.noise:g}" if demo.noise != DemoStartConfig.noise else ""
+    epochs = f"e{demo.epochs}" if demo.epochs != DemoStartConfig.epochs else ""
+    std = f"s{demo.control_std:g}" if demo.control_std else ""
+    return f"d{demo.episodes}{noise}{epochs}{std}"
+
+
 @dataclass(frozen=True)
 class Cell:
     """One run of the grid."""
@@ -94,7 +106,7 @@ class Cell:
     steps: int
     cost_tag: str = ""
     gripper_deadband: float = 0.0
-    demo_episodes: int = 0
+    demo_tag: str = ""
 
     @property
     def name(self) -> str:
@@ -106,8 +118,7 @@ class Cell:
         """How the run departs from the paper's setting: "g<band>" for gripper hysteresis, "d<n>" for a
         start cloned from n demonstrations, then the cost tag ("w0-b90-r0"); "" for none."""
         deadband = f"g{self.gripper_deadband:g}" if self.gripper_deadband else ""
-        demo = f"d{self.demo_episodes}" if self.demo_episodes else ""
-        return "-".join(t for t in (deadband, demo, self.cost_tag) if t)
+        return "-".join(t for t in (deadband, self.demo_tag, self.cost_tag) if t)
 
 
 @dataclass(frozen=True)
@@ -124,13 +135,19 @@ class SweepSpec:
     preset: str = "default"
     steps_per_env: dict = field(default_factory=dict)
     gripper_deadband: float = 0.0
-    demo_episodes: int = 0
+    demo: dict = field(default_factory=dict)
     ppo: dict = field(default_factory=dict)
     cost: dict = field(default_factory=dict)
 
     @property
     def cost_config(self) -> PrintCostConfig:
         return PrintCostConfig(**self.cost)
+
+    @property
+    def demo_config(self) -> DemoStartConfig:
+        if not isinstance(self.demo, dict):
+            raise TypeError(f"demo must be a table, got {self.demo!r}")
+        return DemoStartConfig(**self.demo)
 
     @property
     def cost_tag(self) -> str:
@@ -150,7 +167,7 @@ class SweepSpec:
                 if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
                     out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
                                     float(friction), steps, self.cost_tag, float(self.gripper_deadband),
-                                    self.demo_episodes))
+                                    demo_tag(self.demo_config)))
         return out
 
     def waves(self) -> list[list[Cell]]:
@@ -193,8 +210,10 @@ def load_spec(path: Path) -> SweepSpec:
         raise SweepError(f"{path}: the [cost] table: {exc}") from None
     if not (isinstance(spec.gripper_deadband, (int, float)) and 0.0 <= spec.gripper_deadband < 1.0):
         raise SweepError(f"{path}: gripper_deadband must be in [0, 1), got {spec.gripper_deadband!r}")
-    if isinstance(spec.demo_episodes, bool) or not isinstance(spec.demo_episodes, int) or spec.demo_episodes < 0:
-        raise SweepError(f"{path}: demo_episodes must be a whole number >= 0, got {spec.demo_episodes!r}")
+    try:
+        spec.demo_config.validate()
+    except (TypeError, ValueError) as exc:
+        raise SweepError(f"{path}: the demo table: {exc}") from None
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -204,7 +223,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
     from learn.evaluate import evaluate
     from learn.methods import train_run
-    from learn.train_config import CmaesConfig, DemoStartConfig, make_config
+    from learn.train_config import CmaesConfig, make_config
 
     # up-cmaes builds on the same cell's Control UP run (earlier in the grid's order).
     up_run = str(run_dir.parent / dataclasses.replace(cell, method="control-up").name) \
@@ -213,7 +232,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
                           preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
                           cost=spec.cost_config, gripper_deadband=cell.gripper_deadband,
-                          demo=DemoStartConfig(episodes=cell.demo_episodes), **spec.ppo)
+                          demo=spec.demo_config, **spec.ppo)
     except TypeError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     eval_path = run_dir / "eval.json"

@@ -116,6 +116,10 @@ class DemoStartConfig:
     """standard deviation of the noise on the demonstrations' executed arm actions (normalised units)"""
     epochs: int = 400
     """passes of the cloning regression over the demonstrations"""
+    control_std: float = 0.0
+    """the cloned actor's exploration std (0: the preset's `init_std`); a clone explored with more noise
+    than its demonstrations recovered from rarely succeeds (box chain, noise 0.2: 0 of 10 stochastic
+    episodes at std 0.3, 6 of 10 at 0.1, 10 of 10 deterministic)"""
 
     @property
     def active(self) -> bool:
@@ -124,8 +128,9 @@ class DemoStartConfig:
     def validate(self) -> None:
         if isinstance(self.episodes, bool) or not isinstance(self.episodes, int) or self.episodes < 0:
             raise ConfigError(f"demonstration episodes must be a whole number >= 0, got {self.episodes!r}")
-        if not (0.0 <= self.noise <= 1.0) or self.epochs < 1:
-            raise ConfigError(f"demonstration noise must be in [0, 1] and epochs >= 1, got {self.noise}, {self.epochs}")
+        if not (0.0 <= self.noise <= 1.0) or self.epochs < 1 or not (0.0 <= self.control_std <= 1.0):
+            raise ConfigError("demonstration noise and control_std must be in [0, 1] and epochs >= 1, got "
+                              f"{self.noise}, {self.control_std}, {self.epochs}")
 
 
 @dataclass(frozen=True)

@@ -89,3 +89,14 @@ def test_a_demonstration_start_needs_a_held_adaptation_and_a_ppo_method(design, 
         tiny_config("drawer", "panda", design, method=method, demo=DemoStartConfig(episodes=4))
     with pytest.raises(ConfigError, match="whole number"):
         tiny_config("drawer", "panda", "primitive", demo=DemoStartConfig(episodes=-1))
+
+
+def test_a_clone_explores_with_the_std_it_is_given():
+    cfg = tiny_config("drawer", "panda", "primitive",
+                      demo=DemoStartConfig(episodes=2, noise=0.2, epochs=5, control_std=0.1))
+    torch.manual_seed(0)
+    agent = Agent(cfg, AdaptationEnv(cfg.env).obs_dim)
+    demo_start.seed_from_demonstrations(cfg, agent)
+    np.testing.assert_allclose(agent.control.log_std.exp().detach().numpy(), 0.1, rtol=1e-6)
+    with pytest.raises(ConfigError, match="control_std"):
+        DemoStartConfig(episodes=2, control_std=1.5).validate()

@@ -81,6 +81,17 @@ def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_pa
     assert runs.load_config(tmp_path).env.mass == SOLID
 
 
+def test_runs_written_before_the_demonstration_settings_load_with_their_defaults(tiny_run, tmp_path):  # noqa: F811
+    run_dir, cfg = tiny_run
+    data = json.loads((run_dir / "config.json").read_text())
+    del data["demo"]  # before demonstration starts: none
+    (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path) == cfg
+    data["demo"] = {"episodes": 48, "noise": 0.6, "epochs": 400}  # before control_std: the preset's std
+    (tmp_path / "config.json").write_text(json.dumps(data))
+    assert runs.load_config(tmp_path).demo.control_std == 0.0
+
+
 def test_mesh_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert cfg.env.refuse_unmountable and runs.load_config(run_dir) == cfg

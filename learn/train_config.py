@@ -106,9 +106,8 @@ class DemoStartConfig:
 
     The demonstrations (`learn.demos`) execute their arm actions with Gaussian noise and record the
     script's clean action at every state they reach, so the clone has seen how the script recovers
-    from the errors its own actions will make (DART, Laskey et al. 2017). Barrett bucket, deterministic
-    episodes of the clone alone: 24 clean demonstrations 1 success in 10; 48 with noise 0.3, 12 in 20;
-    48 with noise 0.6 (only 6 of them successful themselves), 18 in 20."""
+    from the errors its own actions will make (DART, Laskey et al. 2017). `benchmarks/demo_clone.py`
+    measures a clone before PPO (README, "Training")."""
 
     episodes: int = 0
     """scripted demonstrations to clone from (0: PPO starts from a random control actor)"""
@@ -118,8 +117,8 @@ class DemoStartConfig:
     """passes of the cloning regression over the demonstrations"""
     control_std: float = 0.0
     """the cloned actor's exploration std (0: the preset's `init_std`); a clone explored with more noise
-    than its demonstrations recovered from rarely succeeds (box chain, noise 0.2: 0 of 10 stochastic
-    episodes at std 0.3, 6 of 10 at 0.1, 10 of 10 deterministic)"""
+    than its demonstrations recovered from rarely succeeds (box chain, noise 0.2: 0 of 20 stochastic
+    episodes at std 0.3, 8 of 20 at 0.1, 18 of 20 deterministic)"""
 
     @property
     def active(self) -> bool:

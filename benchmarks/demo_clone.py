@@ -1,0 +1,62 @@
+"""How good is a demonstration-seeded start before PPO? (learn.demo_start)
+
+Records the demonstrations a run would clone (its seed, design and DemoStartConfig), clones them
+into a fresh agent and prints the clone's success in deterministic episodes and in stochastic ones
+at a few exploration stds, on evaluation seeds (learn.evaluate.evaluation_jobs).
+
+    python benchmarks/demo_clone.py --task bucket --hand barrett --design primitive --noise 0.6
+    python benchmarks/demo_clone.py --task box --design chain --noise 0.2 --seed 2
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import click
+import torch
+
+from learn.agent import Agent
+from learn.demo_start import clone, demo_design_action, record_demonstrations
+from learn.envs import AdaptationEnv
+from learn.evaluate import evaluation_jobs
+from learn.rollouts import EpisodeJob, run_episode
+from learn.train_config import DemoStartConfig, make_config
+
+
+@click.command()
+@click.option("--task", default="bucket")
+@click.option("--hand", default="panda")
+@click.option("--design", default="primitive")
+@click.option("--seed", default=0, show_default=True)
+@click.option("--demos", default=48, show_default=True)
+@click.option("--noise", default=0.6, show_default=True)
+@click.option("--episodes", default=20, show_default=True)
+@click.option("--stds", default="0.1,0.3", show_default=True, help="exploration stds to try")
+def main(task, hand, design, seed, demos, noise, episodes, stds):
+    torch.set_num_threads(1)
+    cfg = make_config(task, hand, design, seed=seed, demo=DemoStartConfig(episodes=demos, noise=noise))
+    env = AdaptationEnv(cfg.env)
+    torch.manual_seed(0)
+    agent = Agent(cfg, env.obs_dim)
+    t0 = time.time()
+    action = demo_design_action(cfg, agent)
+    recorded = record_demonstrations(cfg, action)
+    error = clone(agent, recorded, cfg.demo.epochs, cfg.seed)
+    print(f"{task}-{hand}-{design}, seed {seed}: {recorded.successes}/{recorded.episodes} demonstrations "
+          f"successful at noise {noise:g}, {recorded.steps} steps, clone's action MSE {error:.4f} "
+          f"({time.time() - t0:.0f} s)")
+    jobs = evaluation_jobs(cfg, agent.design_mean(), episodes)
+    wins = sum(run_episode(env, agent.control, job).success for job in jobs)
+    print(f"  deterministic: {wins}/{episodes}")
+    for std in (float(s) for s in stds.split(",")):
+        with torch.no_grad():
+            agent.control.log_std.fill_(math.log(std))
+        wins = sum(run_episode(env, agent.control, EpisodeJob(j.design_action, j.env_seed, i, False)).success
+                   for i, j in enumerate(jobs))
+        print(f"  stochastic, std {std:g}: {wins}/{episodes}")
+    env.close()
+
+
+if __name__ == "__main__":
+    main()

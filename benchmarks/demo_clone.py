@@ -17,7 +17,7 @@ import click
 import torch
 
 from learn.agent import Agent
-from learn.demo_start import clone, demo_design_action, record_demonstrations
+from learn.demo_start import clone, record_demonstrations, start_at_demo_design
 from learn.envs import AdaptationEnv
 from learn.evaluate import evaluation_jobs
 from learn.rollouts import EpisodeJob, run_episode
@@ -40,7 +40,7 @@ def main(task, hand, design, seed, demos, noise, episodes, stds):
     torch.manual_seed(0)
     agent = Agent(cfg, env.obs_dim)
     t0 = time.time()
-    action = demo_design_action(cfg, agent)
+    action = start_at_demo_design(cfg, agent)
     recorded = record_demonstrations(cfg, action)
     error = clone(agent, recorded, cfg.demo.epochs, cfg.seed)
     print(f"{task}-{hand}-{design}, seed {seed}: {recorded.successes}/{recorded.episodes} demonstrations "

@@ -47,9 +47,9 @@ class Demonstrations:
         return len(self.actions)
 
 
-def demo_design_action(cfg: TrainConfig, agent: Agent) -> np.ndarray:
-    """The design the demonstrations hold: the script's own adaptation when the run learns in its
-    design space (the design Gaussian then starts there), else the run's start design."""
+def start_at_demo_design(cfg: TrainConfig, agent: Agent) -> np.ndarray:
+    """Move `agent`'s design Gaussian to the script's own adaptation when the run learns in the script's
+    design space, and return the design the demonstrations hold (that one, else the run's start design)."""
     space_name, params = DEMO_DESIGNS[cfg.env.task]
     if agent.learns_design and cfg.env.design_space == space_name:
         action = get_design_space(space_name).encode(params)
@@ -117,7 +117,7 @@ def clone(agent: Agent, demos: Demonstrations, epochs: int, seed: int) -> float:
 
 def seed_from_demonstrations(cfg: TrainConfig, agent: Agent) -> Demonstrations:
     """Record the demonstrations and clone them into `agent` (before PPO's optimiser is built)."""
-    demos = record_demonstrations(cfg, demo_design_action(cfg, agent))
+    demos = record_demonstrations(cfg, start_at_demo_design(cfg, agent))
     clone(agent, demos, cfg.demo.epochs, cfg.seed)
     if cfg.demo.control_std > 0.0:
         with torch.no_grad():

@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import logging
 import sys
 import time
 from dataclasses import dataclass, field
@@ -56,8 +55,6 @@ from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, episode_return
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
 from learn.train_config import ConfigError, PPOConfig, TrainConfig
-
-log = logging.getLogger(__name__)
 
 
 # ---------------------------------------------------------------------------------------- rollout batch

@@ -137,9 +137,7 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
             name=ADAPTATION_JOINT, type="fixed", parent=spec.attach_link, child=ADAPTATION_LINK,
             origin=spec.attach_transform(),
         ))
-    text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
-                        filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    return write_bytes_atomic(out_path, _origins_first(text))
+    return write_robot_urdf(robot, out_path)
 
 
 def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -> Path:
@@ -159,9 +157,15 @@ def write_moved_adaptation(urdf_path: Path, out_path: Path, delta: np.ndarray) -
             if mesh is not None:
                 absolute = (urdf_path.parent / mesh.filename).resolve()
                 mesh.filename = os.path.relpath(absolute, out_path.parent.resolve())
+    return write_robot_urdf(robot, out_path)
+
+
+def write_robot_urdf(robot: yourdfpy.Robot, out_path: Path) -> Path:
+    """Write `robot` as a URDF file PyBullet reads as meant (atomically); the project's one URDF writer,
+    for the objects and hand (`objects/`) as for every adapted object."""
     text = yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False,
                         filename_handler=yourdfpy.filename_handler_null).write_xml_string()
-    return write_bytes_atomic(out_path, _origins_first(text))
+    return write_bytes_atomic(Path(out_path), _origins_first(text))
 
 
 @functools.lru_cache(maxsize=8)

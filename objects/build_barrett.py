@@ -24,7 +24,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from objects.build_objects import OBJECTS_DIR, Joint, Link, Part, urdf_tree
+from learn.adapted_urdf import write_robot_urdf
+from objects.build_objects import OBJECTS_DIR, Joint, Link, Part, urdf_robot
 
 PALM_RADIUS_M = 0.045
 PALM_HEIGHT_M = 0.08
@@ -61,8 +62,7 @@ def write_barrett(out_dir: Path = OBJECTS_DIR) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "barrett_hand.urdf"
     links, joints = build_barrett()
-    urdf_tree("barrett_hand", links, joints).write(path, encoding="unicode", xml_declaration=True)
-    return path
+    return write_robot_urdf(urdf_robot("barrett_hand", links, joints), path)
 
 
 if __name__ == "__main__":

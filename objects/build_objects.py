@@ -2,7 +2,8 @@
 
 PartNet-Mobility cannot be fetched here, so each object is built from a few real-world dimensions
 (metres, kilograms) kept in the dataclasses below. Every collision part is an exact box or cylinder,
-so moving links are unions of convex pieces, as PyBullet needs. Next to each URDF an `object.json`
+so moving links are unions of convex pieces, as PyBullet needs; the URDF is written by yourdfpy
+(`learn.adapted_urdf.write_robot_urdf`, the project's one URDF writer). Next to each URDF an `object.json`
 names the link the adaptation attaches to, the attachment frame on it, the site geometry and the
 task's target state; `learn.objects` reads it.
 
@@ -13,12 +14,15 @@ from __future__ import annotations
 
 import json
 import math
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import trimesh
+import yourdfpy
 from scipy.spatial.transform import Rotation
+
+from learn.adapted_urdf import write_robot_urdf
 
 OBJECTS_DIR = Path(__file__).resolve().parent
 
@@ -40,6 +44,9 @@ class Part:
         return math.pi * r * r * length
 
     def inertia_about_centre(self, mass: float) -> np.ndarray:
+        """Closed form, rotated into the link frame; tests/test_objects.py checks it against trimesh's
+        mass properties of the same primitive (agreement to round-off; these bits are the ones the
+        committed URDFs, and so the campaign's physics, hold)."""
         if self.kind == "box":
             x, y, z = self.size
             local = mass / 12.0 * np.diag([y * y + z * z, x * x + z * z, x * x + y * y])
@@ -49,6 +56,12 @@ class Part:
             local = np.diag([i_xy, i_xy, mass * r * r / 2.0])
         rot = Rotation.from_euler("xyz", self.rpy).as_matrix()
         return rot @ local @ rot.T
+
+    def geometry(self) -> yourdfpy.Geometry:
+        if self.kind == "box":
+            return yourdfpy.Geometry(box=yourdfpy.Box(size=_rounded(self.size)))
+        radius, length = _rounded(self.size)
+        return yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(radius=float(radius), length=float(length)))
 
 
 @dataclass
@@ -75,7 +88,8 @@ class Joint:
 
 
 def link_inertial(link: Link) -> tuple[np.ndarray, np.ndarray]:
-    """Centre of mass and inertia tensor of the link's colliding parts, mass spread by volume."""
+    """Centre of mass and inertia tensor (about it) of the link's colliding parts, the mass spread by
+    volume; parts that overlap (the bucket's wall segments, by 8 %) count their overlap twice."""
     solid = [p for p in link.parts if p.collide] or link.parts
     volumes = np.array([p.volume() for p in solid])
     masses = link.mass_kg * volumes / volumes.sum()
@@ -83,60 +97,55 @@ def link_inertial(link: Link) -> tuple[np.ndarray, np.ndarray]:
     com = (masses[:, None] * centres).sum(axis=0) / link.mass_kg
     inertia = np.zeros((3, 3))
     for part, m, c in zip(solid, masses, centres, strict=True):
-        d = c - com
+        d = c - com  # the parallel-axis theorem, to the link's centre of mass
         inertia += part.inertia_about_centre(m) + m * (d @ d * np.eye(3) - np.outer(d, d))
     return com, inertia
 
 
-def _fmt(values) -> str:
-    return " ".join(f"{v:.6g}" for v in values)
+def _origin(xyz, rpy) -> np.ndarray:
+    """The 4 x 4 pose yourdfpy makes of an origin's text (every URDF the environments load was parsed
+    by it, so the objects' poses are the bits they always were)."""
+    return trimesh.transformations.compose_matrix(translate=_rounded(xyz), angles=_rounded(rpy))
 
 
-def _geometry(parent: ET.Element, part: Part) -> None:
-    geometry = ET.SubElement(parent, "geometry")
-    if part.kind == "box":
-        ET.SubElement(geometry, "box", size=_fmt(part.size))
-    else:
-        ET.SubElement(geometry, "cylinder", radius=f"{part.size[0]:.6g}", length=f"{part.size[1]:.6g}")
+def _rounded(values) -> np.ndarray:
+    """Six significant digits: the committed URDFs (and the runs trained on them) hold these values."""
+    return np.array([float(f"{v:.6g}") for v in np.ravel(values)]).reshape(np.shape(values))
 
 
-def urdf_tree(name: str, links: list[Link], joints: list[Joint]) -> ET.ElementTree:
-    robot = ET.Element("robot", name=name)
-    for link in links:
-        el = ET.SubElement(robot, "link", name=link.name)
-        com, inertia = link_inertial(link)
-        inertial = ET.SubElement(el, "inertial")
-        ET.SubElement(inertial, "origin", xyz=_fmt(com), rpy="0 0 0")
-        ET.SubElement(inertial, "mass", value=f"{link.mass_kg:.6g}")
-        ET.SubElement(
-            inertial, "inertia",
-            ixx=f"{inertia[0, 0]:.6g}", ixy=f"{inertia[0, 1]:.6g}", ixz=f"{inertia[0, 2]:.6g}",
-            iyy=f"{inertia[1, 1]:.6g}", iyz=f"{inertia[1, 2]:.6g}", izz=f"{inertia[2, 2]:.6g}",
-        )
-        for part in link.parts:
-            visual = ET.SubElement(el, "visual")
-            ET.SubElement(visual, "origin", xyz=_fmt(part.xyz), rpy=_fmt(part.rpy))
-            _geometry(visual, part)
-            material = ET.SubElement(visual, "material", name=f"{link.name}_colour")
-            ET.SubElement(material, "color", rgba=_fmt(link.rgba))
-            if part.collide:
-                collision = ET.SubElement(el, "collision")
-                ET.SubElement(collision, "origin", xyz=_fmt(part.xyz), rpy=_fmt(part.rpy))
-                _geometry(collision, part)
-    for joint in joints:
-        el = ET.SubElement(robot, "joint", name=joint.name, type=joint.kind)
-        ET.SubElement(el, "parent", link=joint.parent)
-        ET.SubElement(el, "child", link=joint.child)
-        ET.SubElement(el, "origin", xyz=_fmt(joint.xyz), rpy=_fmt(joint.rpy))
-        if joint.kind != "fixed":
-            ET.SubElement(el, "axis", xyz=_fmt(joint.axis))
-            ET.SubElement(
-                el, "limit", lower=f"{joint.limits[0]:.6g}", upper=f"{joint.limits[1]:.6g}",
-                effort=f"{joint.effort:.6g}", velocity="3",
-            )
-            ET.SubElement(el, "dynamics", damping=f"{joint.damping:.6g}", friction=f"{joint.friction:.6g}")
-    ET.indent(robot)
-    return ET.ElementTree(robot)
+def _inertial(link: Link) -> yourdfpy.Inertial:
+    com, inertia = link_inertial(link)
+    return yourdfpy.Inertial(origin=_origin(com, (0, 0, 0)), mass=float(_rounded(link.mass_kg)),
+                             inertia=_rounded(inertia))
+
+
+def _link(link: Link) -> yourdfpy.Link:
+    colour = yourdfpy.Material(name=f"{link.name}_colour", color=yourdfpy.Color(rgba=_rounded(link.rgba)))
+    return yourdfpy.Link(
+        name=link.name, inertial=_inertial(link),
+        visuals=[yourdfpy.Visual(name=None, origin=_origin(p.xyz, p.rpy), geometry=p.geometry(), material=colour)
+                 for p in link.parts],
+        collisions=[yourdfpy.Collision(name=None, origin=_origin(p.xyz, p.rpy), geometry=p.geometry())
+                    for p in link.parts if p.collide],
+    )
+
+
+def _joint(joint: Joint) -> yourdfpy.Joint:
+    moving = joint.kind != "fixed"
+    return yourdfpy.Joint(
+        name=joint.name, type=joint.kind, parent=joint.parent, child=joint.child,
+        origin=_origin(joint.xyz, joint.rpy),
+        axis=_rounded(joint.axis) if moving else None,
+        limit=yourdfpy.Limit(effort=float(_rounded(joint.effort)), velocity=3.0,
+                             lower=float(_rounded(joint.limits[0])), upper=float(_rounded(joint.limits[1])))
+        if moving else None,
+        dynamics=yourdfpy.Dynamics(damping=float(_rounded(joint.damping)), friction=float(_rounded(joint.friction)))
+        if moving else None,
+    )
+
+
+def urdf_robot(name: str, links: list[Link], joints: list[Joint]) -> yourdfpy.Robot:
+    return yourdfpy.Robot(name=name, links=[_link(link) for link in links], joints=[_joint(j) for j in joints])
 
 
 def frame_rpy(x_axis, z_axis) -> list[float]:
@@ -370,7 +379,7 @@ def write_object(name: str, out_dir: Path = OBJECTS_DIR) -> Path:
     folder = out_dir / name
     folder.mkdir(parents=True, exist_ok=True)
     urdf_path = folder / f"{name}.urdf"
-    urdf_tree(name, links, joints).write(urdf_path, encoding="unicode", xml_declaration=True)
+    write_robot_urdf(urdf_robot(name, links, joints), urdf_path)
     (folder / "object.json").write_text(json.dumps(meta, indent=2) + "\n")
     return urdf_path
 

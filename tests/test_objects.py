@@ -68,3 +68,36 @@ def test_bucket_loads_with_its_collision_shapes():
     shapes = [len(sim.p.getCollisionShapeData(body, link)) for link in range(-1, sim.p.getNumJoints(body))]
     assert shapes == [21, 9]
     sim.close()
+
+
+def test_link_inertia_is_trimesh_mass_properties_of_the_parts():
+    """The closed-form inertia the URDFs hold is that of trimesh's analytic primitives (the mass spread
+    over the colliding parts by volume, moved to the link's centre of mass by the parallel-axis theorem)."""
+    import numpy as np
+    import trimesh
+
+    from objects.build_barrett import build_barrett
+    from objects.build_objects import link_inertial
+
+    compose = trimesh.transformations.compose_matrix
+    links = [link for build, dims in BUILDERS.values() for link in build(dims())[0]] + build_barrett()[0]
+    for link in links:
+        parts = [p for p in link.parts if p.collide] or link.parts
+        solids = [trimesh.primitives.Box(extents=p.size, transform=compose(translate=p.xyz, angles=p.rpy))
+                  if p.kind == "box" else
+                  trimesh.primitives.Cylinder(radius=p.size[0], height=p.size[1],
+                                              transform=compose(translate=p.xyz, angles=p.rpy))
+                  for p in parts]
+        volumes = np.array([s.volume for s in solids])
+        masses = link.mass_kg * volumes / volumes.sum()
+        com = sum(m * s.center_mass for m, s in zip(masses, solids, strict=True)) / link.mass_kg
+        inertia = np.zeros((3, 3))
+        for m, s in zip(masses, solids, strict=True):
+            shift = np.eye(4)
+            shift[:3, 3] = s.center_mass - com
+            inertia += trimesh.inertia.transform_inertia(shift, s.moment_inertia * m / s.volume, parallel_axis=True,
+                                                         mass=m)
+        closed_com, closed_inertia = link_inertial(link)
+        np.testing.assert_allclose(closed_com, com, atol=1e-15, err_msg=link.name)
+        np.testing.assert_allclose(closed_inertia, inertia, rtol=1e-12, atol=1e-15 * np.abs(inertia).max(),
+                                   err_msg=link.name)

@@ -2,81 +2,81 @@
 <robot name="drawer">
   <link name="cabinet">
     <inertial>
-      <origin xyz="0.00965309 0 0.131711" rpy="0 0 0" />
-      <mass value="20" />
-      <inertia ixx="0.519813" ixy="0" ixz="-0.0093227" iyy="0.452103" iyz="0" izz="0.644938" />
+      <origin xyz="0.00965309 0.0 0.131711" rpy="0.0 -0.0 0.0" />
+      <mass value="20.0" />
+      <inertia ixx="0.519813" ixy="0.0" ixz="-0.0093227" iyy="0.452103" iyz="0.0" izz="0.644938" />
     </inertial>
     <visual>
-      <origin xyz="0 -0.2175 0.18" rpy="0 0 0" />
+      <origin xyz="0.0 -0.2175 0.18" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.4 0.015 0.36" />
       </geometry>
       <material name="cabinet_colour">
-        <color rgba="0.75 0.65 0.5 1" />
+        <color rgba="0.75 0.65 0.5 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0 -0.2175 0.18" rpy="0 0 0" />
-      <geometry>
-        <box size="0.4 0.015 0.36" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0 0.2175 0.18" rpy="0 0 0" />
+      <origin xyz="0.0 0.2175 0.18" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.4 0.015 0.36" />
       </geometry>
       <material name="cabinet_colour">
-        <color rgba="0.75 0.65 0.5 1" />
+        <color rgba="0.75 0.65 0.5 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0 0.2175 0.18" rpy="0 0 0" />
-      <geometry>
-        <box size="0.4 0.015 0.36" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0.1925 0 0.18" rpy="0 0 0" />
+      <origin xyz="0.1925 0.0 0.18" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.015 0.42 0.36" />
       </geometry>
       <material name="cabinet_colour">
-        <color rgba="0.75 0.65 0.5 1" />
+        <color rgba="0.75 0.65 0.5 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0.1925 0 0.18" rpy="0 0 0" />
-      <geometry>
-        <box size="0.015 0.42 0.36" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0 0 0.3525" rpy="0 0 0" />
+      <origin xyz="0.0 0.0 0.3525" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.4 0.42 0.015" />
       </geometry>
       <material name="cabinet_colour">
-        <color rgba="0.75 0.65 0.5 1" />
+        <color rgba="0.75 0.65 0.5 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0 0 0.3525" rpy="0 0 0" />
-      <geometry>
-        <box size="0.4 0.42 0.015" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0 0 0.1075" rpy="0 0 0" />
+      <origin xyz="0.0 0.0 0.1075" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.4 0.42 0.215" />
       </geometry>
       <material name="cabinet_colour">
-        <color rgba="0.75 0.65 0.5 1" />
+        <color rgba="0.75 0.65 0.5 1.0" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.1075" rpy="0 0 0" />
+      <origin xyz="0.0 -0.2175 0.18" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.4 0.015 0.36" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.2175 0.18" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.4 0.015 0.36" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1925 0.0 0.18" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.015 0.42 0.36" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.3525" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.4 0.42 0.015" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0 0.0 0.1075" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.4 0.42 0.215" />
       </geometry>
@@ -84,81 +84,81 @@
   </link>
   <link name="drawer">
     <inertial>
-      <origin xyz="0.137293 0 -0.0208138" rpy="0 0 0" />
-      <mass value="1" />
-      <inertia ixx="0.0200478" ixy="0" ixz="0.000981454" iyy="0.0188905" iyz="0" izz="0.036284" />
+      <origin xyz="0.137293 0.0 -0.0208138" rpy="0.0 -0.0 0.0" />
+      <mass value="1.0" />
+      <inertia ixx="0.0200478" ixy="0.0" ixz="0.000981454" iyy="0.0188905" iyz="0.0" izz="0.036284" />
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0" />
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.02 0.415 0.125" />
       </geometry>
       <material name="drawer_colour">
-        <color rgba="0.85 0.8 0.7 1" />
+        <color rgba="0.85 0.8 0.7 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0 0 0" rpy="0 0 0" />
-      <geometry>
-        <box size="0.02 0.415 0.125" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0.18 0 -0.0535" rpy="0 0 0" />
+      <origin xyz="0.18 0.0 -0.0535" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.34 0.405 0.008" />
       </geometry>
       <material name="drawer_colour">
-        <color rgba="0.85 0.8 0.7 1" />
+        <color rgba="0.85 0.8 0.7 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0.18 0 -0.0535" rpy="0 0 0" />
-      <geometry>
-        <box size="0.34 0.405 0.008" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0.18 -0.1985 -0.005" rpy="0 0 0" />
+      <origin xyz="0.18 -0.1985 -0.005" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.34 0.008 0.105" />
       </geometry>
       <material name="drawer_colour">
-        <color rgba="0.85 0.8 0.7 1" />
+        <color rgba="0.85 0.8 0.7 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0.18 -0.1985 -0.005" rpy="0 0 0" />
-      <geometry>
-        <box size="0.34 0.008 0.105" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0.18 0.1985 -0.005" rpy="0 0 0" />
+      <origin xyz="0.18 0.1985 -0.005" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.34 0.008 0.105" />
       </geometry>
       <material name="drawer_colour">
-        <color rgba="0.85 0.8 0.7 1" />
+        <color rgba="0.85 0.8 0.7 1.0" />
       </material>
     </visual>
-    <collision>
-      <origin xyz="0.18 0.1985 -0.005" rpy="0 0 0" />
-      <geometry>
-        <box size="0.34 0.008 0.105" />
-      </geometry>
-    </collision>
     <visual>
-      <origin xyz="0.346 0 -0.005" rpy="0 0 0" />
+      <origin xyz="0.346 0.0 -0.005" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.008 0.405 0.105" />
       </geometry>
       <material name="drawer_colour">
-        <color rgba="0.85 0.8 0.7 1" />
+        <color rgba="0.85 0.8 0.7 1.0" />
       </material>
     </visual>
     <collision>
-      <origin xyz="0.346 0 -0.005" rpy="0 0 0" />
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.02 0.415 0.125" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.18 0.0 -0.0535" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.34 0.405 0.008" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.18 -0.1985 -0.005" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.34 0.008 0.105" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.18 0.1985 -0.005" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.34 0.008 0.105" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.346 0.0 -0.005" rpy="0.0 -0.0 0.0" />
       <geometry>
         <box size="0.008 0.405 0.105" />
       </geometry>
@@ -167,9 +167,9 @@
   <joint name="drawer_slide" type="prismatic">
     <parent link="cabinet" />
     <child link="drawer" />
-    <origin xyz="-0.19 0 0.28" rpy="0 0 0" />
-    <axis xyz="-1 0 0" />
-    <limit lower="0" upper="0.3" effort="100" velocity="3" />
-    <dynamics damping="5" friction="0.5" />
+    <origin xyz="-0.19 0.0 0.28" rpy="0.0 -0.0 0.0" />
+    <axis xyz="-1.0 0.0 0.0" />
+    <limit effort="100.0" velocity="3.0" lower="0.0" upper="0.3" />
+    <dynamics damping="5.0" friction="0.5" />
   </joint>
 </robot>

@@ -131,7 +131,9 @@ def normalise(x: torch.Tensor) -> torch.Tensor:
 
 
 def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg: PPOConfig,
-               rng: np.random.Generator) -> dict[str, float]:
+               rng: np.random.Generator, update_design: bool = True) -> dict[str, float]:
+    """PPO's epochs over the batch: the control actor and critic by minibatches, the design Gaussian
+    (when the agent learns one and `update_design`) by one full-batch step per epoch."""
     advantages, returns = compute_gae(batch.rewards, batch.values, batch.dones,
                                       torch.zeros(batch.rewards.shape[1]), cfg.gamma, cfg.gae_lambda)
     valid = batch.mask.reshape(-1) > 0
@@ -139,8 +141,9 @@ def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg
     b_actions = batch.actions.reshape(-1, batch.actions.shape[-1])[valid]
     b_logprobs, b_adv, b_returns = (x.reshape(-1)[valid] for x in (batch.logprobs, advantages, returns))
     n = b_obs.shape[0]
+    update_design = update_design and agent.learns_design
     design_adv = None
-    if agent.learns_design:
+    if update_design:
         design_adv = batch.design_returns - agent.design.baseline.detach()
         design_adv = normalise(design_adv) if cfg.norm_adv else design_adv
     stats: dict[str, list[float]] = {k: [] for k in ("policy_loss", "value_loss", "entropy", "approx_kl",
@@ -166,7 +169,7 @@ def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg
             stats["value_loss"].append(v_loss.item())
             stats["entropy"].append(entropy.mean().item())
             stats["approx_kl"].append(approx_kl.item())
-        if agent.learns_design:  # one full-batch step per epoch: N samples of a one-step bandit
+        if update_design:  # one full-batch step per epoch: N samples of a one-step bandit
             new_logprob = agent.design.log_prob(batch.design_actions)
             d_loss, d_kl = clipped_surrogate(new_logprob, batch.design_logprobs, design_adv, cfg.clip_coef)
             b_loss = 0.5 * ((agent.design.baseline - batch.design_returns) ** 2).mean()
@@ -285,7 +288,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             records, design_actions, design_logprobs = collect(agent, pool, cfg, state, budget_min)
             batch = make_batch(records, design_actions, design_logprobs, horizon, obs_dim, cfg.ppo)
             rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_MINIBATCH, state.iteration))
-            losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng)
+            losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng,
+                                update_design=state.env_steps >= cfg.demo.hold_design_steps)
             steps = int(batch.mask.sum())
             state.iteration += 1
             state.env_steps += steps

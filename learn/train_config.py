@@ -119,6 +119,9 @@ class DemoStartConfig:
     """the cloned actor's exploration std (0: the preset's `init_std`); a clone explored with more noise
     than its demonstrations recovered from rarely succeeds (box chain, noise 0.2: 0 of 20 stochastic
     episodes at std 0.3, 8 of 20 at 0.1, 18 of 20 deterministic)"""
+    hold_design_steps: int = 0
+    """environment steps (the demonstrations' included) before the design Gaussian is first updated:
+    the control improves on the design the clone knows before the design moves (0: from the start)"""
 
     @property
     def active(self) -> bool:
@@ -127,6 +130,9 @@ class DemoStartConfig:
     def validate(self) -> None:
         if isinstance(self.episodes, bool) or not isinstance(self.episodes, int) or self.episodes < 0:
             raise ConfigError(f"demonstration episodes must be a whole number >= 0, got {self.episodes!r}")
+        hold = self.hold_design_steps
+        if isinstance(hold, bool) or not isinstance(hold, int) or hold < 0:
+            raise ConfigError(f"hold_design_steps must be a whole number >= 0, got {hold!r}")
         if not (0.0 <= self.noise <= 1.0) or self.epochs < 1 or not (0.0 <= self.control_std <= 1.0):
             raise ConfigError("demonstration noise and control_std must be in [0, 1] and epochs >= 1, got "
                               f"{self.noise}, {self.control_std}, {self.epochs}")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import torch
@@ -100,3 +102,19 @@ def test_a_clone_explores_with_the_std_it_is_given():
     np.testing.assert_allclose(agent.control.log_std.exp().detach().numpy(), 0.1, rtol=1e-6)
     with pytest.raises(ConfigError, match="control_std"):
         DemoStartConfig(episodes=2, control_std=1.5).validate()
+
+
+def test_a_held_design_does_not_move_until_its_steps_are_reached(tmp_path):
+    held = tiny_config("drawer", "panda", "primitive", steps=400,
+                       demo=DemoStartConfig(episodes=2, noise=0.3, epochs=30, hold_design_steps=10**6))
+    train(held, tmp_path / "held", processes=False)
+    rows = deterministic_metrics(tmp_path / "held")
+    assert len(rows) >= 2
+    assert {(r["design/action"], r["design/std"]) for r in rows} == {(rows[0]["design/action"], rows[0]["design/std"])}
+    start = get_design_space("primitive").encode(DEMO_DESIGNS["drawer"][1])
+    np.testing.assert_allclose(json.loads(rows[0]["design/action"]), start, atol=1e-6)
+    free = _config(steps=400)
+    train(free, tmp_path / "free", processes=False)
+    assert len({r["design/action"] for r in deterministic_metrics(tmp_path / "free")}) > 1
+    with pytest.raises(ConfigError, match="hold_design_steps"):
+        DemoStartConfig(episodes=2, hold_design_steps=-5).validate()

@@ -211,11 +211,12 @@ def test_a_demonstration_spec_names_its_runs_apart_and_plots_read_the_name_back(
     from learn.sweep import load_spec
 
     (tmp_path / "d.toml").write_text('name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
-                                     'demo = { episodes = 48, noise = 0.2 }\ngripper_deadband = 0.5\n'
+                                     'demo = { episodes = 48, noise = 0.2, hold_design_steps = 40000 }\n'
+                                     'gripper_deadband = 0.5\n'
                                      '[cost]\nmax_print_min = 90\n')
     (cell,) = load_spec(tmp_path / "d.toml").cells()
-    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2-w0-b90"
-    assert cell.variant == "g0.5-d48n0.2-w0-b90"
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2h40000-w0-b90"
+    assert cell.variant == "g0.5-d48n0.2h40000-w0-b90"
     plain = dataclasses.replace(cell, cost_tag="", gripper_deadband=0.0, demo_tag="")
     assert variant_cell(plain, cell.variant) == cell
     (tmp_path / "bad.toml").write_text('name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')

@@ -159,27 +159,27 @@ def _panel(ax, curves: list[RunCurve], title: str) -> int:
 
 def plot_figure3(curves: list[RunCurve], path: Path) -> Path | None:
     chosen = [c for c in curves if c.cell.friction != LOW_FRICTION and c.cell.method in ("ours", "random", "cmaes")]
-    if not chosen:
-        return None
-    plt = _pyplot()
-    fig, axes = plt.subplots(len(HANDS), len(TASKS), figsize=(15, 8), squeeze=False)
-    for i, hand in enumerate(HANDS):
-        for j, task in enumerate(TASKS):
-            _panel(axes[i][j], [c for c in chosen if c.cell.task == task and c.cell.hand == hand], f"{hand} / {task}")
-    fig.suptitle("Figure 3: success over training (mean +- s.e. over seeds)")
-    fig.tight_layout()
-    return _save(fig, path)
+    return _success_grid(chosen, HANDS, "", "Figure 3: success over training (mean +- s.e. over seeds)",
+                         (15, 8), path)
 
 
 def plot_figure4(curves: list[RunCurve], path: Path) -> Path | None:
     chosen = [c for c in curves if c.cell.friction == LOW_FRICTION and c.cell.hand == "panda"]
+    return _success_grid(chosen, ("panda",), f", friction {LOW_FRICTION}",
+                         "Figure 4: low friction (mean +- s.e. over seeds)", (15, 4.2), path)
+
+
+def _success_grid(chosen: list[RunCurve], hands, panel_suffix: str, title: str, figsize, path: Path) -> Path | None:
+    """One success-over-training panel per hand (rows) and task (columns); None if nothing is chosen."""
     if not chosen:
         return None
     plt = _pyplot()
-    fig, axes = plt.subplots(1, len(TASKS), figsize=(15, 4.2), squeeze=False)
-    for j, task in enumerate(TASKS):
-        _panel(axes[0][j], [c for c in chosen if c.cell.task == task], f"panda / {task}, friction {LOW_FRICTION}")
-    fig.suptitle("Figure 4: low friction (mean +- s.e. over seeds)")
+    fig, axes = plt.subplots(len(hands), len(TASKS), figsize=figsize, squeeze=False)
+    for i, hand in enumerate(hands):
+        for j, task in enumerate(TASKS):
+            _panel(axes[i][j], [c for c in chosen if c.cell.task == task and c.cell.hand == hand],
+                   f"{hand} / {task}{panel_suffix}")
+    fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)
 

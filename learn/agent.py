@@ -181,10 +181,12 @@ class Agent(nn.Module):
             fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)
         self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
 
-    def start_design_at(self, action: np.ndarray) -> None:
-        """Move the design Gaussian's mean before training starts (its spread stays)."""
+    def start_design_at(self, action: np.ndarray, std: float | None = None) -> None:
+        """Move the design Gaussian's mean before training starts (and set its spread, if `std` is given)."""
         with torch.no_grad():
             self.design.mean.copy_(torch.as_tensor(action, dtype=torch.float32))
+            if std is not None:
+                self.design.log_std.fill_(math.log(std))
 
     def design_mean(self) -> np.ndarray:
         """The deterministic design action (unclipped; the design space clips)."""

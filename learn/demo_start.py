@@ -48,12 +48,13 @@ class Demonstrations:
 
 
 def start_at_demo_design(cfg: TrainConfig, agent: Agent) -> np.ndarray:
-    """Move `agent`'s design Gaussian to the script's own adaptation when the run learns in the script's
-    design space, and return the design the demonstrations hold (that one, else the run's start design)."""
+    """Move `agent`'s design Gaussian to the script's own adaptation (with `cfg.demo.design_std` as its
+    spread, if set) when the run learns in the script's design space, and return the design the
+    demonstrations hold (that one, else the run's start design)."""
     space_name, params = DEMO_DESIGNS[cfg.env.task]
     if agent.learns_design and cfg.env.design_space == space_name:
         action = get_design_space(space_name).encode(params)
-        agent.start_design_at(action)
+        agent.start_design_at(action, cfg.demo.design_std or None)
         return action
     return agent.design_mean()
 

@@ -119,6 +119,10 @@ class DemoStartConfig:
     """the cloned actor's exploration std (0: the preset's `init_std`); a clone explored with more noise
     than its demonstrations recovered from rarely succeeds (box chain, noise 0.2: 0 of 20 stochastic
     episodes at std 0.3, 8 of 20 at 0.1, 18 of 20 deterministic)"""
+    design_std: float = 0.0
+    """the design Gaussian's std at the script's design (0: the preset's `design_init_std`, 0.3); the
+    clone knows the script's design only (Barrett bucket, 96 demonstrations: 14 of 20 deterministic
+    episodes with it, 6 of 20 with designs drawn at std 0.1 around it, 3 of 20 at 0.3)"""
     hold_design_steps: int = 0
     """environment steps (the demonstrations' included) before the design Gaussian is first updated:
     the control improves on the design the clone knows before the design moves (0: from the start)"""
@@ -133,9 +137,10 @@ class DemoStartConfig:
         hold = self.hold_design_steps
         if isinstance(hold, bool) or not isinstance(hold, int) or hold < 0:
             raise ConfigError(f"hold_design_steps must be a whole number >= 0, got {hold!r}")
-        if not (0.0 <= self.noise <= 1.0) or self.epochs < 1 or not (0.0 <= self.control_std <= 1.0):
-            raise ConfigError("demonstration noise and control_std must be in [0, 1] and epochs >= 1, got "
-                              f"{self.noise}, {self.control_std}, {self.epochs}")
+        if (not (0.0 <= self.noise <= 1.0) or self.epochs < 1 or not (0.0 <= self.control_std <= 1.0)
+                or not (0.0 <= self.design_std <= 1.0)):
+            raise ConfigError("demonstration noise, control_std and design_std must be in [0, 1] and epochs "
+                              f">= 1, got {self.noise}, {self.control_std}, {self.design_std}, {self.epochs}")
 
 
 @dataclass(frozen=True)

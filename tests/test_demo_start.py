@@ -118,3 +118,14 @@ def test_a_held_design_does_not_move_until_its_steps_are_reached(tmp_path):
     assert len({r["design/action"] for r in deterministic_metrics(tmp_path / "free")}) > 1
     with pytest.raises(ConfigError, match="hold_design_steps"):
         DemoStartConfig(episodes=2, hold_design_steps=-5).validate()
+
+
+def test_a_demonstration_start_can_narrow_the_design_gaussian_at_the_scripts_design():
+    cfg = tiny_config("drawer", "panda", "primitive", demo=DemoStartConfig(episodes=2, design_std=0.05))
+    torch.manual_seed(0)
+    agent = Agent(cfg, AdaptationEnv(cfg.env).obs_dim)
+    action = demo_start.start_at_demo_design(cfg, agent)
+    np.testing.assert_allclose(agent.design_mean(), action, atol=1e-6)
+    np.testing.assert_allclose(agent.design.log_std.exp().detach().numpy(), 0.05, rtol=1e-6)
+    with pytest.raises(ConfigError, match="design_std"):
+        DemoStartConfig(episodes=2, design_std=2.0).validate()

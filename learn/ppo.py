@@ -43,7 +43,7 @@ from torch import nn
 
 from learn import runs
 from learn.agent import Agent
-from learn.demo_start import seed_from_demonstrations
+from learn.demo_start import record_demonstrations, seed_from_demonstrations, start_at_demo_design
 from learn.design_file import write_design
 from learn.design_params import Params
 from learn.design_spaces import get_design_space
@@ -130,10 +130,21 @@ def normalise(x: torch.Tensor) -> torch.Tensor:
     return (x - x.mean()) / (x.std() + 1e-8) if x.numel() > 1 else x - x.mean()
 
 
+@dataclass(frozen=True)
+class CloningTerm:
+    """Demonstrations the actor's mean is pulled toward in every minibatch, with this iteration's weight."""
+
+    observations: torch.Tensor  # (n, obs_dim)
+    actions: torch.Tensor  # (n, 7)
+    weight: float
+
+
 def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg: PPOConfig,
-               rng: np.random.Generator, update_design: bool = True) -> dict[str, float]:
-    """PPO's epochs over the batch: the control actor and critic by minibatches, the design Gaussian
-    (when the agent learns one and `update_design`) by one full-batch step per epoch."""
+               rng: np.random.Generator, update_design: bool = True,
+               cloning: CloningTerm | None = None) -> dict[str, float]:
+    """PPO's epochs over the batch: the control actor and critic by minibatches (plus `cloning`'s
+    regression on a minibatch of demonstrations, if given), the design Gaussian (when the agent learns
+    one and `update_design`) by one full-batch step per epoch."""
     advantages, returns = compute_gae(batch.rewards, batch.values, batch.dones,
                                       torch.zeros(batch.rewards.shape[1]), cfg.gamma, cfg.gae_lambda)
     valid = batch.mask.reshape(-1) > 0
@@ -158,6 +169,12 @@ def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg
             pg_loss, approx_kl = clipped_surrogate(new_logprob, b_logprobs[idx], adv, cfg.clip_coef)
             v_loss = 0.5 * ((new_value - b_returns[idx]) ** 2).mean()
             loss = pg_loss - cfg.ent_coef * entropy.mean() + v_loss
+            if cloning is not None:
+                demo_idx = torch.as_tensor(rng.integers(0, len(cloning.actions), len(idx)))
+                demo_mean = agent.control.actor(cloning.observations[demo_idx])
+                bc_loss = ((demo_mean - cloning.actions[demo_idx]) ** 2).mean()
+                loss = loss + cloning.weight * bc_loss
+                stats.setdefault("bc_loss", []).append(bc_loss.item())
             optimizer.zero_grad()
             loss.backward()
             nn.utils.clip_grad_norm_(control_params, cfg.max_grad_norm)
@@ -237,6 +254,14 @@ def anneal_start_min(cfg: TrainConfig, agent: Agent) -> float:
     return estimate(params, load_object(cfg.env.task).site.kind).minutes
 
 
+def cloning_term(cfg: TrainConfig, demos, env_steps: int) -> CloningTerm | None:
+    """The demonstrations' cloning term at this point of training (`DemoStartConfig.bc_weight`)."""
+    if demos is None or cfg.demo.bc_weight <= 0.0:
+        return None
+    weight = cfg.demo.bc_weight * 0.5 ** (env_steps / cfg.demo.bc_halflife_steps)
+    return CloningTerm(torch.as_tensor(demos.observations), torch.as_tensor(demos.actions), weight)
+
+
 def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState, budget_min: float | None):
     generator = torch.Generator().manual_seed(derive_seed(cfg.seed, STREAM_DESIGN, state.iteration))
     design_actions, design_logprobs = agent.sample_designs(cfg.ppo.episodes_per_iter, generator)
@@ -266,6 +291,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             and not annealing):  # an annealed budget starts loose around the usual start instead
         agent.start_design_at(budget_start(cfg, agent.design_mean()))
     state = TrainState()
+    demos = None
     if cfg.demo.active and not resume:
         if progress:
             print(f"recording {cfg.demo.episodes} scripted demonstrations to clone ...", file=sys.stderr)
@@ -274,6 +300,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             print(f"control actor cloned from {demos.episodes} demonstrations ({demos.successes} successful, "
                   f"{demos.steps} steps)", file=sys.stderr)
         state.env_steps = demos.steps  # the robot took them: they count
+    elif cfg.demo.bc_weight > 0.0:  # resuming: the same demonstrations again (a pure function of the seed)
+        demos = record_demonstrations(cfg, start_at_demo_design(cfg, agent))
     runs.prepare_run_dir(run_dir, cfg, resume)  # after the demonstrations: a run they cannot start leaves no folder
     start_min = anneal_start_min(cfg, agent)
     optimizer = agent.make_optimizer(cfg.ppo)
@@ -289,7 +317,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             batch = make_batch(records, design_actions, design_logprobs, horizon, obs_dim, cfg.ppo)
             rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_MINIBATCH, state.iteration))
             losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng,
-                                update_design=state.env_steps >= cfg.demo.hold_design_steps)
+                                update_design=state.env_steps >= cfg.demo.hold_design_steps,
+                                cloning=cloning_term(cfg, demos, state.env_steps))
             steps = int(batch.mask.sum())
             state.iteration += 1
             state.env_steps += steps

@@ -16,7 +16,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     gripper_deadband = 0.5         # optional: EnvConfig.gripper_deadband; run names then gain -g0.5
     demo = { episodes = 48 }       # optional: a control actor cloned from scripted demonstrations
                                    # (DemoStartConfig: episodes, noise, epochs, control_std,
-                                   # design_std, hold_design_steps); run names gain -d48
+                                   # design_std, hold_design_steps, bc_weight, bc_halflife_steps);
+                                   # run names gain -d48
                                    # (-d48n0.2s0.1ds0.05h40000 for settings other than the defaults)
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
@@ -86,8 +87,8 @@ def price_tag(cost: PrintCostConfig) -> str:
 def demo_tag(demo: DemoStartConfig) -> str:
     """The run-name token of a demonstration-seeded start, e.g. "d48" (48 demonstrations at the default
     noise and epochs, the preset's control and design stds, the design learned from the start),
-    "d48n0.2e200s0.1ds0.05h40000" otherwise (ds: the design std, h: environment steps the design is
-    held); "" without one."""
+    "d48n0.2e200s0.1ds0.05h40000bc1" otherwise (ds: the design std, h: environment steps the design is
+    held, bc: the cloning term's weight, then l<half-life> if not the default); "" without one."""
     if not demo.active:
         return ""
     noise = f"n{demo.noise:g}" if demo.noise != DemoStartConfig.noise else ""
@@ -95,7 +96,10 @@ def demo_tag(demo: DemoStartConfig) -> str:
     std = f"s{demo.control_std:g}" if demo.control_std else ""
     design_std = f"ds{demo.design_std:g}" if demo.design_std else ""
     hold = f"h{demo.hold_design_steps}" if demo.hold_design_steps else ""
-    return f"d{demo.episodes}{noise}{epochs}{std}{design_std}{hold}"
+    bc = f"bc{demo.bc_weight:g}" if demo.bc_weight else ""
+    if bc and demo.bc_halflife_steps != DemoStartConfig.bc_halflife_steps:
+        bc += f"l{demo.bc_halflife_steps}"
+    return f"d{demo.episodes}{noise}{epochs}{std}{design_std}{hold}{bc}"
 
 
 @dataclass(frozen=True)

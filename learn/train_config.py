@@ -123,6 +123,12 @@ class DemoStartConfig:
     """the design Gaussian's std at the script's design (0: the preset's `design_init_std`, 0.3); the
     clone knows the script's design only (Barrett bucket, 96 demonstrations: 14 of 20 deterministic
     episodes with it, 6 of 20 with designs drawn at std 0.1 around it, 3 of 20 at 0.3)"""
+    bc_weight: float = 0.0
+    """weight of a behaviour-cloning term on the demonstrations in PPO's actor loss, halving every
+    `bc_halflife_steps` (demonstration-augmented policy gradient, Rajeswaran et al. 2018): PPO's first
+    updates, from a critic that has not seen the clone's own episodes, otherwise wear the clone down
+    (Barrett bucket: 50 % training success at the start, 19-31 % after 15k steps). 0: no such term"""
+    bc_halflife_steps: int = 40_000
     hold_design_steps: int = 0
     """environment steps (the demonstrations' included) before the design Gaussian is first updated:
     the control improves on the design the clone knows before the design moves (0: from the start)"""
@@ -137,6 +143,9 @@ class DemoStartConfig:
         hold = self.hold_design_steps
         if isinstance(hold, bool) or not isinstance(hold, int) or hold < 0:
             raise ConfigError(f"hold_design_steps must be a whole number >= 0, got {hold!r}")
+        if not (0.0 <= self.bc_weight <= 100.0) or self.bc_halflife_steps < 1:
+            raise ConfigError(f"bc_weight must be in [0, 100] and bc_halflife_steps >= 1, got {self.bc_weight}, "
+                              f"{self.bc_halflife_steps}")
         if (not (0.0 <= self.noise <= 1.0) or self.epochs < 1 or not (0.0 <= self.control_std <= 1.0)
                 or not (0.0 <= self.design_std <= 1.0)):
             raise ConfigError("demonstration noise, control_std and design_std must be in [0, 1] and epochs "

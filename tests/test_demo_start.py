@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import numpy as np
 import pytest
 import torch
 from _ppo_support import deterministic_metrics, tiny_config
 
-from learn import demo_start
+from learn import demo_start, runs
 from learn.agent import Agent
 from learn.demo_start import clone, record_demonstrations
 from learn.demos import DEMO_DESIGNS, DemoResult, run_demo
@@ -129,3 +130,29 @@ def test_a_demonstration_start_can_narrow_the_design_gaussian_at_the_scripts_des
     np.testing.assert_allclose(agent.design.log_std.exp().detach().numpy(), 0.05, rtol=1e-6)
     with pytest.raises(ConfigError, match="design_std"):
         DemoStartConfig(episodes=2, design_std=2.0).validate()
+
+
+def test_a_cloning_term_keeps_training_deterministic_resumable_and_logs_its_loss(tmp_path):
+    cfg = tiny_config("drawer", "panda", "primitive", steps=400,
+                      demo=DemoStartConfig(episodes=2, noise=0.3, epochs=30, bc_weight=1.0, bc_halflife_steps=200))
+    train(cfg, tmp_path / "run", processes=False)
+    rows = deterministic_metrics(tmp_path / "run")
+    assert all(float(r["losses/bc_loss"]) >= 0.0 for r in rows)
+    train(cfg, tmp_path / "again", processes=False)
+    assert deterministic_metrics(tmp_path / "again") == rows
+    # Resumed from its first checkpoint, the run records the same demonstrations again and ends the same.
+    resumed = tmp_path / "resumed"
+    shutil.copytree(tmp_path / "run", resumed)
+    (resumed / "policy.pt").unlink()
+    for _, path in runs.list_checkpoints(resumed)[1:]:
+        path.unlink()
+    train(cfg, resumed, resume=True, processes=False)
+    assert deterministic_metrics(resumed) == rows
+    plain = tiny_config("drawer", "panda", "primitive", steps=400,
+                        demo=DemoStartConfig(episodes=2, noise=0.3, epochs=30))
+    train(plain, tmp_path / "plain", processes=False)
+    plain_rows = deterministic_metrics(tmp_path / "plain")
+    assert "losses/bc_loss" not in plain_rows[0]
+    assert plain_rows[0]["losses/policy_loss"] != rows[0]["losses/policy_loss"]
+    with pytest.raises(ConfigError, match="bc_weight"):
+        DemoStartConfig(episodes=2, bc_weight=-1.0).validate()

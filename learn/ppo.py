@@ -141,10 +141,10 @@ class CloningTerm:
 
 def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg: PPOConfig,
                rng: np.random.Generator, update_design: bool = True,
-               cloning: CloningTerm | None = None) -> dict[str, float]:
-    """PPO's epochs over the batch: the control actor and critic by minibatches (plus `cloning`'s
-    regression on a minibatch of demonstrations, if given), the design Gaussian (when the agent learns
-    one and `update_design`) by one full-batch step per epoch."""
+               cloning: CloningTerm | None = None, update_actor: bool = True) -> dict[str, float]:
+    """PPO's epochs over the batch: the control critic and (if `update_actor`) actor by minibatches
+    (plus `cloning`'s regression on a minibatch of demonstrations, if given), the design Gaussian (when
+    the agent learns one and `update_design`) by one full-batch step per epoch."""
     advantages, returns = compute_gae(batch.rewards, batch.values, batch.dones,
                                       torch.zeros(batch.rewards.shape[1]), cfg.gamma, cfg.gae_lambda)
     valid = batch.mask.reshape(-1) > 0
@@ -168,8 +168,8 @@ def ppo_update(agent: Agent, optimizer: torch.optim.Optimizer, batch: Batch, cfg
             adv = normalise(b_adv[idx]) if cfg.norm_adv else b_adv[idx]
             pg_loss, approx_kl = clipped_surrogate(new_logprob, b_logprobs[idx], adv, cfg.clip_coef)
             v_loss = 0.5 * ((new_value - b_returns[idx]) ** 2).mean()
-            loss = pg_loss - cfg.ent_coef * entropy.mean() + v_loss
-            if cloning is not None:
+            loss = pg_loss - cfg.ent_coef * entropy.mean() + v_loss if update_actor else v_loss
+            if cloning is not None and update_actor:
                 demo_idx = torch.as_tensor(rng.integers(0, len(cloning.actions), len(idx)))
                 demo_mean = agent.control.actor(cloning.observations[demo_idx])
                 bc_loss = ((demo_mean - cloning.actions[demo_idx]) ** 2).mean()
@@ -318,7 +318,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_MINIBATCH, state.iteration))
             losses = ppo_update(agent, optimizer, batch, cfg.ppo, rng,
                                 update_design=state.env_steps >= cfg.demo.hold_design_steps,
-                                cloning=cloning_term(cfg, demos, state.env_steps))
+                                cloning=cloning_term(cfg, demos, state.env_steps),
+                                update_actor=state.env_steps >= cfg.demo.critic_warmup_steps)
             steps = int(batch.mask.sum())
             state.iteration += 1
             state.env_steps += steps

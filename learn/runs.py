@@ -111,6 +111,8 @@ def load_config(run_dir: Path):
         demo["design_std"] = 0.0  # written before the setting: the preset's design spread
     if isinstance(demo, dict) and "bc_weight" not in demo:  # written before the setting: no cloning term
         demo.update(bc_weight=0.0, bc_halflife_steps=40_000)
+    if isinstance(demo, dict) and "critic_warmup_steps" not in demo:
+        demo["critic_warmup_steps"] = 0  # written before the setting: the actor learned from the start
     if isinstance(demo, dict) and "hold_design_steps" not in demo:
         demo["hold_design_steps"] = 0  # written before the setting: the design learned from the start
     try:

@@ -16,7 +16,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     gripper_deadband = 0.5         # optional: EnvConfig.gripper_deadband; run names then gain -g0.5
     demo = { episodes = 48 }       # optional: a control actor cloned from scripted demonstrations
                                    # (DemoStartConfig: episodes, noise, epochs, control_std,
-                                   # design_std, hold_design_steps, bc_weight, bc_halflife_steps);
+                                   # design_std, hold_design_steps, bc_weight, bc_halflife_steps,
+                                   # critic_warmup_steps);
                                    # run names gain -d48
                                    # (-d48n0.2s0.1ds0.05h40000 for settings other than the defaults)
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
@@ -88,7 +89,8 @@ def demo_tag(demo: DemoStartConfig) -> str:
     """The run-name token of a demonstration-seeded start, e.g. "d48" (48 demonstrations at the default
     noise and epochs, the preset's control and design stds, the design learned from the start),
     "d48n0.2e200s0.1ds0.05h40000bc1" otherwise (ds: the design std, h: environment steps the design is
-    held, bc: the cloning term's weight, then l<half-life> if not the default); "" without one."""
+    held, bc: the cloning term's weight, then l<half-life> if not the default, cw: steps of critic-only
+    updates); "" without one."""
     if not demo.active:
         return ""
     noise = f"n{demo.noise:g}" if demo.noise != DemoStartConfig.noise else ""
@@ -99,7 +101,8 @@ def demo_tag(demo: DemoStartConfig) -> str:
     bc = f"bc{demo.bc_weight:g}" if demo.bc_weight else ""
     if bc and demo.bc_halflife_steps != DemoStartConfig.bc_halflife_steps:
         bc += f"l{demo.bc_halflife_steps}"
-    return f"d{demo.episodes}{noise}{epochs}{std}{design_std}{hold}{bc}"
+    warmup = f"cw{demo.critic_warmup_steps}" if demo.critic_warmup_steps else ""
+    return f"d{demo.episodes}{noise}{epochs}{std}{design_std}{hold}{bc}{warmup}"
 
 
 @dataclass(frozen=True)

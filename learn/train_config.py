@@ -129,6 +129,10 @@ class DemoStartConfig:
     updates, from a critic that has not seen the clone's own episodes, otherwise wear the clone down
     (Barrett bucket: 50 % training success at the start, 19-31 % after 15k steps). 0: no such term"""
     bc_halflife_steps: int = 40_000
+    critic_warmup_steps: int = 0
+    """environment steps (the demonstrations' included) during which PPO fits only the critic, the clone's
+    actor unchanged: the critic starts from the demonstrations' returns, not the clone's own, and
+    advantages from it would move the actor at random (0: the actor learns from the start)"""
     hold_design_steps: int = 0
     """environment steps (the demonstrations' included) before the design Gaussian is first updated:
     the control improves on the design the clone knows before the design moves (0: from the start)"""
@@ -143,6 +147,9 @@ class DemoStartConfig:
         hold = self.hold_design_steps
         if isinstance(hold, bool) or not isinstance(hold, int) or hold < 0:
             raise ConfigError(f"hold_design_steps must be a whole number >= 0, got {hold!r}")
+        warmup = self.critic_warmup_steps
+        if isinstance(warmup, bool) or not isinstance(warmup, int) or warmup < 0:
+            raise ConfigError(f"critic_warmup_steps must be a whole number >= 0, got {warmup!r}")
         if not (0.0 <= self.bc_weight <= 100.0) or self.bc_halflife_steps < 1:
             raise ConfigError(f"bc_weight must be in [0, 100] and bc_halflife_steps >= 1, got {self.bc_weight}, "
                               f"{self.bc_halflife_steps}")

@@ -156,3 +156,15 @@ def test_a_cloning_term_keeps_training_deterministic_resumable_and_logs_its_loss
     assert plain_rows[0]["losses/policy_loss"] != rows[0]["losses/policy_loss"]
     with pytest.raises(ConfigError, match="bc_weight"):
         DemoStartConfig(episodes=2, bc_weight=-1.0).validate()
+
+
+def test_during_the_critic_warmup_the_clones_actor_does_not_move(tmp_path):
+    cfg = tiny_config("drawer", "panda", "primitive", steps=400,
+                      demo=DemoStartConfig(episodes=2, noise=0.3, epochs=30, critic_warmup_steps=10**6))
+    train(cfg, tmp_path / "warm", processes=False)
+    rows = deterministic_metrics(tmp_path / "warm")
+    assert len(rows) >= 2 and all(abs(float(r["losses/approx_kl"])) < 1e-6 for r in rows)  # rounding only
+    assert len({r["charts/control_std"] for r in rows}) == 1
+    assert all(float(r["losses/value_loss"]) > 0.0 for r in rows)  # the critic is being fitted
+    with pytest.raises(ConfigError, match="critic_warmup_steps"):
+        DemoStartConfig(episodes=2, critic_warmup_steps=-1).validate()

@@ -133,7 +133,7 @@
       </material>
     </visual>
     <visual>
-      <origin xyz="-0.0717098 -0.0987001 0.129" rpy="0.0 -0.0 -2.1991153071795866" />
+      <origin xyz="-0.0717098 -0.0987001 0.129" rpy="0.0 -0.0 -2.199115307179587" />
       <geometry>
         <box size="0.006 0.0424115 0.242" />
       </geometry>
@@ -298,7 +298,7 @@
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0717098 -0.0987001 0.129" rpy="0.0 -0.0 -2.1991153071795866" />
+      <origin xyz="-0.0717098 -0.0987001 0.129" rpy="0.0 -0.0 -2.199115307179587" />
       <geometry>
         <box size="0.006 0.0424115 0.242" />
       </geometry>
@@ -484,13 +484,13 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="4.368039835317784e-19 4.265663901677523e-22 4.265663901677523e-22" rpy="0.0 -0.0 0.0" />
-      <mass value="0.09278828539072449" />
-      <inertia ixx="2.4068391916766334e-05" ixy="-2.3431575457794112e-21" ixz="4.161204644904304e-26" iyy="9.906400250881827e-05" iyz="1.6883652971240764e-44" izz="9.906400250881827e-05" />
+      <origin xyz="-0.009524637611942485 2.940315315903483e-07 0.033777066498315994" rpy="0.0 -0.0 0.0" />
+      <mass value="0.027459026161034537" />
+      <inertia ixx="1.0266659936176615e-05" ixy="-2.8037883991761914e-10" ixz="-4.358115562342119e-06" iyy="5.3704342492370076e-05" iyz="-5.523661071557033e-10" izz="4.440547339549826e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_8447b93e59381bcf.obj" />
+        <mesh filename="meshes/adaptation_dba5bac2f9dc1a6a.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
@@ -499,7 +499,31 @@
     <collision name="adaptation_part0">
       <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.10609088361263275 0.03923981236666441 0.03923981236666441" />
+        <mesh filename="meshes/hull0_6fda099e2d90a4af.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part1">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull1_99713595e9d01fdb.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part2">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull2_b85504c02f1ddda4.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part3">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull3_10dbc898b3fc3c19.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part4">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull4_1ad138e15f577a28.obj" />
       </geometry>
     </collision>
   </link>
@@ -509,7 +533,7 @@
     <origin xyz="0.0 0.0 0.235" rpy="0.0 -0.0 0.0" />
     <axis xyz="0.0 1.0 0.0" />
     <limit effort="100.0" velocity="3.0" lower="-1.92" upper="1.92" />
-    <dynamics damping="0.01" friction="0" />
+    <dynamics damping="0.01" friction="0.0" />
   </joint>
   <joint name="adaptation_mount" type="fixed">
     <parent link="bail" />

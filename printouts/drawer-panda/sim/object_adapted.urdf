@@ -197,7 +197,7 @@
     <origin xyz="-0.19 0.0 0.28" rpy="0.0 -0.0 0.0" />
     <axis xyz="-1.0 0.0 0.0" />
     <limit effort="100.0" velocity="3.0" lower="0.0" upper="0.3" />
-    <dynamics damping="5" friction="0.5" />
+    <dynamics damping="5.0" friction="0.5" />
   </joint>
   <joint name="adaptation_mount" type="fixed">
     <parent link="drawer" />

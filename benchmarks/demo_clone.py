@@ -6,6 +6,10 @@ at a few exploration stds, on evaluation seeds (learn.evaluate.evaluation_jobs).
 
     python benchmarks/demo_clone.py --task bucket --hand barrett --design primitive --noise 0.6
     python benchmarks/demo_clone.py --task box --design chain --noise 0.2 --seed 2
+    python benchmarks/demo_clone.py --task bucket --hand barrett --demos 96 --design-stds 0,0.1,0.3
+
+--design-stds also plays the deterministic clone with designs drawn around its own (one generator,
+seed 1, for all the stds in the order given): a clone knows the script's design only.
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ import math
 import time
 
 import click
+import numpy as np
 import torch
 
 from learn.agent import Agent
@@ -33,7 +38,8 @@ from learn.train_config import DemoStartConfig, make_config
 @click.option("--noise", default=0.6, show_default=True)
 @click.option("--episodes", default=20, show_default=True)
 @click.option("--stds", default="0.1,0.3", show_default=True, help="exploration stds to try")
-def main(task, hand, design, seed, demos, noise, episodes, stds):
+@click.option("--design-stds", default="", help="design stds to draw designs at, deterministic control")
+def main(task, hand, design, seed, demos, noise, episodes, stds, design_stds):
     torch.set_num_threads(1)
     cfg = make_config(task, hand, design, seed=seed, demo=DemoStartConfig(episodes=demos, noise=noise))
     env = AdaptationEnv(cfg.env)
@@ -55,6 +61,12 @@ def main(task, hand, design, seed, demos, noise, episodes, stds):
         wins = sum(run_episode(env, agent.control, EpisodeJob(j.design_action, j.env_seed, i, False)).success
                    for i, j in enumerate(jobs))
         print(f"  stochastic, std {std:g}: {wins}/{episodes}")
+    rng = np.random.default_rng(1)
+    for design_std in (float(s) for s in design_stds.split(",") if s):
+        wins = sum(run_episode(env, agent.control, EpisodeJob(
+            np.clip(j.design_action + design_std * rng.standard_normal(j.design_action.shape), -1, 1),
+            j.env_seed, 0, True)).success for j in jobs)
+        print(f"  designs drawn at std {design_std:g}, deterministic: {wins}/{episodes}")
     env.close()
 
 

@@ -141,6 +141,10 @@ def _save(fig, path: Path) -> Path:
     return write_bytes_atomic(path, buffer.getvalue())
 
 
+def _thousands(steps: float, _position=None) -> str:
+    return f"{steps / 1000:g}k" if steps else "0"
+
+
 def _panel(ax, curves: list[RunCurve], title: str) -> int:
     groups: dict[tuple[str, str], list[RunCurve]] = defaultdict(list)
     for c in curves:
@@ -152,6 +156,7 @@ def _panel(ax, curves: list[RunCurve], title: str) -> int:
         ax.plot(grid, mean, color=colour, ls=STYLES.get(method, "-"), label=f"{label} (n={len(members)})")
         ax.fill_between(grid, mean - error, mean + error, color=colour, alpha=0.15)
     ax.set(title=title, xlabel="environment steps", ylabel="success rate", ylim=(-0.02, 1.02))
+    ax.xaxis.set_major_formatter(_thousands)  # six-digit step counts run into each other
     if groups:
         ax.legend(fontsize=6)
     return len(groups)

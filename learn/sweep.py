@@ -21,7 +21,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
                                    # run names gain -d48
                                    # (-d48n0.2s0.1ds0.05h40000 for settings other than the defaults)
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
-    [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8
+    [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8;
+                                   # run names do not show them: give such a spec its own --out
     [cost]                         # optional: the print's price in the design step (PrintCostConfig),
                                    # e.g. material_weight_per_g = 0.5, max_print_min = 90; run names
                                    # then end in -w<weight>-b<budget> so they sit beside the free ones

@@ -93,6 +93,11 @@ class Claim:
         return NOT_REPRODUCED if agree == 0 else DIFFERS
 
     @property
+    def is_partial(self) -> bool:
+        """Some comparisons run, others not: the verdict may still change as the grid fills."""
+        return 0 < len(self.run) < len(self.comparisons)
+
+    @property
     def reason(self) -> str:
         run = self.run
         if not run:

@@ -135,11 +135,12 @@ def _claims_section(claims: list[Claim]) -> str:
              "the comparison is marked provisional); opposite beyond it, a tie within it. Converged performance is "
              "evaluation success (deterministic policy); sample efficiency is steps to 80 % training success "
              "(a seed that never reached it counts as its whole budget). Verdict over the comparisons run: all "
-             "agree: **reproduced**; none: **not reproduced**; some: **differs**; none run: **not yet run**.\n",
+             "agree: **reproduced**; none: **not reproduced**; some: **differs**; none run: **not yet run**; "
+             "*so far* when only part of the claim's comparisons have run.\n",
              "| claim | verdict | on what it rests |", "| --- | --- | --- |"]
-    lines += [f"| {c.title} | **{c.verdict}** | {c.reason} |" for c in claims]
+    lines += [f"| {c.title} | {_verdict_text(c)} | {c.reason} |" for c in claims]
     for claim in claims:
-        lines += ["", f"### {claim.title}: {claim.verdict}", "", f"> {claim.paper}", "", claim.reason + "."]
+        lines += ["", f"### {claim.title}: {claim.verdict}" + (" so far" if claim.is_partial else ""), "", f"> {claim.paper}", "", claim.reason + "."]
         if claim.note:
             lines.append(f"Note: {claim.note}.")
         if claim.run:
@@ -150,6 +151,11 @@ def _claims_section(claims: list[Claim]) -> str:
         if missing:
             lines += ["", f"Not yet run ({len(missing)}): " + "; ".join(missing) + "."]
     return "\n".join(lines) + "\n"
+
+
+def _verdict_text(claim: Claim) -> str:
+    # A skimming reader sees the verdict column first: a partial grid must show there, not only in the reason.
+    return f"**{claim.verdict}**" + (" *so far*" if claim.is_partial else "")
 
 
 def _comparison_row(c: Comparison) -> str:

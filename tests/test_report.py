@@ -33,7 +33,7 @@ def results(tmp_path):
 
 def _verdicts(text: str) -> dict[str, str]:
     rows = [line.split(" | ") for line in text.splitlines() if line.startswith("| ") and "**" in line]
-    return {cells[0].lstrip("| "): cells[1].strip("*") for cells in rows}
+    return {cells[0].lstrip("| "): cells[1].split("**")[1] for cells in rows}
 
 
 def test_report_verdicts_follow_the_numbers(results):
@@ -49,6 +49,7 @@ def test_report_verdicts_follow_the_numbers(results):
     assert verdicts["At low friction the gap between ours and random is larger"] == "not yet run"
     assert verdicts["Meshes are worst"] == "not yet run"
     assert "1 of 17 comparisons run, 3 seed(s) per side: 1 agree" in text
+    assert "| Optimised beats random, every task and design space | **reproduced** *so far* |" in text
     assert "| `tiny.toml` | 8 | 6 | 1 | 1 |" in text  # seeds 0-2 finished, seed 3's ours training, its random not
     priced = text.split("## Variants of the paper's setting")[1]
     assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced

@@ -115,11 +115,12 @@ def demo(task, hand, no_adaptation, episodes, out):
               help="where the PNGs go [default: the results folder]")
 def plot(results, out):
     """Figures 3-5 of the paper from a sweep's results folder (PNG)."""
-    from learn.plots import PlotError, plot_results
+    from learn.plots import plot_results
+    from learn.results_data import ResultsError
 
     try:
         written = plot_results(results, out)
-    except (PlotError, OSError, KeyError) as exc:
+    except (ResultsError, OSError) as exc:
         raise click.ClickException(f"cannot plot {results}: {exc}") from None
     for name, path in written.items():
         click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")

@@ -1,5 +1,8 @@
 """`learn plot results/<sweep>`: the paper's figures from a sweep's run folders, as PNG files.
 
+Runs are read from the run folders (`learn.results_data`, as `learn report` reads them), so the two
+commands draw the same figures.
+
 - `fig3_success.png`: one panel per environment (task x hand), training success against
   environment steps, ours and random per design space, no adaptation and CMA-ES; mean +- standard
   error over seeds (friction 1.0 runs).
@@ -11,19 +14,16 @@
   evaluation success mean +- standard error, final training success, steps to 80 % training
   success, wall time.
 Variants of the paper's setting (a priced design step, names ending -w<weight>-b<budget>; gripper
-hysteresis, -g<band>) are in the table, not in the figures. A figure whose runs are not in the
-results is skipped (and said so); curves are interpolated on a common step grid up to the shortest
-run of their group.
+hysteresis, -g<band>; a demonstration start, -d<n>) are in the table, not in the figures. A figure
+whose runs are not in the results is skipped (and said so); curves are interpolated on a common step
+grid up to the shortest run of their group.
 """
 
 from __future__ import annotations
 
-import csv
-import dataclasses
 import io
 import json
 from collections import defaultdict
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -31,9 +31,10 @@ import numpy as np
 from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.hands import HANDS
 from learn.objects import TASKS
-from learn.sweep import Cell
+from learn.results_data import RunRecord, group_runs, load_results
 
 LOW_FRICTION = 0.3
+GALLERY_SPACES = ("primitive", "handle", "mesh", "mesh_axes", "chain")
 GRID_POINTS = 60
 GALLERY_PX = (480, 360)
 STYLES = {  # (method, design) -> colour per design space family, line style per method
@@ -43,50 +44,9 @@ SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:g
                  "chain": "tab:red", "none": "tab:gray"}
 
 
-class PlotError(ValueError):
-    """A results folder that cannot be plotted."""
-
-
-@dataclass(frozen=True)
-class RunCurve:
-    cell: Cell  # the run's place in the grid
-    steps: np.ndarray
-    success: np.ndarray
-    run_dir: Path
-    summary: dict = dataclasses.field(default_factory=dict, compare=False)  # its row of summary.csv
-
-
-def load_curves(results: Path) -> list[RunCurve]:
-    """Every run of `results/summary.csv` with its training curve from `metrics.csv`."""
-    summary = Path(results) / "summary.csv"
-    if not summary.is_file():
-        raise PlotError(f"{results} has no summary.csv: run `learn sweep` first")
-    curves = []
-    with summary.open(newline="") as handle:
-        for row in csv.DictReader(handle):
-            run_dir = Path(results) / "runs" / row["run"]
-            with (run_dir / "metrics.csv").open(newline="") as metrics:
-                rows = list(csv.DictReader(metrics))
-            cell = Cell(row["task"], row["hand"], row["design"], row["method"], int(row["seed"]),
-                        float(row["friction"]), int(row["steps"]))
-            cell = variant_cell(cell, row["run"][len(cell.name) + 1:])
-            curves.append(RunCurve(cell, np.array([float(r["env_steps"]) for r in rows]),
-                                   np.array([float(r["charts/success_rate"]) for r in rows]), run_dir,
-                                   row))
-    return curves
-
-
-def variant_cell(cell: Cell, suffix: str) -> Cell:
-    """`cell` with the variant its run name adds (`Cell.variant`: g<band>, d<demos>, then the cost tag)."""
-    tokens = suffix.split("-") if suffix else []
-    deadband = float(tokens.pop(0)[1:]) if tokens and tokens[0].startswith("g") else 0.0
-    demo = tokens.pop(0) if tokens and tokens[0].startswith("d") else ""
-    return dataclasses.replace(cell, cost_tag="-".join(tokens), gripper_deadband=deadband, demo_tag=demo)
-
-
-def _free(curves: list[RunCurve]) -> list[RunCurve]:
-    """The runs whose design step did not pay for the print (the paper's setting)."""
-    return [c for c in curves if not c.cell.variant]
+def _free(runs: list[RunRecord]) -> list[RunRecord]:
+    """The runs in the paper's setting (no priced design step, hysteresis or demonstration start)."""
+    return [r for r in runs if not r.variant]
 
 
 def _mean_se(values: list[float]) -> str:
@@ -96,27 +56,25 @@ def _mean_se(values: list[float]) -> str:
     return f"{values.mean():.2f} +- {values.std(ddof=1) / np.sqrt(len(values)):.2f}"
 
 
-def results_table(curves: list[RunCurve]) -> str:
+def results_table(runs: list[RunRecord]) -> str:
     """Markdown: one row per group of seeds (see the module docstring)."""
-    groups: dict[tuple, list[RunCurve]] = defaultdict(list)
-    for c in curves:
-        groups[(c.cell.task, c.cell.hand, c.cell.design, c.cell.method, c.cell.friction, c.cell.variant)].append(c)
     lines = ["| environment | design | method | friction | setting | seeds | eval success | final train success "
              "| steps to 80 % (median of those reaching it) | wall min |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for (task, hand, design, method, friction, tag), members in sorted(groups.items()):
-        reached = [int(m.summary["steps_to_80"]) for m in members if m.summary["steps_to_80"] not in ("", None)]
+    for key, members in group_runs(runs).items():
+        reached = [m.steps_to_80 for m in members if m.steps_to_80 is not None]
         to80 = f"{int(np.median(reached))} ({len(reached)}/{len(members)})" if reached else f"- (0/{len(members)})"
+        wall = np.nanmean([m.wall_s for m in members]) if any(np.isfinite(m.wall_s) for m in members) else np.nan
         lines.append(
-            f"| {task}-{hand} | {design} | {method} | {friction:g} | {tag or '-'} | "
-            f"{', '.join(str(m.cell.seed) for m in sorted(members, key=lambda m: m.cell.seed))} | "
-            f"{_mean_se([float(m.summary['eval_success']) for m in members])} | "
-            f"{_mean_se([float(m.summary['final_success']) for m in members])} | {to80} | "
-            f"{np.mean([float(m.summary['wall_s']) for m in members]) / 60:.0f} |")
+            f"| {key.env} | {key.design} | {key.method} | {key.friction:g} | {key.variant or '-'} | "
+            f"{', '.join(str(m.cell.seed) for m in members)} | "
+            f"{_mean_se([m.eval_success for m in members])} | "
+            f"{_mean_se([m.final_success for m in members])} | {to80} | "
+            f"{'-' if np.isnan(wall) else f'{wall / 60:.0f}'} |")
     return "\n".join(lines) + "\n"
 
 
-def mean_and_error(curves: list[RunCurve]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def mean_and_error(curves: list[RunRecord]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Steps grid, mean success and its standard error over the curves (0 for a single seed)."""
     end = min(c.steps[-1] for c in curves)
     grid = np.linspace(0.0, end, GRID_POINTS)
@@ -145,8 +103,8 @@ def _thousands(steps: float, _position=None) -> str:
     return f"{steps / 1000:g}k" if steps else "0"
 
 
-def _panel(ax, curves: list[RunCurve], title: str) -> int:
-    groups: dict[tuple[str, str], list[RunCurve]] = defaultdict(list)
+def _panel(ax, curves: list[RunRecord], title: str) -> int:
+    groups: dict[tuple[str, str], list[RunRecord]] = defaultdict(list)
     for c in curves:
         groups[(c.cell.method, c.cell.design)].append(c)
     for (method, design), members in sorted(groups.items()):
@@ -162,19 +120,19 @@ def _panel(ax, curves: list[RunCurve], title: str) -> int:
     return len(groups)
 
 
-def plot_figure3(curves: list[RunCurve], path: Path) -> Path | None:
+def plot_figure3(curves: list[RunRecord], path: Path) -> Path | None:
     chosen = [c for c in curves if c.cell.friction != LOW_FRICTION and c.cell.method in ("ours", "random", "cmaes")]
     return _success_grid(chosen, HANDS, "", "Figure 3: success over training (mean +- s.e. over seeds)",
                          (15, 8), path)
 
 
-def plot_figure4(curves: list[RunCurve], path: Path) -> Path | None:
+def plot_figure4(curves: list[RunRecord], path: Path) -> Path | None:
     chosen = [c for c in curves if c.cell.friction == LOW_FRICTION and c.cell.hand == "panda"]
     return _success_grid(chosen, ("panda",), f", friction {LOW_FRICTION}",
                          "Figure 4: low friction (mean +- s.e. over seeds)", (15, 4.2), path)
 
 
-def _success_grid(chosen: list[RunCurve], hands, panel_suffix: str, title: str, figsize, path: Path) -> Path | None:
+def _success_grid(chosen: list[RunRecord], hands, panel_suffix: str, title: str, figsize, path: Path) -> Path | None:
     """One success-over-training panel per hand (rows) and task (columns); None if nothing is chosen."""
     if not chosen:
         return None
@@ -189,7 +147,7 @@ def _success_grid(chosen: list[RunCurve], hands, panel_suffix: str, title: str, 
     return _save(fig, path)
 
 
-def plot_gallery(curves: list[RunCurve], space: str, path: Path) -> Path | None:
+def plot_gallery(curves: list[RunRecord], space: str, path: Path) -> Path | None:
     """The learned design of the first seed of "ours" per environment, rendered (TinyRenderer)."""
     from learn.envs import AdaptationEnv, EnvConfig
 
@@ -225,16 +183,25 @@ def plot_gallery(curves: list[RunCurve], space: str, path: Path) -> Path | None:
     return _save(fig, path)
 
 
+def write_figures(runs: list[RunRecord], out: Path) -> dict[str, Path | None]:
+    """Figures 3-5 of the runs in the paper's setting into `out`; None for a figure none of the runs
+    belongs to (and its file from an earlier call is removed, so a folder never shows stale figures)."""
+    runs = _free(runs)
+    written = {"fig3_success.png": plot_figure3(runs, out / "fig3_success.png"),
+               "fig4_low_friction.png": plot_figure4(runs, out / "fig4_low_friction.png")}
+    for space in GALLERY_SPACES:
+        name = f"fig5_designs_{space}.png"
+        written[name] = plot_gallery(runs, space, out / name)
+    for name, path in written.items():
+        if path is None:
+            (out / name).unlink(missing_ok=True)
+    return written
+
+
 def plot_results(results: Path, out: Path | None = None) -> dict[str, Path | None]:
-    """Every figure into `out` (default: the results folder); values are None for skipped figures."""
+    """`results.md` and every figure into `out` (default: the results folder); values are None for
+    skipped figures. Raises ResultsError for a folder without finished runs."""
     results = Path(results)
     out = results if out is None else Path(out)
-    curves = load_curves(results)
-    written = {"results.md": write_text_atomic(out / "results.md", results_table(curves))}
-    curves = _free(curves)
-    written |= {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
-               "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
-    for space in ("primitive", "handle", "mesh", "mesh_axes", "chain"):
-        name = f"fig5_designs_{space}.png"
-        written[name] = plot_gallery(curves, space, out / name)
-    return written
+    runs = list(load_results(results).runs)
+    return {"results.md": write_text_atomic(out / "results.md", results_table(runs))} | write_figures(runs, out)

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
 from learn.claims import STEPS80, Claim, Comparison, paper_claims
+from learn.plots import GALLERY_SPACES
 from learn.results_data import (
     ENVS,
     Estimate,
@@ -40,12 +41,11 @@ from learn.sweep import SweepError, load_spec
 
 REPORT_FILE = "RESULTS.md"
 SPECS_DIR = Path(__file__).resolve().parent.parent / "sweeps"
-GALLERY_SPACES = ("primitive", "handle", "mesh", "mesh_axes")
 FIGURES = {
     "fig3_success.png": "Figure 3: training success against environment steps, ours and random per design space, "
                         "no adaptation and CMA-ES (friction 1; mean +- s.e. over seeds)",
     "fig4_low_friction.png": "Figure 4: the Panda at friction 0.3: ours, random, Control UP, Control UP + CMA-ES",
-    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (seed 0 of ours)" for s in GALLERY_SPACES},
+    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (the first seed of ours per environment)" for s in GALLERY_SPACES},
 }
 
 
@@ -66,18 +66,9 @@ def write_report(results: Path, out: Path, specs: list[Path] | None = None,
 
 
 def _write_figures(folder: ResultsFolder, out: Path) -> dict[str, Path | None]:
-    from learn.plots import RunCurve, plot_figure3, plot_figure4, plot_gallery
+    from learn.plots import write_figures
 
-    curves = [RunCurve(r.cell, r.steps, r.success, r.run_dir) for r in folder.runs if not r.variant]
-    written = {"fig3_success.png": plot_figure3(curves, out / "fig3_success.png"),
-               "fig4_low_friction.png": plot_figure4(curves, out / "fig4_low_friction.png")}
-    for space in GALLERY_SPACES:
-        name = f"fig5_designs_{space}.png"
-        written[name] = plot_gallery(curves, space, out / name)
-    for name, path in written.items():
-        if path is None:
-            (out / name).unlink(missing_ok=True)  # a figure of an earlier report that has no runs now
-    return written
+    return write_figures(list(folder.runs), out)
 
 
 # ---------------------------------------------------------------------------------------- the document
@@ -140,7 +131,8 @@ def _claims_section(claims: list[Claim]) -> str:
              "| claim | verdict | on what it rests |", "| --- | --- | --- |"]
     lines += [f"| {c.title} | {_verdict_text(c)} | {c.reason} |" for c in claims]
     for claim in claims:
-        lines += ["", f"### {claim.title}: {claim.verdict}" + (" so far" if claim.is_partial else ""), "", f"> {claim.paper}", "", claim.reason + "."]
+        heading = f"### {claim.title}: {claim.verdict}" + (" so far" if claim.is_partial else "")
+        lines += ["", heading, "", f"> {claim.paper}", "", claim.reason + "."]
         if claim.note:
             lines.append(f"Note: {claim.note}.")
         if claim.run:

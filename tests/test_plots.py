@@ -7,31 +7,17 @@ import sys
 
 import numpy as np
 from PIL import Image
-
-from learn.design_file import write_design
-from learn.design_spaces import get_design_space
-from learn.sweep import Cell, write_summary
+from results_helpers import write_run
 
 
 def _results(root, priced: bool = False):
-    rows = []
-    cells = [(Cell("box", "panda", "handle", method, seed, 1.0, 1000), offset)
-             for seed, offset in ((0, 0.0), (1, 0.2)) for method in ("ours", "random")]
+    """box-panda handle, seeds 0-1: ours rising to 1.0, random to 0.3 (seed 1 shifted up by 0.2)."""
+    for seed, offset in ((0, 0.0), (1, 0.2)):
+        for method, scale in (("ours", 1.0), ("random", 0.3)):
+            success = np.clip(np.linspace(0, 1, 5) * scale + offset, 0, 1)
+            write_run(root, "box", "panda", "handle", method, seed, offset, list(success))
     if priced:
-        cells.append((Cell("box", "panda", "handle", "ours", 0, 1.0, 1000, cost_tag="w1-b0"), 0.0))
-    for cell, offset in cells:
-        method, seed = cell.method, cell.seed
-        run = root / "runs" / cell.name
-        run.mkdir(parents=True)
-        success = np.clip(np.linspace(0, 1, 5) * (1.0 if method == "ours" else 0.3) + offset, 0, 1)
-        lines = ["env_steps,charts/success_rate"] + [f"{200 * (k + 1)},{s}" for k, s in enumerate(success)]
-        (run / "metrics.csv").write_text("\n".join(lines) + "\n")
-        write_design(run, "box", "panda", get_design_space("handle").decode(np.array([0.5, 0.2])).params)
-        rows.append({"run": cell.name, "task": "box", "hand": "panda", "design": "handle", "method": method,
-                     "seed": seed, "friction": 1.0, "steps": 1000, "final_success": success[-1],
-                     "best_success": success.max(), "steps_to_80": None, "eval_success": offset,
-                     "eval_return": 0.0, "wall_s": 1.0})
-    write_summary(root / "summary.csv", rows)
+        write_run(root, "box", "panda", "handle", "ours", 0, 0.0, list(np.linspace(0, 1, 5)), price=1.0)
 
 
 def test_plot_writes_figures_that_show_curves_and_designs(tmp_path):
@@ -49,14 +35,15 @@ def test_plot_writes_figures_that_show_curves_and_designs(tmp_path):
 
 def test_plot_without_a_sweep_is_a_clear_error(tmp_path):
     done = subprocess.run([sys.executable, "-m", "learn.cli", "plot", str(tmp_path)], capture_output=True, text=True)
-    assert done.returncode != 0 and "summary.csv" in done.stderr and "Traceback" not in done.stderr
+    assert done.returncode != 0 and "no finished run" in done.stderr and "Traceback" not in done.stderr
 
 
 def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
-    from learn.plots import load_curves, results_table
+    from learn.plots import results_table
+    from learn.results_data import load_results
 
     _results(tmp_path, priced=True)
-    table = results_table(load_curves(tmp_path)).splitlines()
+    table = results_table(list(load_results(tmp_path).runs)).splitlines()
     ours = [line for line in table if "| ours |" in line]
     assert len(ours) == 2 and len(table) == 2 + 3
     free = next(line for line in ours if "| - |" in line)

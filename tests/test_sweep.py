@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import dataclasses
 import os
 import signal
 import subprocess
@@ -206,8 +205,7 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
         load_spec(tmp_path / "bad.toml")
 
 
-def test_a_demonstration_spec_names_its_runs_apart_and_plots_read_the_name_back(tmp_path):
-    from learn.plots import variant_cell
+def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
     from learn.sweep import load_spec
 
     (tmp_path / "d.toml").write_text('name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
@@ -217,8 +215,6 @@ def test_a_demonstration_spec_names_its_runs_apart_and_plots_read_the_name_back(
     (cell,) = load_spec(tmp_path / "d.toml").cells()
     assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2h40000-w0-b90"
     assert cell.variant == "g0.5-d48n0.2h40000-w0-b90"
-    plain = dataclasses.replace(cell, cost_tag="", gripper_deadband=0.0, demo_tag="")
-    assert variant_cell(plain, cell.variant) == cell
     (tmp_path / "bad.toml").write_text('name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')
     with pytest.raises(SweepError, match="demo table"):
         load_spec(tmp_path / "bad.toml")

@@ -45,7 +45,8 @@ FIGURES = {
     "fig3_success.png": "Figure 3: training success against environment steps, ours and random per design space, "
                         "no adaptation and CMA-ES (friction 1; mean +- s.e. over seeds)",
     "fig4_low_friction.png": "Figure 4: the Panda at friction 0.3: ours, random, Control UP, Control UP + CMA-ES",
-    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (the first seed of ours per environment)" for s in GALLERY_SPACES},
+    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (the first seed of ours per environment)"
+       for s in GALLERY_SPACES},
 }
 
 

@@ -127,20 +127,21 @@ def plot(results, out):
 
 
 @main.command()
-@click.argument("results", type=click.Path(path_type=Path, file_okay=False))
+@click.argument("results", nargs=-1, required=True, type=click.Path(path_type=Path, file_okay=False))
 @click.option("--out", type=click.Path(path_type=Path, file_okay=False), required=True,
               help="where RESULTS.md and its figures go, e.g. docs/")
 @click.option("--spec", "specs", multiple=True, type=click.Path(path_type=Path, dir_okay=False, exists=True),
               help="a sweep spec the grid's completeness is counted against (repeatable) [default: sweeps/*.toml]")
 def report(results, out, specs):
-    """RESULTS.md from a results folder: the paper's claims with verdicts from the runs, tables, figures."""
+    """RESULTS.md from one or more results folders: the paper's claims with verdicts from the runs, tables,
+    figures."""
     from learn.report import write_report
     from learn.results_data import ResultsError
 
     try:
-        written = write_report(results, out, list(specs) or None)
+        written = write_report(list(results), out, list(specs) or None)
     except (ResultsError, OSError) as exc:
-        raise click.ClickException(f"cannot report on {results}: {exc}") from None
+        raise click.ClickException(f"cannot report on {' '.join(map(str, results))}: {exc}") from None
     for name, path in written.items():
         click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")
 

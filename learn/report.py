@@ -1,4 +1,5 @@
-"""`learn report results/<sweep> --out docs/`: `RESULTS.md` and its figures from a results folder.
+"""`learn report results/<sweep> [results/<other> ...] --out docs/`: `RESULTS.md` and its figures from
+the runs of one or more results folders.
 
 Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig4_low_friction.png`,
 `fig5_designs_<space>.png`; a figure without runs is not written, and an old copy of it is removed
@@ -11,8 +12,9 @@ so the folder matches the document) and `RESULTS.md`:
 - per environment (task x hand), the free runs grouped over seeds: evaluation success, final
   training success (mean +- standard error over seeds), steps to 80 % training success;
 - the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
-  a control actor cloned from n demonstrations, -d<n>)
-  in their own table, beside their counterparts in the paper's setting: not part of its comparison.
+  a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's, read
+  from the config: ppo(...)) in their own table, beside their counterparts in the paper's setting:
+  not part of its comparison.
 Every run is read from its run folder (`learn.results_data`). The document has no date or absolute
 path, so regenerating it from the same runs changes nothing.
 """
@@ -33,7 +35,7 @@ from learn.results_data import (
     RunRecord,
     eval_estimate,
     group_runs,
-    load_results,
+    load_all,
     seed_estimate,
     steps_estimate,
 )
@@ -50,17 +52,19 @@ FIGURES = {
 }
 
 
-def write_report(results: Path, out: Path, specs: list[Path] | None = None,
+def write_report(results: list[Path], out: Path, specs: list[Path] | None = None,
                  figures: bool = True) -> dict[str, Path | None]:
-    """Figures and `RESULTS.md` into `out`; values are None for figures without runs.
+    """Figures and `RESULTS.md` of the runs of every folder of `results` into `out`; values are None for
+    figures without runs.
 
     `specs`: the sweep specs the grid's completeness is measured against (default `sweeps/*.toml`).
     The document names `results` and `out` as given (pass them relative to the repository)."""
-    folder = load_results(Path(results))
+    results = [Path(r) for r in results]
+    folder = load_all(results)
     out = Path(out)
     written = _write_figures(folder, out) if figures else {}
     specs = sorted(SPECS_DIR.glob("*.toml")) if specs is None else [Path(s) for s in specs]
-    command = f"learn report {results} --out {out}"
+    command = f"learn report {' '.join(map(str, results))} --out {out}"
     text = render_report(folder, command, specs, {k: v is not None for k, v in written.items()})
     written[REPORT_FILE] = write_text_atomic(out / REPORT_FILE, text)
     return written
@@ -222,11 +226,13 @@ def _environments_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
 
 def _variants_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
     variants = {k: m for k, m in groups.items() if k.variant}
-    lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis, demonstrations)\n",
+    lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis, demonstrations, PPO)\n",
              "The design step paid for the print (`[cost]` of the spec: w<reward per gram>-b<print-minute budget>, "
              "-r<refusal at the budget>, -a<steps the budget anneals over>; issue 10), or the gripper action had "
              "hysteresis (g<deadband>; issue 8), or the control actor started as a clone of n scripted "
-             "demonstrations (d<n>, `learn.demo_start`; issue 8). Not part of the paper's comparison above.\n"]
+             "demonstrations (d<n>, `learn.demo_start`; issue 8), or PPO ran with settings other than its preset's "
+             "(ppo(...), from the run's config: a spec's [ppo] table does not show in run names). Not part of the "
+             "paper's comparison above.\n"]
     if not variants:
         return "\n".join(lines + ["None finished yet.\n"])
     lines += ["| environment | design | method | setting | seeds | eval success | final train success | steps to 80 % "

@@ -25,7 +25,7 @@ from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
 from learn.runs import CONFIG_FILE, POLICY_FILE
 from learn.sweep import SUCCESS_MARK, Cell, demo_tag, price_tag
-from learn.train_config import DemoStartConfig
+from learn.train_config import PRESETS, DemoStartConfig
 
 EVAL_FILE = "eval.json"
 RUNS_DIR = "runs"
@@ -47,6 +47,7 @@ class RunRecord:
     eval_success: float  # deterministic evaluation success rate
     eval_episodes: int
     wall_s: float  # training wall time, nan if not recorded
+    ppo_tag: str = ""  # PPO settings that differ from the run's preset (a spec's [ppo] table), "" for none
 
     @property
     def name(self) -> str:
@@ -55,8 +56,14 @@ class RunRecord:
     @property
     def variant(self) -> bool:
         """Not the paper's setting: the design step paid for the print (`[cost]`), the gripper has
-        hysteresis (`gripper_deadband`) or control started from demonstrations (`demo`)."""
-        return bool(self.cell.variant)
+        hysteresis (`gripper_deadband`), control started from demonstrations (`demo`) or PPO ran with
+        settings other than its preset's (`[ppo]`)."""
+        return bool(self.setting)
+
+    @property
+    def setting(self) -> str:
+        """How the run departs from the paper's setting: `Cell.variant`, then the PPO changes; "" for none."""
+        return "-".join(t for t in (self.cell.variant, self.ppo_tag) if t)
 
     @property
     def final_success(self) -> float:
@@ -106,6 +113,15 @@ def load_results(results: Path) -> ResultsFolder:
     return ResultsFolder(tuple(finished), tuple(in_progress), tuple(unreadable))
 
 
+def load_all(folders: list[Path]) -> ResultsFolder:
+    """The runs of several results folders together (e.g. a campaign and a spec with its own [ppo]
+    settings, kept apart because run names do not show them); each folder must hold a finished run."""
+    loaded = [load_results(f) for f in folders]
+    return ResultsFolder(tuple(sorted((r for f in loaded for r in f.runs), key=lambda r: (r.name, str(r.run_dir)))),
+                         tuple(n for f in loaded for n in f.in_progress),
+                         tuple(u for f in loaded for u in f.unreadable))
+
+
 def read_run(run_dir: Path) -> RunRecord:
     run_dir = Path(run_dir)
     try:
@@ -121,11 +137,23 @@ def read_run(run_dir: Path) -> RunRecord:
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
         wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
+        ppo_changes = ppo_tag(config.get("preset", "default"), dict(config.get("ppo", {})))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
     if steps.size == 0:
         raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
-    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s)
+    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s, ppo_changes)
+
+
+def ppo_tag(preset: str, ppo: dict) -> str:
+    """A run's PPO settings that differ from its preset, e.g. "ppo(policy_lr=0.0001)": run names do not
+    show a spec's [ppo] table, so the report tells such runs apart by their config."""
+    if preset not in PRESETS:
+        raise ResultsError(f"unknown PPO preset {preset!r}")
+    defaults = json.loads(json.dumps(dataclasses.asdict(PRESETS[preset])))  # tuples as JSON lists
+    changed = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+               for k, v in sorted(ppo.items()) if k in defaults and v != defaults[k]]
+    return f"ppo({','.join(changed)})" if changed else ""
 
 
 # ---------------------------------------------------------------------------------------- groups of seeds
@@ -138,7 +166,7 @@ class GroupKey:
     design: str
     method: str
     friction: float
-    variant: str  # `Cell.variant`, "" for the paper's setting
+    variant: str  # `RunRecord.setting`, "" for the paper's setting
 
     @property
     def env(self) -> str:
@@ -147,7 +175,7 @@ class GroupKey:
 
 def key_of(record: RunRecord) -> GroupKey:
     c = record.cell
-    return GroupKey(c.task, c.hand, c.design, c.method, c.friction, c.variant)
+    return GroupKey(c.task, c.hand, c.design, c.method, c.friction, record.setting)
 
 
 def group_runs(records) -> dict[GroupKey, list[RunRecord]]:

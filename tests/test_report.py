@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
@@ -55,6 +56,39 @@ def test_report_verdicts_follow_the_numbers(results):
     assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced
     assert (results / "docs" / "fig3_success.png").is_file() and "![fig3_success](fig3_success.png)" in text
     assert "skipped fig4_low_friction.png" in done.stdout and "not drawn, none of its runs" in text
+
+
+def test_a_run_with_its_own_ppo_settings_is_a_variant(results):
+    """Run names do not show a spec's [ppo] table: the report reads it from config.json."""
+    from learn.claims import paper_claims
+    from learn.results_data import group_runs
+
+    run = write_run(results / "more", "box", "panda", "handle", "random", 0, 1.0, RISING)
+    config = json.loads((run / "config.json").read_text())
+    config["ppo"]["policy_lr"] = 1e-4
+    (run / "config.json").write_text(json.dumps(config))
+    records = load_results(results).runs + load_results(results / "more").runs
+    (tuned,) = [r for r in records if r.run_dir == run]
+    assert tuned.variant and tuned.setting == "ppo(policy_lr=0.0001)"
+    claims = {c.title: c for c in paper_claims(group_runs(records))}
+    assert not any(c.label.startswith("box-panda handle") for c in claims["Optimised beats random, every task and "
+                                                                         "design space"].run)
+
+
+def test_a_report_over_two_folders_counts_both(results):
+    more = results.parent / "more"
+    tuned = write_run(more, "box", "panda", "handle", "random", 0, 1.0, RISING)
+    config = json.loads((tuned / "config.json").read_text())
+    config["ppo"]["policy_lr"] = 1e-4
+    (tuned / "config.json").write_text(json.dumps(config))
+    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(results), str(more), "--out",
+                           str(results / "docs"), "--spec", str(results / "tiny.toml")],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    text = (results / "docs" / "RESULTS.md").read_text()
+    assert f"learn report {results} {more} --out" in text
+    assert "20 finished runs (18 in the paper's setting, 2 variants)" in text
+    assert "| box-panda | handle | random | ppo(policy_lr=0.0001) | 0 |" in text
 
 
 def test_priced_runs_stay_out_of_the_claims(results):

@@ -52,7 +52,8 @@ class Comparison:
 
     @property
     def is_provisional(self) -> bool:
-        """Decided by the sign of the difference alone (a side of one seed without an error)."""
+        """A side of one seed without an error: decided on the other side's error alone (or, if neither
+        has one, on the sign of the difference)."""
         return self.is_run and not self._both_never and (self.claimed.se is None or self.other.se is None)
 
     @property
@@ -63,7 +64,8 @@ class Comparison:
         if self._both_never:
             return TIE
         diff = (b.mean - a.mean) if self.measure == STEPS80 else (a.mean - b.mean)  # > 0: claimed is better
-        margin = 0.0 if self.is_provisional else 2.0 * math.sqrt(a.se ** 2 + b.se ** 2)
+        # A side without an error (one seed's steps to 80 %) adds none: the margin is a lower bound then.
+        margin = 2.0 * math.sqrt(sum(e.se ** 2 for e in (a, b) if e.se is not None))
         better = AGREES if diff > margin else OPPOSES if diff < -margin else TIE
         if self.expect_better:
             return better
@@ -110,7 +112,7 @@ class Claim:
                 f"{outcomes.count(OPPOSES)} opposite")
         provisional = sum(c.is_provisional for c in run)
         if provisional:
-            text += f"; {provisional} provisional (a side of one seed without an error: the sign decides)"
+            text += f"; {provisional} provisional (a side of one seed without an error)"
         return text
 
 

@@ -107,6 +107,14 @@ def test_a_comparison_needs_twice_its_standard_error(other, expected):
     assert Comparison("x", EVAL, Estimate(0.90, 0.02, 3, ""), other).outcome == expected
 
 
+def test_a_single_seed_without_an_error_is_judged_on_the_other_sides_error():
+    # 40k +- 9k over two seeds against one seed at 40.4k: within the two seeds' spread, a tie
+    near = Comparison("x", STEPS80, Estimate(39.7e3, 8.7e3, 2, ""), Estimate(40.4e3, None, 1, ""))
+    assert near.outcome == TIE and near.is_provisional
+    assert Comparison("x", STEPS80, Estimate(39.7e3, 8.7e3, 2, ""), Estimate(97e3, None, 1, "")).outcome == AGREES
+    assert Comparison("x", STEPS80, Estimate(32e3, None, 1, ""), Estimate(33e3, None, 1, "")).outcome == AGREES
+
+
 def test_steps_to_80_lower_is_better_and_two_that_never_reached_it_tie():
     fast, slow = Estimate(40e3, 5e3, 3, ""), Estimate(90e3, 5e3, 3, "")
     assert Comparison("x", STEPS80, fast, slow).outcome == AGREES

@@ -14,7 +14,8 @@ commands draw the same figures.
   evaluation success mean +- standard error, final training success, steps to 80 % training
   success, wall time.
 Variants of the paper's setting (a priced design step, names ending -w<weight>-b<budget>; gripper
-hysteresis, -g<band>; a demonstration start, -d<n>) are in the table, not in the figures. A figure
+hysteresis, -g<band>; a demonstration start, -d<n>; PPO settings other than the preset's, ppo(...))
+are in the table, not in the figures. A figure
 whose runs are not in the results is skipped (and said so); curves are interpolated on a common step
 grid up to the shortest run of their group.
 """
@@ -45,7 +46,8 @@ SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:g
 
 
 def _free(runs: list[RunRecord]) -> list[RunRecord]:
-    """The runs in the paper's setting (no priced design step, hysteresis or demonstration start)."""
+    """The runs in the paper's setting (`RunRecord.variant`: no priced design step, hysteresis,
+    demonstration start or PPO settings of their own)."""
     return [r for r in runs if not r.variant]
 
 

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
 from learn.claims import STEPS80, Claim, Comparison, paper_claims
-from learn.plots import GALLERY_SPACES
+from learn.plots import GALLERY_SPACES, write_figures
 from learn.results_data import (
     ENVS,
     Estimate,
@@ -62,18 +62,12 @@ def write_report(results: list[Path], out: Path, specs: list[Path] | None = None
     results = [Path(r) for r in results]
     folder = load_all(results)
     out = Path(out)
-    written = _write_figures(folder, out) if figures else {}
+    written = write_figures(list(folder.runs), out) if figures else {}
     specs = sorted(SPECS_DIR.glob("*.toml")) if specs is None else [Path(s) for s in specs]
     command = f"learn report {' '.join(map(str, results))} --out {out}"
     text = render_report(folder, command, specs, {k: v is not None for k, v in written.items()})
     written[REPORT_FILE] = write_text_atomic(out / REPORT_FILE, text)
     return written
-
-
-def _write_figures(folder: ResultsFolder, out: Path) -> dict[str, Path | None]:
-    from learn.plots import write_figures
-
-    return write_figures(list(folder.runs), out)
 
 
 # ---------------------------------------------------------------------------------------- the document

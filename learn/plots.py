@@ -14,7 +14,7 @@ commands draw the same figures.
   evaluation success mean +- standard error, final training success, steps to 80 % training
   success, wall time.
 Variants of the paper's setting (a priced design step, names ending -w<weight>-b<budget>; gripper
-hysteresis, -g<band>; a demonstration start, -d<n>; PPO settings other than the preset's, ppo(...))
+hysteresis, -g<band>; a demonstration start, -d<n>; PPO settings other than the preset's, -ppo.<key>=<value>)
 are in the table, not in the figures. A figure
 whose runs are not in the results is skipped (and said so); curves are interpolated on a common step
 grid up to the shortest run of their group.

@@ -12,8 +12,8 @@ so the folder matches the document) and `RESULTS.md`:
 - per environment (task x hand), the free runs grouped over seeds: evaluation success, final
   training success (mean +- standard error over seeds), steps to 80 % training success;
 - the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
-  a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's, read
-  from the config: ppo(...)) in their own table, beside their counterparts in the paper's setting:
+  a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's,
+  -ppo.<key>=<value>) in their own table, beside their counterparts in the paper's setting:
   not part of its comparison.
 Every run is read from its run folder (`learn.results_data`). The document has no date or absolute
 path, so regenerating it from the same runs changes nothing.
@@ -226,7 +226,7 @@ def _variants_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
              "-r<refusal at the budget>, -a<steps the budget anneals over>; issue 10), or the gripper action had "
              "hysteresis (g<deadband>; issue 8), or the control actor started as a clone of n scripted "
              "demonstrations (d<n>, `learn.demo_start`; issue 8), or PPO ran with settings other than its preset's "
-             "(ppo(...), from the run's config: a spec's [ppo] table does not show in run names). Not part of the "
+             "(ppo.<key>=<value>, a spec's [ppo] table). Not part of the "
              "paper's comparison above.\n"]
     if not variants:
         return "\n".join(lines + ["None finished yet.\n"])

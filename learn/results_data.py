@@ -24,8 +24,8 @@ from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
 from learn.runs import CONFIG_FILE, POLICY_FILE
-from learn.sweep import SUCCESS_MARK, Cell, demo_tag, price_tag
-from learn.train_config import PRESETS, DemoStartConfig
+from learn.sweep import SUCCESS_MARK, Cell, demo_tag, ppo_tag, price_tag
+from learn.train_config import DemoStartConfig
 
 EVAL_FILE = "eval.json"
 RUNS_DIR = "runs"
@@ -47,7 +47,6 @@ class RunRecord:
     eval_success: float  # deterministic evaluation success rate
     eval_episodes: int
     wall_s: float  # training wall time, nan if not recorded
-    ppo_tag: str = ""  # PPO settings that differ from the run's preset (a spec's [ppo] table), "" for none
 
     @property
     def name(self) -> str:
@@ -62,8 +61,9 @@ class RunRecord:
 
     @property
     def setting(self) -> str:
-        """How the run departs from the paper's setting: `Cell.variant`, then the PPO changes; "" for none."""
-        return "-".join(t for t in (self.cell.variant, self.ppo_tag) if t)
+        """How the run departs from the paper's setting (`Cell.variant`, read from its config, so a
+        folder renamed by hand is still told apart); "" for none."""
+        return self.cell.variant
 
     @property
     def final_success(self) -> float:
@@ -114,8 +114,8 @@ def load_results(results: Path) -> ResultsFolder:
 
 
 def load_all(folders: list[Path]) -> ResultsFolder:
-    """The runs of several results folders together (e.g. a campaign and a spec with its own [ppo]
-    settings, kept apart because run names do not show them); each folder must hold a finished run."""
+    """The runs of several results folders together (e.g. a campaign and a study kept in a folder of
+    its own); each folder must hold a finished run."""
     loaded = [load_results(f) for f in folders]
     return ResultsFolder(tuple(sorted((r for f in loaded for r in f.runs), key=lambda r: (r.name, str(r.run_dir)))),
                          tuple(n for f in loaded for n in f.in_progress),
@@ -132,28 +132,17 @@ def read_run(run_dir: Path) -> RunRecord:
         cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
                     float(env["friction"]), int(config["total_steps"]),
                     price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)),
-                    demo_tag(DemoStartConfig(**config.get("demo", {}))))
+                    demo_tag(DemoStartConfig(**config.get("demo", {}))),
+                    ppo_tag(config.get("preset", "default"), dict(config.get("ppo", {}))))
         steps = np.array([float(r["env_steps"]) for r in rows])
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
         wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
-        ppo_changes = ppo_tag(config.get("preset", "default"), dict(config.get("ppo", {})))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
     if steps.size == 0:
         raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
-    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s, ppo_changes)
-
-
-def ppo_tag(preset: str, ppo: dict) -> str:
-    """A run's PPO settings that differ from its preset, e.g. "ppo(policy_lr=0.0001)": run names do not
-    show a spec's [ppo] table, so the report tells such runs apart by their config."""
-    if preset not in PRESETS:
-        raise ResultsError(f"unknown PPO preset {preset!r}")
-    defaults = json.loads(json.dumps(dataclasses.asdict(PRESETS[preset])))  # tuples as JSON lists
-    changed = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
-               for k, v in sorted(ppo.items()) if k in defaults and v != defaults[k]]
-    return f"ppo({','.join(changed)})" if changed else ""
+    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s)
 
 
 # ---------------------------------------------------------------------------------------- groups of seeds

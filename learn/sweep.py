@@ -21,8 +21,8 @@ Spec (TOML; every key but `name` and `tasks` has a default):
                                    # run names gain -d48
                                    # (-d48n0.2s0.1ds0.05h40000 for settings other than the defaults)
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
-    [ppo]                          # optional: PPOConfig overrides of the preset, e.g. episodes_per_iter = 8;
-                                   # run names do not show them: give such a spec its own --out
+    [ppo]                          # optional: PPOConfig overrides of the preset, e.g. policy_lr = 1e-4;
+                                   # run names gain -ppo.policy_lr=0.0001 (the settings that differ)
     [cost]                         # optional: the print's price in the design step (PrintCostConfig),
                                    # e.g. material_weight_per_g = 0.5, max_print_min = 90; run names
                                    # then end in -w<weight>-b<budget> so they sit beside the free ones
@@ -61,7 +61,7 @@ from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
-from learn.train_config import METHODS, DemoStartConfig
+from learn.train_config import METHODS, PRESETS, DemoStartConfig
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo"}
@@ -106,6 +106,19 @@ def demo_tag(demo: DemoStartConfig) -> str:
     return f"d{demo.episodes}{noise}{epochs}{std}{design_std}{hold}{bc}{warmup}"
 
 
+def ppo_tag(preset: str, ppo: dict) -> str:
+    """The run-name token of PPO settings other than the preset's (a spec's [ppo] table), e.g.
+    "ppo.policy_lr=0.0001" (sorted, comma-separated; safe in a shell without quotes); "" for none. Values
+    equal to the preset's leave no token, so such a run keeps the preset's name."""
+    if preset not in PRESETS:
+        raise SweepError(f"unknown PPO preset {preset!r}; known: {sorted(PRESETS)}")
+    defaults = json.loads(json.dumps(dataclasses.asdict(PRESETS[preset])))  # tuples as JSON lists
+    normalised = json.loads(json.dumps(ppo))
+    changed = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+               for k, v in sorted(normalised.items()) if k in defaults and v != defaults[k]]
+    return f"ppo.{','.join(changed)}" if changed else ""
+
+
 @dataclass(frozen=True)
 class Cell:
     """One run of the grid."""
@@ -120,6 +133,7 @@ class Cell:
     cost_tag: str = ""
     gripper_deadband: float = 0.0
     demo_tag: str = ""
+    ppo_tag: str = ""
 
     @property
     def name(self) -> str:
@@ -129,9 +143,10 @@ class Cell:
     @property
     def variant(self) -> str:
         """How the run departs from the paper's setting: "g<band>" for gripper hysteresis, "d<n>" for a
-        start cloned from n demonstrations, then the cost tag ("w0-b90-r0"); "" for none."""
+        start cloned from n demonstrations, the PPO settings other than the preset's
+        ("ppo.policy_lr=0.0001"), then the cost tag ("w0-b90-r0"); "" for none."""
         deadband = f"g{self.gripper_deadband:g}" if self.gripper_deadband else ""
-        return "-".join(t for t in (deadband, self.demo_tag, self.cost_tag) if t)
+        return "-".join(t for t in (deadband, self.demo_tag, self.ppo_tag, self.cost_tag) if t)
 
 
 @dataclass(frozen=True)
@@ -180,7 +195,7 @@ class SweepSpec:
                 if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
                     out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
                                     float(friction), steps, self.cost_tag, float(self.gripper_deadband),
-                                    demo_tag(self.demo_config)))
+                                    demo_tag(self.demo_config), ppo_tag(self.preset, self.ppo)))
         return out
 
     def waves(self) -> list[list[Cell]]:

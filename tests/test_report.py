@@ -59,7 +59,7 @@ def test_report_verdicts_follow_the_numbers(results):
 
 
 def test_a_run_with_its_own_ppo_settings_is_a_variant(results):
-    """Run names do not show a spec's [ppo] table: the report reads it from config.json."""
+    """A spec's [ppo] table makes a variant, read from config.json (a folder renamed by hand still counts)."""
     from learn.claims import paper_claims
     from learn.results_data import group_runs
 
@@ -69,7 +69,7 @@ def test_a_run_with_its_own_ppo_settings_is_a_variant(results):
     (run / "config.json").write_text(json.dumps(config))
     records = load_results(results).runs + load_results(results / "more").runs
     (tuned,) = [r for r in records if r.run_dir == run]
-    assert tuned.variant and tuned.setting == "ppo(policy_lr=0.0001)"
+    assert tuned.variant and tuned.setting == "ppo.policy_lr=0.0001"
     claims = {c.title: c for c in paper_claims(group_runs(records))}
     assert not any(c.label.startswith("box-panda handle") for c in claims["Optimised beats random, every task and "
                                                                          "design space"].run)
@@ -88,7 +88,7 @@ def test_a_report_over_two_folders_counts_both(results):
     text = (results / "docs" / "RESULTS.md").read_text()
     assert f"learn report {results} {more} --out" in text
     assert "20 finished runs (18 in the paper's setting, 2 variants)" in text
-    assert "| box-panda | handle | random | ppo(policy_lr=0.0001) | 0 |" in text
+    assert "| box-panda | handle | random | ppo.policy_lr=0.0001 | 0 |" in text
 
 
 def test_priced_runs_stay_out_of_the_claims(results):

@@ -40,7 +40,9 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     assert "[2/2]" in done.stdout
     out = tmp_path / "results" / "tiny"
     rows = list(csv.DictReader((out / "summary.csv").open()))
-    assert [r["run"] for r in rows] == ["box-panda-handle-ours-s0-f1", "box-panda-handle-random-s0-f1"]
+    tiny_ppo = "ppo.checkpoint_every=80,episodes_per_iter=4,minibatch_size=64,update_epochs=2"
+    assert [r["run"] for r in rows] == [f"box-panda-handle-ours-s0-f1-{tiny_ppo}",
+                                        f"box-panda-handle-random-s0-f1-{tiny_ppo}"]
     assert all(int(r["steps"]) >= 160 and r["eval_success"] != "" for r in rows)
 
     ours = out / "runs" / rows[0]["run"]
@@ -218,3 +220,17 @@ def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
     (tmp_path / "bad.toml").write_text('name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')
     with pytest.raises(SweepError, match="demo table"):
         load_spec(tmp_path / "bad.toml")
+
+
+def test_a_ppo_spec_names_its_runs_apart(tmp_path):
+    """Two specs that differ only in their [ppo] table can share one results folder."""
+    from learn.sweep import load_spec
+
+    base = 'name = "p"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
+    (tmp_path / "lr.toml").write_text(base + "[ppo]\npolicy_lr = 1e-4\n")
+    (tmp_path / "same.toml").write_text(base + "[ppo]\npolicy_lr = 3e-4\n")  # the default preset's own rate
+    (cell,) = load_spec(tmp_path / "lr.toml").cells()
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-ppo.policy_lr=0.0001"
+    assert cell.variant == "ppo.policy_lr=0.0001"
+    (plain,) = load_spec(tmp_path / "same.toml").cells()
+    assert plain.name == "bucket-barrett-primitive-ours-s0-f1" and plain.variant == ""

@@ -178,6 +178,12 @@ def paper_claims(groups: dict[GroupKey, list[RunRecord]]) -> list[Claim]:
               "For all of the tasks and all design parameterizations, optimized designs outperform random designs, "
               "except for Barrett-Drawer with Mesh.",
               tuple(Comparison(f"{t}-{h} {s}: ours vs random", EVAL, g.eval(t, h, s), g.eval(t, h, s, "random"))
+                    for t, h, s in pairs if (t, h, s) != ("drawer", "barrett", "mesh")),
+              note="read as evaluation success, which cannot tell two sides apart once both solve the task; the "
+                   "paper's figure 3 shows training curves, read as steps to 80 % in the next claim"),
+        Claim("Optimised beats random in sample efficiency, every task and design space",
+              "(as above: figure 3's training curves)",
+              tuple(Comparison(f"{t}-{h} {s}: ours vs random", STEPS80, g.steps(t, h, s), g.steps(t, h, s, "random"))
                     for t, h, s in pairs if (t, h, s) != ("drawer", "barrett", "mesh"))),
         Claim("The exception: Barrett-Drawer mesh, optimised does not beat random",
               "... except for Barrett-Drawer with Mesh.",

@@ -44,6 +44,8 @@ def test_report_verdicts_follow_the_numbers(results):
     text = (results / "docs" / "RESULTS.md").read_text()
     verdicts = _verdicts(text)
     assert verdicts["Optimised beats random, every task and design space"] == "reproduced"
+    # ours reaches 80 % at 600 steps on every seed, random never (its 1000-step budget)
+    assert verdicts["Optimised beats random in sample efficiency, every task and design space"] == "reproduced"
     assert verdicts["Ours beats CMA-ES in converged performance"] == "not reproduced"
     assert verdicts["Ours beats CMA-ES in sample efficiency"] == "not reproduced"
     assert verdicts["Adaptations beat no adaptation"] == "differs"  # drawer agrees, box opposes

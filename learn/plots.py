@@ -105,7 +105,8 @@ def _thousands(steps: float, _position=None) -> str:
     return f"{steps / 1000:g}k" if steps else "0"
 
 
-def _panel(ax, curves: list[RunRecord], title: str) -> int:
+def _panel(ax, curves: list[RunRecord], title: str, all_curves: list[RunRecord]) -> int:
+    """One environment's curves; `all_curves` (the whole figure's) sets an empty panel's step axis."""
     groups: dict[tuple[str, str], list[RunRecord]] = defaultdict(list)
     for c in curves:
         groups[(c.cell.method, c.cell.design)].append(c)
@@ -119,6 +120,9 @@ def _panel(ax, curves: list[RunRecord], title: str) -> int:
     ax.xaxis.set_major_formatter(_thousands)  # six-digit step counts run into each other
     if groups:
         ax.legend(fontsize=6)
+    else:  # without a curve the axis would default to [0, 1] steps
+        ax.set_xlim(0, max((c.trained_steps for c in all_curves), default=1))
+        ax.text(0.5, 0.5, "no finished runs yet", transform=ax.transAxes, ha="center", va="center", color="grey")
     return len(groups)
 
 
@@ -143,7 +147,7 @@ def _success_grid(chosen: list[RunRecord], hands, panel_suffix: str, title: str,
     for i, hand in enumerate(hands):
         for j, task in enumerate(TASKS):
             _panel(axes[i][j], [c for c in chosen if c.cell.task == task and c.cell.hand == hand],
-                   f"{hand} / {task}{panel_suffix}")
+                   f"{hand} / {task}{panel_suffix}", chosen)
     fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)

@@ -49,3 +49,17 @@ def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
     free = next(line for line in ours if "| - |" in line)
     assert "| 0, 1 |" in free and "| 0.10 +- 0.10 |" in free  # eval success 0.0 and 0.2 over two seeds
     assert any("| w1-b0 |" in line and "| 0 |" in line for line in ours)
+
+
+def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_axis(tmp_path):
+    """Figure 3 from box runs alone: the other five panels say so, on the same 0..1000-step axis."""
+    from learn.plots import _panel, _pyplot
+    from learn.results_data import load_results
+
+    _results(tmp_path)
+    runs = list(load_results(tmp_path).runs)
+    fig, ax = _pyplot().subplots()
+    assert _panel(ax, [], "panda / bucket", runs) == 0
+    assert ax.get_xlim() == (0.0, 1000.0)
+    assert [t.get_text() for t in ax.texts] == ["no finished runs yet"]
+    _pyplot().close(fig)

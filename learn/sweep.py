@@ -61,7 +61,7 @@ from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
-from learn.train_config import METHODS, PRESETS, DemoStartConfig
+from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo"}
@@ -114,9 +114,14 @@ def ppo_tag(preset: str, ppo: dict) -> str:
         raise SweepError(f"unknown PPO preset {preset!r}; known: {sorted(PRESETS)}")
     defaults = json.loads(json.dumps(dataclasses.asdict(PRESETS[preset])))  # tuples as JSON lists
     normalised = json.loads(json.dumps(ppo))
-    changed = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
-               for k, v in sorted(normalised.items()) if k in defaults and v != defaults[k]]
+    changed = [f"{k}={_token_value(v)}" for k, v in sorted(normalised.items()) if k in defaults and v != defaults[k]]
     return f"ppo.{','.join(changed)}" if changed else ""
+
+
+def _token_value(value) -> str:
+    if isinstance(value, list):  # layer sizes: 64x64
+        return "x".join(str(v) for v in value)
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 @dataclass(frozen=True)
@@ -242,6 +247,10 @@ def load_spec(path: Path) -> SweepSpec:
         spec.demo_config.validate()
     except (TypeError, ValueError) as exc:
         raise SweepError(f"{path}: the demo table: {exc}") from None
+    try:
+        ppo_config(spec.preset, spec.ppo)
+    except ConfigError as exc:
+        raise SweepError(f"{path}: the [ppo] table or preset: {exc}") from None
     if spec.steps < 1 or spec.eval_episodes < 1 or not spec.seeds:
         raise SweepError(f"{path}: steps and eval_episodes must be positive and seeds non-empty")
     return spec
@@ -261,7 +270,7 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
                           preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
                           cost=spec.cost_config, gripper_deadband=cell.gripper_deadband,
                           demo=spec.demo_config, **spec.ppo)
-    except TypeError as exc:
+    except ConfigError as exc:
         raise SweepError(f"the spec's [ppo] table: {exc}") from None
     eval_path = run_dir / "eval.json"
     # A finished run kept without its policy and checkpoints is done as well: training it again would

@@ -208,14 +208,51 @@ def validate_env_config(config: EnvConfig) -> None:
         raise ConfigError(str(exc)) from None
 
 
+def ppo_config(preset: str, overrides: dict) -> PPOConfig:
+    """The preset with `overrides` (a sweep's [ppo] table); ConfigError for an unknown preset or key, or
+    a value of another kind than the preset's (a string for a learning rate, a float for a count)."""
+    if preset not in PRESETS:
+        raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
+    kinds = {f.name: str(f.type) for f in dataclasses.fields(PPOConfig)}  # e.g. "float | None"
+    unknown = sorted(set(overrides) - set(kinds))
+    if unknown:
+        raise ConfigError(f"unknown PPO setting(s) {unknown}; known: {sorted(kinds)}")
+    checked = {}
+    for key, value in overrides.items():
+        checked[key] = _as_kind(value, kinds[key])
+        if checked[key] is _WRONG_KIND:
+            raise ConfigError(f"PPO setting {key} = {value!r} is not of type {kinds[key]}")
+    return dataclasses.replace(PRESETS[preset], **checked)
+
+
+_WRONG_KIND = object()
+
+
+def _as_kind(value, kind: str):
+    """`value` as a PPOConfig field of type `kind` (an int for a float, a list for a tuple of ints), or
+    _WRONG_KIND. bool is not taken for a number: TOML's `true` is no learning rate."""
+    is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if value is None:
+        return None if "None" in kind else _WRONG_KIND
+    if kind.startswith("bool"):
+        return value if isinstance(value, bool) else _WRONG_KIND
+    if kind.startswith("int"):
+        return value if is_number and isinstance(value, int) else _WRONG_KIND
+    if kind.startswith("float"):
+        return float(value) if is_number else _WRONG_KIND
+    if kind.startswith("tuple"):
+        ok = isinstance(value, (list, tuple)) and value and all(
+            isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in value)
+        return tuple(value) if ok else _WRONG_KIND
+    return _WRONG_KIND
+
+
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
                 friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,
                 gripper_deadband: float = 0.0, demo: DemoStartConfig | None = None,
                 **ppo_overrides) -> TrainConfig:
-    if preset not in PRESETS:
-        raise ConfigError(f"unknown preset {preset!r}; choose one of {list(PRESETS)}")
-    ppo = dataclasses.replace(PRESETS[preset], **ppo_overrides)
+    ppo = ppo_config(preset, ppo_overrides)
     env = EnvConfig(task=task, hand=hand, design_space=design, friction=friction,
                     cost=PrintCostConfig() if cost is None else cost, gripper_deadband=gripper_deadband)
     cfg = TrainConfig(env=env,

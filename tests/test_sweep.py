@@ -234,3 +234,18 @@ def test_a_ppo_spec_names_its_runs_apart(tmp_path):
     assert cell.variant == "ppo.policy_lr=0.0001"
     (plain,) = load_spec(tmp_path / "same.toml").cells()
     assert plain.name == "bucket-barrett-primitive-ours-s0-f1" and plain.variant == ""
+    (tmp_path / "net.toml").write_text(base + "[ppo]\npolicy_hidden = [64, 64]\n")
+    (net,) = load_spec(tmp_path / "net.toml").cells()
+    assert net.name.endswith("-ppo.policy_hidden=64x64")  # no spaces or brackets in a folder name
+
+
+@pytest.mark.parametrize("table, message", [("policy_lrr = 1e-4", "unknown PPO setting"),
+                                            ('policy_lr = "fast"', "policy_lr"),
+                                            ("update_epochs = 2.5", "update_epochs"),
+                                            ("norm_adv = 1", "norm_adv")])
+def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, message):
+    from learn.sweep import load_spec
+
+    (tmp_path / "bad.toml").write_text(f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
+    with pytest.raises(SweepError, match=message):
+        load_spec(tmp_path / "bad.toml")

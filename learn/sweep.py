@@ -352,6 +352,65 @@ def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
     return rows
 
 
+@dataclass(frozen=True)
+class CellState:
+    cell: Cell
+    state: str  # "done", "started" or "to do"
+    resumable_steps: int  # steps of its latest checkpoint (0 unless started)
+    wall_s: float | None  # training wall time of a done run (its metrics.csv), None otherwise
+
+
+@dataclass(frozen=True)
+class GridProgress:
+    """Where a spec's grid stands in a results folder, and how much training it still needs."""
+
+    cells: tuple[CellState, ...]
+
+    def count(self, state: str) -> int:
+        return sum(c.state == state for c in self.cells)
+
+    @property
+    def steps_left(self) -> int:
+        return sum(max(c.cell.steps - c.resumable_steps, 0) for c in self.cells if c.state != "done")
+
+    @property
+    def seconds_per_step(self) -> float | None:
+        """The median over the done runs with a recorded wall time (under whatever load they ran)."""
+        rates = sorted(c.wall_s / c.cell.steps for c in self.cells if c.state == "done" and c.wall_s)
+        return rates[len(rates) // 2] if rates else None
+
+    def summary(self) -> str:
+        text = (f"{len(self.cells)} runs: {self.count('done')} done, {self.count('started')} started, "
+                f"{self.count('to do')} to do; {self.steps_left / 1e6:.2f}M environment steps left")
+        rate = self.seconds_per_step
+        if self.steps_left and rate:
+            text += (f"; about {self.steps_left * rate / 3600:.1f} h of training at {rate * 1000:.1f} s per 1k steps "
+                     f"(the median of its done runs, at the load they ran under)")
+        return text
+
+
+def grid_progress(spec: SweepSpec, out: Path) -> GridProgress:
+    states = []
+    for cell in spec.cells():
+        run_dir = out / "runs" / cell.name
+        if runs.folder_is_finished(run_dir):
+            states.append(CellState(cell, "done", cell.steps, _wall_s(run_dir)))
+        elif run_dir.is_dir():
+            checkpoints = runs.list_checkpoints(run_dir)
+            states.append(CellState(cell, "started", checkpoints[-1][0] if checkpoints else 0, None))
+        else:
+            states.append(CellState(cell, "to do", 0, None))
+    return GridProgress(tuple(states))
+
+
+def _wall_s(run_dir: Path) -> float | None:
+    try:
+        rows = read_metrics(run_dir)
+        return float(rows[-1]["time/wall_s"]) if rows else None
+    except (OSError, KeyError, ValueError):
+        return None
+
+
 def _other_specs_rows(path: Path, names: set[str]) -> list[dict]:
     """Rows of an existing summary for runs outside this spec: several specs may share a results folder
     (a campaign run in phases), and each keeps the others' rows."""

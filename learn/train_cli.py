@@ -172,8 +172,7 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
 @click.option("--summary-only", is_flag=True, help="rebuild summary.csv from the finished runs, train nothing")
 def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_only):
     """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
-    from learn import runs
-    from learn.sweep import SweepError, load_spec, run_sweep, summarize_sweep
+    from learn.sweep import SweepError, grid_progress, load_spec, run_sweep, summarize_sweep
 
     # `kill` (SIGTERM) stops a sweep as Ctrl-C does: its runs stop too and resume next time.
     signal.signal(signal.SIGTERM, signal.default_int_handler)
@@ -181,10 +180,11 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_onl
         spec = load_spec(spec_path)
         out = out or Path("results") / spec.name
         if list_only:
-            for cell in spec.cells():
-                run_dir = out / "runs" / cell.name
-                state = "done" if runs.folder_is_finished(run_dir) else ("started" if run_dir.is_dir() else "to do")
-                click.echo(f"{cell.name:<48} {cell.steps:>8} steps  {state}")
+            progress = grid_progress(spec, out)
+            for c in progress.cells:
+                at = f" (checkpoint at {c.resumable_steps})" if c.state == "started" else ""
+                click.echo(f"{c.cell.name:<48} {c.cell.steps:>8} steps  {c.state}{at}")
+            click.echo(progress.summary())
             return
         if summary_only:
             rows = summarize_sweep(spec, out)

@@ -74,7 +74,9 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
     done = sweep("tiny.toml", "--summary-only", cwd=tmp_path)  # kept runs are in the summary too
     assert done.returncode == 0 and list(csv.DictReader((out / "summary.csv").open())) == rows
     listed = sweep("tiny.toml", "--list", cwd=tmp_path)
-    assert listed.returncode == 0 and all(line.endswith("done") for line in listed.stdout.splitlines()), listed.stdout
+    *cells, last = listed.stdout.splitlines()
+    assert listed.returncode == 0 and all(line.endswith("done") for line in cells), listed.stdout
+    assert last.startswith("2 runs: 2 done, 0 started, 0 to do; 0.00M environment steps left"), last
 
 
 def test_grid_order_per_task_designs_and_waves(tmp_path):
@@ -249,3 +251,19 @@ def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, messa
     (tmp_path / "bad.toml").write_text(f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
     with pytest.raises(SweepError, match=message):
         load_spec(tmp_path / "bad.toml")
+
+
+def test_grid_progress_counts_the_steps_left_and_prices_them_at_the_done_runs_pace():
+    from learn.sweep import Cell, CellState, GridProgress
+
+    def cell(seed):
+        return Cell("box", "panda", "handle", "ours", seed, 1.0, 1000)
+
+    progress = GridProgress((CellState(cell(0), "done", 1000, 20.0), CellState(cell(1), "done", 1000, 40.0),
+                             CellState(cell(2), "done", 1000, 30.0), CellState(cell(3), "started", 400, None),
+                             CellState(cell(4), "to do", 0, None)))
+    assert progress.steps_left == 600 + 1000 and progress.seconds_per_step == 0.03
+    assert progress.summary() == ("5 runs: 3 done, 1 started, 1 to do; 0.00M environment steps left; about 0.0 h "
+                                  "of training at 30.0 s per 1k steps (the median of its done runs, at the load "
+                                  "they ran under)")
+    assert "h of training" not in GridProgress((CellState(cell(0), "to do", 0, None),)).summary()

@@ -290,6 +290,22 @@ def file_hashes(folder: Path) -> dict:
     }
 
 
+def export_report_path(folder: Path, error: type[Exception]) -> Path:
+    """`folder`'s report.json, or `error` saying what `folder` is instead: missing, or the parent of
+    export folders (`fab export --out DIR` writes DIR/<run name>/), which it then names."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise error(f"export folder {folder} does not exist")
+    path = folder / REPORT_FILE
+    if path.is_file():
+        return path
+    inside = sorted(p.name for p in folder.iterdir() if (p / REPORT_FILE).is_file())
+    if inside:
+        raise error(f"{folder} holds export folders, not a part: give one of them, e.g. {folder / inside[0]}"
+                    + (f" ({len(inside)} in all)" if len(inside) > 1 else ""))
+    raise error(f"{folder} has no {REPORT_FILE}: it is not an export folder (run `fab export` first)")
+
+
 def load_stl_bytes(data: bytes) -> trimesh.Trimesh:
     """An STL (triangle soup) as an indexed mesh: only exactly coincident vertices are merged."""
     import io

@@ -19,7 +19,7 @@ from learn.atomic_files import replacing_all, write_json_atomic
 from learn.json_files import read_json
 
 from .errors import SlicerError
-from .export import REPORT_FILE
+from .export import export_report_path
 from .options import get_printer
 
 PROFILES_DIR = Path(__file__).resolve().parent / "profiles"
@@ -108,9 +108,7 @@ def slice_stl(stl_path: Path, gcode_path: Path, printer_name: str, support: bool
 def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:
     """Slice every piece of an export folder and add the estimates to its report.json."""
     folder = Path(folder)
-    report_path = folder / REPORT_FILE
-    if not report_path.is_file():
-        raise SlicerError(f"{report_path} is missing: run `fab export` first")
+    report_path = export_report_path(folder, SlicerError)
     report = read_json(report_path, SlicerError, "a readable report")
     if not isinstance(report, dict) or not isinstance(report.get("pieces"), list):
         raise SlicerError(f"{report_path} lists no pieces: re-export the run")

@@ -48,7 +48,7 @@ from learn.seeds import STREAM_VERIFY, derive_seed
 
 from .cad import build_part
 from .errors import CadError, FabError
-from .export import REPORT_FILE, SIM_MESH_FILE, URDF_FILE, read_stl, write_simulation
+from .export import SIM_MESH_FILE, URDF_FILE, export_report_path, read_stl, write_simulation
 from .options import FabOptions, get_printer
 from .units import m_to_mm, site_to_mm
 
@@ -275,11 +275,7 @@ def run_jobs(jobs: list[ConditionJob], workers: int) -> list[ConditionResult]:
 
 # ---------------------------------------------------------------------------------------- inputs
 def read_report(folder: Path) -> dict:
-    path = Path(folder) / REPORT_FILE
-    if not Path(folder).is_dir():
-        raise VerifyError(f"export folder {folder} does not exist")
-    if not path.is_file():
-        raise VerifyError(f"{folder} has no {REPORT_FILE}: it is not an export folder (run `fab export` first)")
+    path = export_report_path(folder, VerifyError)
     report = read_json(path, VerifyError, "a readable report")
     needed = {"task", "hand", "design_space", "action", "options", "simulation", "run"}
     if not isinstance(report, dict) or not needed <= set(report):

@@ -50,6 +50,20 @@ def test_export_check_slice(tmp_path):
         assert json.loads((out / "report.json").read_text())["slicing"]["ender5"]["print_time_s"] > 0
 
 
+def test_slice_and_verify_of_the_out_folder_name_the_export_folder_to_give(tmp_path):
+    """`fab export --out printouts` writes printouts/<run>/: the parent is not a part, and the error says
+    which folder is."""
+    write_design(tmp_path / "runs" / "box_primitive", "box", "panda", params("primitive", "min"))
+    done = fab("export", "--run", "runs/box_primitive", "--out", "printouts", "--no-verify", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    for command in ("slice", "verify"):
+        done = fab(command, "printouts", cwd=tmp_path)
+        assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+        assert "holds export folders" in done.stderr and "printouts/box_primitive" in done.stderr, done.stderr
+    done = fab("slice", "runs", cwd=tmp_path)
+    assert done.returncode == 1 and "not an export folder" in done.stderr, done.stderr
+
+
 def test_missing_design_fails_cleanly(tmp_path):
     (tmp_path / "runs" / "empty").mkdir(parents=True)
     done = fab("export", "--run", "runs/empty", "--out", "printouts", cwd=tmp_path)

@@ -162,6 +162,19 @@ def _against_baseline(g: _Groups, method: str, measure: str) -> tuple:
     return tuple(out)
 
 
+def _both_readings(g: _Groups, title: str, paper: str, pairs: list[tuple[str, str, str, str]]) -> tuple[Claim, Claim]:
+    """A claim that one design space (learned by ours) performs better than another, read as evaluation
+    success and, since the paper's figure 3 shows training curves, as steps to 80 %; `pairs` are
+    (task, hand, the claimed space, the other space)."""
+    def comparisons(measure: str) -> tuple[Comparison, ...]:
+        read = g.steps if measure == STEPS80 else g.eval
+        return tuple(Comparison(f"{t}-{h}: {better} vs {other}", measure, read(t, h, better), read(t, h, other))
+                     for t, h, better, other in pairs)
+
+    return (Claim(title, paper, comparisons(EVAL)),
+            Claim(f"{title}, in sample efficiency", "(as above: figure 3's training curves)", comparisons(STEPS80)))
+
+
 def paper_claims(groups: dict[GroupKey, list[RunRecord]]) -> list[Claim]:
     """Every claim of section IV-B, with its comparisons on these runs."""
     g = _Groups(groups)
@@ -194,18 +207,14 @@ def paper_claims(groups: dict[GroupKey, list[RunRecord]]) -> list[Claim]:
               _against_baseline(g, "cmaes", EVAL), note="converged performance read as evaluation success"),
         Claim("Ours beats CMA-ES in sample efficiency",
               "... and sample efficiency.", _against_baseline(g, "cmaes", STEPS80)),
-        Claim("Primitives are best for the drawer",
-              "the primitive parameterization performs better for the Drawer task",
-              tuple(Comparison(f"drawer-{h}: primitive vs {s}", EVAL, g.eval("drawer", h, "primitive"),
-                               g.eval("drawer", h, s)) for h in HANDS for s in ("handle", "mesh"))),
-        Claim("Handles are best for the box",
-              "while the handle parameterization performs better for the Box task",
-              tuple(Comparison(f"box-{h}: handle vs {s}", EVAL, g.eval("box", h, "handle"), g.eval("box", h, s))
-                    for h in HANDS for s in ("primitive", "mesh"))),
-        Claim("Meshes are worst",
-              "In all cases, the mesh parameterization performs worst.",
-              tuple(Comparison(f"{t}-{h}: {s} vs mesh", EVAL, g.eval(t, h, s), g.eval(t, h, "mesh"))
-                    for t, h in ENVS for s in ("primitive", "handle"))),
+        *_both_readings(g, "Primitives are best for the drawer",
+                        "the primitive parameterization performs better for the Drawer task",
+                        [("drawer", h, "primitive", s) for h in HANDS for s in ("handle", "mesh")]),
+        *_both_readings(g, "Handles are best for the box",
+                        "while the handle parameterization performs better for the Box task",
+                        [("box", h, "handle", s) for h in HANDS for s in ("primitive", "mesh")]),
+        *_both_readings(g, "Meshes are worst", "In all cases, the mesh parameterization performs worst.",
+                        [(t, h, s, "mesh") for t, h in ENVS for s in ("primitive", "handle")]),
         Claim("The Barrett hand occasionally succeeds without an adaptation",
               "It is also worth noting that the Barrett hand can occasionally learn to complete the tasks without "
               "adaptation.",

@@ -131,3 +131,20 @@ def test_report_without_runs_is_a_clear_error(tmp_path):
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 1 and "no finished run" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "d").exists()
+
+
+def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(results):
+    """Both spaces solve the drawer in evaluation (a tie), but the mesh learns slower: the sample-efficiency
+    reading of "primitives are best for the drawer" tells them apart."""
+    from learn.claims import paper_claims
+    from learn.results_data import group_runs
+
+    slow = [0.0, 0.1, 0.3, 0.6, 0.9]  # 80 % at 1000 steps, primitive's RISING at 600
+    for seed in range(3):
+        write_run(results, "drawer", "panda", "mesh", "ours", seed, [0.90, 0.95, 1.00][seed], slow)
+    claims = {c.title: c for c in paper_claims(group_runs(load_results(results).runs))}
+    by_eval, by_steps = (claims["Primitives are best for the drawer"],
+                         claims["Primitives are best for the drawer, in sample efficiency"])
+    assert [c.measure for c in by_eval.run] == [EVAL] and by_eval.run[0].outcome == TIE
+    assert [c.measure for c in by_steps.run] == [STEPS80] and by_steps.run[0].outcome == AGREES
+    assert claims["Meshes are worst, in sample efficiency"].verdict == "reproduced"

@@ -96,17 +96,28 @@ def _completeness(folder: ResultsFolder, specs: list[Path]) -> str:
     if not specs:
         lines.append("No sweep specs given: the grid's size is unknown.\n")
     else:
-        lines += ["| sweep spec | runs | finished | in progress | not started |", "| --- | --- | --- | --- | --- |"]
+        lines += ["| sweep spec | runs | finished | in progress | not started | environment steps left |",
+                  "| --- | --- | --- | --- | --- | --- |"]
     planned: set[str] = set()
+    left_by_name: dict[str, int] = {}  # specs overlap (campaign_baselines holds campaign_up_panda's cells)
     for path in specs:
         try:
-            names = [c.name for c in load_spec(path).cells()]
+            cells = load_spec(path).cells()
         except SweepError as exc:
-            lines.append(f"| `{path.name}` | unreadable: {exc} | | | |")
+            lines.append(f"| `{path.name}` | unreadable: {exc} | | | | |")
             continue
+        names = [c.name for c in cells]
         planned |= set(names)
         done, now = sum(n in finished for n in names), sum(n in running for n in names)
-        lines.append(f"| `{path.name}` | {len(names)} | {done} | {now} | {len(names) - done - now} |")
+        # a run in progress counts whole: results/ keeps no checkpoints, so this reads the same on any clone
+        left = sum(c.steps for c in cells if c.name not in finished)
+        left_by_name.update((c.name, c.steps) for c in cells if c.name not in finished)
+        not_started = len(names) - done - now
+        lines.append(f"| `{path.name}` | {len(names)} | {done} | {now} | {not_started} | {_steps_text(left)} |")
+    if left_by_name:
+        total = _steps_text(sum(left_by_name.values()))
+        lines.append(f"\n{total} environment steps left in all, {len(left_by_name)} runs "
+                     "(a run in two specs counted once, a run in progress counted whole).")
     outside = sorted(finished - planned) if specs else []
     if outside:
         lines.append(f"\nFinished runs outside these specs: {', '.join(f'`{n}`' for n in outside)}.")
@@ -114,6 +125,10 @@ def _completeness(folder: ResultsFolder, specs: list[Path]) -> str:
         lines.append("\nUnreadable run folders (left out): "
                      + "; ".join(f"`{name}` ({why})" for name, why in folder.unreadable) + ".")
     return "\n".join(lines) + "\n"
+
+
+def _steps_text(steps: int) -> str:
+    return "0" if steps == 0 else f"{steps / 1e6:.2f}M"
 
 
 def _claims_section(claims: list[Claim]) -> str:

@@ -11,6 +11,7 @@ from results_helpers import FLAT, RISING, write_run
 
 from learn.claims import AGREES, EVAL, OPPOSES, STEPS80, TIE, Comparison
 from learn.results_data import Estimate, load_results
+from learn.sweep import load_spec
 
 
 @pytest.fixture()
@@ -53,7 +54,10 @@ def test_report_verdicts_follow_the_numbers(results):
     assert verdicts["Meshes are worst"] == "not yet run"
     assert "1 of 17 comparisons run, 3 seed(s) per side: 1 agree" in text
     assert "| Optimised beats random, every task and design space | **reproduced** *so far* |" in text
-    assert "| `tiny.toml` | 8 | 6 | 1 | 1 |" in text  # seeds 0-2 finished, seed 3's ours training, its random not
+    # seeds 0-2 finished, seed 3's ours training, its random not: two runs of the spec's steps left
+    steps = load_spec(results / "tiny.toml").steps
+    assert f"| `tiny.toml` | 8 | 6 | 1 | 1 | {2 * steps / 1e6:.2f}M |" in text
+    assert f"{2 * steps / 1e6:.2f}M environment steps left in all, 2 runs" in text
     priced = text.split("## Variants of the paper's setting")[1]
     assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced
     assert (results / "docs" / "fig3_success.png").is_file() and "![fig3_success](fig3_success.png)" in text

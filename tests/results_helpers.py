@@ -17,8 +17,9 @@ RISING, FLAT = [0.1, 0.5, 0.9, 1.0, 1.0], [0.0, 0.1, 0.2, 0.2, 0.3]  # training 
 
 
 def write_run(root, task, hand, design, method, seed, eval_success, success_curve, friction=1.0, price=None,
-              finished=True):
-    """A run folder as a sweep leaves it: config, design, metrics, evaluation (unless not `finished`)."""
+              finished=True, action=0.3):
+    """A run folder as a sweep leaves it: config, design (every entry of its action `action`), metrics,
+    evaluation (unless not `finished`)."""
     cost = PrintCostConfig(material_weight_per_g=price) if price else None
     cell = Cell(task, hand, design, method, seed, friction, 1000, f"w{price:g}-b0" if price else "")
     run = root / "runs" / cell.name
@@ -29,7 +30,7 @@ def write_run(root, task, hand, design, method, seed, eval_success, success_curv
     lines += [f"{k + 1},{200 * (k + 1)},{s},{10.0 * (k + 1)}" for k, s in enumerate(success_curve)]
     (run / "metrics.csv").write_text("\n".join(lines) + "\n")
     space = get_design_space(design)
-    write_design(run, task, hand, space.decode(np.full(space.dim, 0.3)).params)
+    write_design(run, task, hand, space.decode(np.full(space.dim, action)).params)
     if finished:
         (run / "eval.json").write_text(json.dumps({"success_rate": eval_success, "episodes": 50}))
     return run

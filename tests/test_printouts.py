@@ -12,7 +12,15 @@ from pathlib import Path
 import pytest
 from results_helpers import FLAT, RISING, write_run
 
-from fab.printouts import PrintoutOptions, candidates, load_runs, make_printouts
+from fab.printouts import (
+    PrintoutOptions,
+    candidates,
+    carried_runs,
+    estimated_print_min,
+    load_runs,
+    make_printouts,
+    with_carried,
+)
 
 REPO = Path(__file__).resolve().parent.parent
 TRAINED = REPO / "tests" / "data" / "runs" / "drawer_primitive"  # the main job's 40k-step drawer knob
@@ -34,6 +42,28 @@ def test_the_best_run_with_a_design_of_its_own_is_chosen(tmp_path):
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "cmaes", 0, 0.5, RISING))  # below 0.8
     ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
     assert [r.name for r in ranked] == ["drawer-panda-primitive-random-s0-f1", "drawer-panda-primitive-ours-s0-f1"]
+
+
+def test_among_parts_that_work_as_well_the_shorter_print_is_chosen(tmp_path):
+    """The drawer knob at action 0.9 is a 58 x 115 mm cuboid (about a day on the Ender-3), at -0.6 a
+    25 x 40 mm cylinder (under 2 h): the small one wins although it reached 80 % later."""
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 1.0, FAST, action=0.9))
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, action=-0.6))
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 2, 0.98, FAST, action=-0.6))  # 1 fewer
+    ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
+    assert [r.name[-5:] for r in ranked] == ["s1-f1", "s0-f1", "s2-f1"]
+    assert estimated_print_min(ranked[0]) < 120.0 < 600.0 < estimated_print_min(ranked[1])
+
+
+def test_a_run_carried_by_earlier_printouts_stays_a_candidate(tmp_path):
+    """results/ keeps no policies: on a fresh clone the carried run is the one that can be exported again."""
+    bare = write_run(tmp_path / "results", "drawer", "panda", "primitive", "ours", 0, 1.0, RISING)  # no policy here
+    carried = tmp_path / "printouts" / "drawer-panda" / bare.name
+    shutil.copytree(bare, carried)
+    _with_policy(carried)
+    runs = with_carried(load_runs([tmp_path / "results"]), carried_runs(tmp_path / "printouts"))
+    (chosen,) = candidates(runs, "drawer", "panda", min_success=0.8)
+    assert chosen.run_dir == carried
 
 
 def test_environments_without_a_qualifying_run_get_a_line_and_lose_a_stale_part(tmp_path):

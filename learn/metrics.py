@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import io
+from dataclasses import dataclass
 from pathlib import Path
 
 from learn.atomic_files import replace_into, write_text_atomic
@@ -56,6 +57,31 @@ def read_metrics(run_dir: Path) -> list[dict]:
     """The rows of `metrics.csv`, every value as the string written."""
     with open(Path(run_dir) / METRICS_FILE, newline="") as handle:
         return list(csv.DictReader(handle))
+
+
+@dataclass(frozen=True)
+class CurveMatch:
+    """How a run's training curve compares with another's, iteration by iteration (`compare_metrics`)."""
+
+    rows: int  # iterations of the run compared
+    reference_rows: int
+    first_difference: int | None  # index of the first iteration that differs, None if none does
+    column: str  # the first column that differs there ("" if none)
+
+    @property
+    def identical(self) -> bool:
+        return self.first_difference is None and self.rows == self.reference_rows
+
+
+def compare_metrics(run_dir: Path, reference_dir: Path) -> CurveMatch:
+    """Compare two runs' metrics.csv value by value as written (repr floats: bit for bit), every column
+    but the wall-clock ones (time/...), which no two runs share."""
+    rows, reference = read_metrics(run_dir), read_metrics(reference_dir)
+    for i, (row, ref) in enumerate(zip(rows, reference, strict=False)):
+        for column in ref:
+            if not column.startswith("time/") and row.get(column) != ref[column]:
+                return CurveMatch(len(rows), len(reference), i, column)
+    return CurveMatch(len(rows), len(reference), None, "")
 
 
 def plot_curve(run_dir: Path, rows: list[dict]) -> Path:

@@ -2,6 +2,7 @@
 
     learn train --task box --hand panda --design handle --seed 0 --steps 200000 --out runs/box_handle
     learn train --resume runs/box_handle
+    learn train --like results/campaign/runs/box-panda-handle-ours-s0-f1 --out runs/again
     learn eval --run runs/box_handle --episodes 50 [--mesh part_m.obj [--frame-json frame.json]]
 
 The project's typed errors (an unusable run folder, design, mesh or configuration) become a
@@ -67,6 +68,10 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--out", type=click.Path(path_type=Path), help="run folder to create")
 @click.option("--resume", type=click.Path(path_type=Path),
               help="continue this run folder from its last checkpoint")
+@click.option("--like", type=click.Path(path_type=Path, file_okay=False),
+              help="train the run of this folder's config.json again into --out (results/ keeps no policies: "
+                   "this brings a committed run's policy back) and say whether its training curve is the "
+                   "same, bit for bit")
 @click.option("--preset", type=click.Choice(["default", "paper"]),
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
@@ -76,7 +81,7 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--demo-episodes", type=click.IntRange(min=0),
               help="start the control actor as a clone of this many scripted demonstrations (executed with "
                    "noise, learn.demo_start); they count as training steps  [default: 0, a random actor]")
-def train_command(task, hand, design, method, seed, steps, out, resume, preset, num_envs, friction, up_run,
+def train_command(task, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
                   material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband,
                   demo_episodes):
     """Train the design and control policies jointly (PPO) and write a run folder."""
@@ -89,9 +94,13 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
     try:
         if resume is not None:
-            if out is not None or given:
+            if out is not None or given or like is not None:
                 raise click.UsageError("--resume takes the run from its config.json; pass no other options")
             cfg, run_dir = runs.load_config(resume), resume
+        elif like is not None:
+            if out is None or given:
+                raise click.UsageError("--like takes the run from its config.json; give --out and no other options")
+            cfg, run_dir = runs.load_config(like), out
         else:
             if out is None:
                 raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
@@ -116,6 +125,23 @@ def train_command(task, hand, design, method, seed, steps, out, resume, preset, 
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
                f"{float(final.get('charts/success_rate', 0.0)):.2f}, "
                f"design {json.dumps(design) if design else 'none'}")
+    if like is not None:
+        click.echo(_curve_match_text(run_dir, like))
+
+
+def _curve_match_text(run_dir: Path, reference: Path) -> str:
+    from learn.metrics import METRICS_FILE, compare_metrics
+
+    if not (reference / METRICS_FILE).is_file():
+        return f"{reference} has no {METRICS_FILE} to compare with"
+    match = compare_metrics(run_dir, reference)
+    if match.identical:
+        return f"the same training curve as {reference}, bit for bit ({match.rows} iterations; wall times aside)"
+    if match.first_difference is None:
+        return (f"the same as {reference} for the {min(match.rows, match.reference_rows)} iterations both have "
+                f"({match.rows} here, {match.reference_rows} there)")
+    return (f"differs from {reference} from iteration {match.first_difference + 1} on ({match.column}; the "
+            "code, library versions or machine differ from the ones it was trained with)")
 
 
 @click.command("eval")

@@ -21,7 +21,7 @@ from learn.envs import AdaptationEnv
 from learn.evaluate import evaluate
 from learn.geometry import build_mesh
 from learn.mesh_file import MeshFileError
-from learn.metrics import read_metrics
+from learn.metrics import compare_metrics, read_metrics
 from learn.objects import load_object
 from learn.rollouts import EpisodeJob, run_episode
 from learn.seeds import STREAM_EVAL, derive_seed
@@ -226,6 +226,28 @@ def test_cli_trains_resumes_and_evaluates(tmp_path):
     printed = json.loads(result.stdout.strip().splitlines()[-1])
     assert set(printed) == {"run", "episodes", "success_rate", "mean_return"}
     assert np.isfinite(json.loads((out / "eval.json").read_text())["mean_return"])
+
+
+def test_like_trains_a_run_again_from_its_config_and_says_it_is_the_same(tmp_path):
+    """results/ keeps no policies: `--like` brings a committed run's policy back, and checks the curve."""
+    first = tmp_path / "first"
+    result = cli("train", "--task", "drawer", "--design", "primitive", "--steps", "40", "--num-envs", "1",
+                 "--out", str(first), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    again = tmp_path / "again"
+    result = cli("train", "--like", str(first), "--out", str(again), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert runs.load_config(again) == runs.load_config(first) and (again / "policy.pt").is_file()
+    assert "the same training curve as" in result.stdout and "bit for bit" in result.stdout
+    rows = (first / "metrics.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    cells = rows[1].split(",")
+    cells[header.index("charts/episode_return")] += "1"  # one value off in the first iteration
+    (first / "metrics.csv").write_text("\n".join([rows[0], ",".join(cells), *rows[2:]]) + "\n")
+    match = compare_metrics(again, first)
+    assert not match.identical and (match.first_difference, match.column) == (0, "charts/episode_return")
+    result = cli("train", "--like", str(first), "--out", str(again), "--seed", "1", cwd=tmp_path)
+    assert result.returncode == 2 and "no other options" in result.stderr
 
 
 def test_a_finished_run_kept_without_checkpoints_is_not_trained_over(tmp_path):

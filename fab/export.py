@@ -170,6 +170,7 @@ def export_run(
         raise PrintabilityError("the part cannot be printed:\n  " + "\n  ".join(lines), report=checked)
     name = run_dir.resolve().name
     final = out_root / name
+    created_root = not out_root.exists()
     try:
         out_root.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out_root))
@@ -193,6 +194,8 @@ def export_run(
         replace_dir(tmp, final)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
+        if created_root and not any(out_root.iterdir()):
+            out_root.rmdir()  # a failed export leaves no trace, not even the --out folder it made
         raise
     return ExportResult(out_dir=final, report=report, timings_s=timings)
 

@@ -228,7 +228,12 @@ def save_policy(run_dir: Path, agent, cfg) -> Path:
 def load_policy(run_dir: Path, agent) -> None:
     path = Path(run_dir) / POLICY_FILE
     if not path.is_file():
-        raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with --resume {run_dir}")
+        if list_checkpoints(run_dir):
+            raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with "
+                           f"`learn train --resume {run_dir}`")
+        raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}) and no checkpoint (results/ keeps neither); "
+                       f"train it again with `learn train --like {run_dir} --out runs/{Path(run_dir).name}` "
+                       "and use that folder")
     load_weights(path, agent)
 
 

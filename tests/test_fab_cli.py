@@ -71,6 +71,17 @@ def test_missing_design_fails_cleanly(tmp_path):
     assert not (tmp_path / "printouts").exists()
 
 
+def test_a_committed_run_without_its_policy_says_how_to_get_it_back(tmp_path):
+    """results/ keeps a run's small files only: exporting it names `learn train --like`, not --resume."""
+    from results_helpers import RISING, write_run
+
+    run = write_run(tmp_path / "results", "drawer", "panda", "primitive", "ours", 0, 1.0, RISING)
+    done = fab("export", "--run", run, "--out", "printouts", cwd=tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert f"learn train --like {run} --out runs/{run.name}" in done.stderr
+    assert not (tmp_path / "printouts").exists()
+
+
 def test_out_of_range_clearance_is_refused(tmp_path):
     write_design(tmp_path / "runs" / "r", "box", "panda", params("primitive", "default"))
     done = fab("export", "--run", "runs/r", "--out", "printouts", "--clearance-mm", "2", cwd=tmp_path)

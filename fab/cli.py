@@ -282,12 +282,21 @@ def slice_cmd(folder: Path, printer: str) -> None:
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Verification worker processes (0: this process).")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
-def printouts(results, out, min_success, printer, episodes, threshold, workers, no_slice):
+@click.option("--list", "list_only", is_flag=True,
+              help="Only list each environment's runs in the order they would be tried (evaluation success, "
+                   "estimated print time, steps to 80 %); export nothing.")
+def printouts(results, out, min_success, printer, episodes, threshold, workers, no_slice, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
-    from .printouts import PrintoutOptions, make_printouts
+    from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
     options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
                               workers=workers, slice=not no_slice)
+    if list_only:
+        try:
+            click.echo("\n".join(ranking_lines(list(results), out, options)))
+        except FabError as exc:
+            _fail(str(exc))
+        return
     try:
         made = make_printouts(list(results), out, options, progress=click.echo)
     except (FabError, DesignError, ObjectError, OSError) as exc:

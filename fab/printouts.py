@@ -147,6 +147,28 @@ def with_carried(runs: list[RunRecord], carried: list[RunRecord]) -> list[RunRec
     return sorted(by_name.values(), key=lambda r: r.name)
 
 
+def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | None = None) -> list[str]:
+    """`fab printouts --list`: per environment its runs with a design of their own in the order they
+    would be tried (the candidates), then those that cannot be (below the least success, no policy
+    here); nothing is exported."""
+    options = PrintoutOptions() if options is None else options
+    runs = with_carried(load_runs(results), carried_runs(out))
+    lines = []
+    for task, hand in ENVS:
+        ranked = with_design(runs, task, hand)
+        tried = {r.name for r in candidates(runs, task, hand, options.min_success)}
+        lines.append(f"{task}-{hand}: {len(tried)} candidate(s) of {len(ranked)} run(s) with a design")
+        for run in sorted(ranked, key=lambda r: (r.name not in tried, rank_key(r))):
+            minutes = estimated_print_min(run)
+            steps = "never" if run.steps_to_80 is None else f"{run.steps_to_80 / 1000:.0f}k"
+            why = ("" if run.name in tried else "  (below the least success)"
+                   if run.eval_success < options.min_success else "  (no policy.pt here)")
+            where = "  [carried]" if run.run_dir.parent.parent == Path(out) else ""
+            lines.append(f"  {run.eval_success:.2f}  {_duration(minutes * 60) if math.isfinite(minutes) else '?':>12}"
+                         f"  80 % at {steps:>5}  {run.name}{where}{why}")
+    return lines
+
+
 def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | None = None,
                    progress=lambda line: None) -> list[Printout]:
     """Choose, export, verify and slice every environment's part into `out` (see the module docstring)."""

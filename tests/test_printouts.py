@@ -19,6 +19,7 @@ from fab.printouts import (
     estimated_print_min,
     load_runs,
     make_printouts,
+    ranking_lines,
     with_carried,
 )
 
@@ -53,6 +54,20 @@ def test_among_parts_that_work_as_well_the_shorter_print_is_chosen(tmp_path):
     ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
     assert [r.name[-5:] for r in ranked] == ["s1-f1", "s0-f1", "s2-f1"]
     assert estimated_print_min(ranked[0]) < 120.0 < 600.0 < estimated_print_min(ranked[1])
+
+
+def test_list_shows_the_order_and_why_a_run_cannot_be_tried(tmp_path):
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 1.0, FAST, action=0.9))
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, action=-0.6))
+    write_run(tmp_path, "drawer", "panda", "primitive", "random", 0, 1.0, RISING, action=-0.9)  # no policy
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "cmaes", 0, 0.5, RISING))
+    lines = ranking_lines([tmp_path], tmp_path / "printouts")
+    start = lines.index("drawer-panda: 2 candidate(s) of 4 run(s) with a design")
+    block = lines[start + 1:start + 5]
+    assert [line.split()[-1] if "(" not in line else line.split("(")[-1] for line in block] == [
+        "drawer-panda-primitive-ours-s1-f1", "drawer-panda-primitive-ours-s0-f1", "no policy.pt here)",
+        "below the least success)"]
+    assert "bucket-barrett: 0 candidate(s) of 0 run(s) with a design" in lines
 
 
 def test_a_run_carried_by_earlier_printouts_stays_a_candidate(tmp_path):

@@ -166,28 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="8.944667923005412e-19 2.473336205982557e-18 0.0593570808879691" rpy="0.0 -0.0 0.0" />
-      <mass value="0.21834555191837868" />
-      <inertia ixx="0.0003270892731096434" ixy="-1.2730019071392329e-17" ixz="-1.2724515379788144e-20" iyy="0.0003281266393684501" iyz="8.233142936614113e-21" izz="0.00012069620088716279" />
+      <origin xyz="-1.0842021724855044e-19 -5.759824041329242e-19 0.04772610146066229" rpy="0.0 -0.0 0.0" />
+      <mass value="0.038301545799941654" />
+      <inertia ixx="3.475632921375866e-05" ixy="-7.386877159642306e-19" ixz="3.6803450103165706e-22" iyy="3.492026606409384e-05" iyz="-1.2930941928139302e-23" izz="4.199792649576814e-06" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_6508fb32fa526485.obj" />
+        <mesh filename="meshes/adaptation_7fa1b2cd7b74d2dc.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.06" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.049275041441079775" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.05711233818531036 0.05711233818531036 0.12" />
+        <box size="0.024714191691049693 0.024714191691049693 0.09855008288215955" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.07511233818531036 0.06311233818531037 0.003" />
+        <box size="0.04271419169104969 0.030714191690087315 0.003" />
       </geometry>
     </collision>
   </link>

@@ -166,28 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="2.8731357570865868e-18 -2.768454999367196e-19 0.05938929098495962" rpy="0.0 -0.0 0.0" />
-      <mass value="0.23988725672283337" />
-      <inertia ixx="0.00036585242491741083" ixy="-2.452152732205884e-18" ixz="-9.772485246695784e-21" iyy="0.00036702336544559654" iyz="5.400569894951008e-21" izz="0.00014618909955985647" />
+      <origin xyz="-1.0842021724855044e-19 -5.759824041329242e-19 0.04772610146066229" rpy="0.0 -0.0 0.0" />
+      <mass value="0.038301545799941654" />
+      <inertia ixx="3.475632921375866e-05" ixy="-7.386877159642306e-19" ixz="3.6803450103165706e-22" iyy="3.492026606409384e-05" iyz="-1.2930941928139302e-23" izz="4.199792649576814e-06" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_60cecdeecfbfb0f3.obj" />
+        <mesh filename="meshes/adaptation_7fa1b2cd7b74d2dc.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.06" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.049275041441079775" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.06 0.06 0.12" />
+        <box size="0.024714191691049693 0.024714191691049693 0.09855008288215955" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.078 0.066 0.003" />
+        <box size="0.04271419169104969 0.030714191690087315 0.003" />
       </geometry>
     </collision>
   </link>

@@ -29,6 +29,7 @@ leaves `out` as it was.
 
 from __future__ import annotations
 
+import functools
 import json
 import logging
 import math
@@ -98,8 +99,13 @@ def rank_key(run: RunRecord) -> tuple:
 def estimated_print_min(run: RunRecord) -> float:
     """The print time of the run's design as the design step estimates it (no CAD, no slicer); inf
     for a design.json that cannot be read (its export turns the run down with the reason)."""
+    return _print_min_of(run.run_dir)
+
+
+@functools.lru_cache(maxsize=None)  # ranking, candidates and --list each ask; the design builds a mesh
+def _print_min_of(run_dir: Path) -> float:
     try:
-        design = load_design(run.run_dir)
+        design = load_design(run_dir)
     except (DesignError, ObjectError):
         return math.inf
     return estimate_print_cost(design.params, design.spec.site.kind).minutes

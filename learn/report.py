@@ -110,10 +110,11 @@ def _completeness(folder: ResultsFolder, specs: list[Path]) -> str:
         planned |= set(names)
         done, now = sum(n in finished for n in names), sum(n in running for n in names)
         # a run in progress counts whole: results/ keeps no checkpoints, so this reads the same on any clone
-        left = sum(c.steps for c in cells if c.name not in finished)
-        left_by_name.update((c.name, c.steps) for c in cells if c.name not in finished)
+        left = {c.name: c.steps for c in cells if c.name not in finished}
+        left_by_name.update(left)
         not_started = len(names) - done - now
-        lines.append(f"| `{path.name}` | {len(names)} | {done} | {now} | {not_started} | {_steps_text(left)} |")
+        lines.append(f"| `{path.name}` | {len(names)} | {done} | {now} | {not_started} | "
+                     f"{_steps_text(sum(left.values()))} |")
     if left_by_name:
         total = _steps_text(sum(left_by_name.values()))
         lines.append(f"\n{total} environment steps left in all, {len(left_by_name)} runs "

@@ -14,6 +14,7 @@ these commands only, so `learn render` and `learn demo` start without it.
 
 from __future__ import annotations
 
+import csv
 import json
 import signal
 import sys
@@ -134,7 +135,10 @@ def _curve_match_text(run_dir: Path, reference: Path) -> str:
 
     if not (reference / METRICS_FILE).is_file():
         return f"{reference} has no {METRICS_FILE} to compare with"
-    match = compare_metrics(run_dir, reference)
+    try:
+        match = compare_metrics(run_dir, reference)
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:  # the run is trained: say so, not a traceback
+        return f"cannot compare with {reference / METRICS_FILE}: {exc}"
     if match.identical:
         return f"the same training curve as {reference}, bit for bit ({match.rows} iterations; wall times aside)"
     if match.first_difference is None:

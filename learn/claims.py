@@ -14,7 +14,8 @@ for steps to 80 % none, and then the sign of the difference decides ("provisiona
 
 Verdict, over the comparisons whose both sides have run: all agree -> reproduced; none agrees ->
 not reproduced; some do -> differs; none run -> not yet run. An "occasionally" claim (`any`) is
-reproduced as soon as one comparison agrees.
+reproduced as soon as one comparison agrees. A verdict is partial ("so far") while some of its
+comparisons have not run or a side has fewer than SEEDS_PER_CELL seeds.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ EVAL, STEPS80, GAP = "eval success", "steps to 80 %", "ours - random, eval succe
 AGREES, OPPOSES, TIE = "agrees", "opposes", "tie"
 REPRODUCED, NOT_REPRODUCED, DIFFERS, NOT_YET_RUN = "reproduced", "not reproduced", "differs", "not yet run"
 ZERO = Estimate(0.0, 0.0, 0, "zero")
+SEEDS_PER_CELL = 3  # the campaign's seeds per cell (issue 8: mean +- s.e. over >= 3 seeds)
 
 
 @dataclass(frozen=True)
@@ -96,8 +98,11 @@ class Claim:
 
     @property
     def is_partial(self) -> bool:
-        """Some comparisons run, others not: the verdict may still change as the grid fills."""
-        return 0 < len(self.run) < len(self.comparisons)
+        """Some comparisons not run yet, or run on fewer seeds than a cell gets: the verdict may still
+        change as the grid fills."""
+        run = self.run
+        few_seeds = any(0 < side.n < SEEDS_PER_CELL for c in run for side in (c.claimed, c.other))
+        return bool(run) and (len(run) < len(self.comparisons) or few_seeds)
 
     @property
     def reason(self) -> str:

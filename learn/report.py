@@ -25,7 +25,7 @@ import math
 from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
-from learn.claims import STEPS80, Claim, Comparison, paper_claims
+from learn.claims import SEEDS_PER_CELL, STEPS80, Claim, Comparison, paper_claims
 from learn.plots import GALLERY_SPACES, write_figures
 from learn.results_data import (
     ENVS,
@@ -143,7 +143,8 @@ def _claims_section(claims: list[Claim]) -> str:
              "evaluation success (deterministic policy); sample efficiency is steps to 80 % training success "
              "(a seed that never reached it counts as its whole budget). Verdict over the comparisons run: all "
              "agree: **reproduced**; none: **not reproduced**; some: **differs**; none run: **not yet run**; "
-             "*so far* when only part of the claim's comparisons have run.\n",
+             f"*so far* while part of the claim's comparisons have not run or a side has fewer than "
+             f"{SEEDS_PER_CELL} seeds.\n",
              "| claim | verdict | on what it rests |", "| --- | --- | --- |"]
     lines += [f"| {c.title} | {_verdict_text(c)} | {c.reason} |" for c in claims]
     for claim in claims:

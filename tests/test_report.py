@@ -9,7 +9,7 @@ import sys
 import pytest
 from results_helpers import FLAT, RISING, write_run
 
-from learn.claims import AGREES, EVAL, OPPOSES, STEPS80, TIE, Comparison
+from learn.claims import AGREES, EVAL, OPPOSES, SEEDS_PER_CELL, STEPS80, TIE, ZERO, Claim, Comparison
 from learn.results_data import Estimate, load_results
 from learn.sweep import load_spec
 
@@ -152,3 +152,20 @@ def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(res
     assert [c.measure for c in by_eval.run] == [EVAL] and by_eval.run[0].outcome == TIE
     assert [c.measure for c in by_steps.run] == [STEPS80] and by_steps.run[0].outcome == AGREES
     assert claims["Meshes are worst, in sample efficiency"].verdict == "reproduced"
+
+
+def test_a_verdict_is_final_only_when_every_comparison_has_all_its_seeds():
+    """The fewest seeds a side may have for a verdict without "so far" is the campaign's 3; the constant
+    side of an "occasionally" claim (zero, no seeds) does not count."""
+    def side(n):
+        return Estimate(0.9, 0.02, n, f"{n} seeds")
+
+    def claim(*comparisons):
+        return Claim("t", "paper", tuple(comparisons))
+
+    full = Comparison("a", EVAL, side(SEEDS_PER_CELL), side(SEEDS_PER_CELL))
+    assert not claim(full).is_partial
+    assert claim(full, Comparison("b", EVAL, side(SEEDS_PER_CELL), side(SEEDS_PER_CELL - 1))).is_partial
+    assert claim(full, Comparison("c", EVAL, None, side(SEEDS_PER_CELL))).is_partial  # not run yet
+    assert not claim(Comparison("d", EVAL, side(SEEDS_PER_CELL), ZERO)).is_partial
+    assert not claim(Comparison("e", EVAL, None, None)).is_partial  # "not yet run" says it already

@@ -64,8 +64,6 @@ def _set_agent(agent: Agent, design: np.ndarray, actions: np.ndarray | None) -> 
 
 def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
     """Put the Control UP run's control policy into `agent`; returns that run's environment steps."""
-    from learn.metrics import read_metrics
-
     up_dir = Path(cfg.cmaes.up_run)
     up_cfg = runs.load_config(up_dir)
     if up_cfg.method != "control-up" or up_cfg.env != cfg.env:
@@ -77,7 +75,10 @@ def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
         agent.control.load_state_dict(up_agent.control.state_dict())
     except RuntimeError:
         raise runs.RunError(f"{up_dir}: its policy network differs from this run's preset") from None
-    return int(read_metrics(up_dir)[-1]["env_steps"])
+    up_steps = runs.last_logged_steps(up_dir)
+    if up_steps is None:
+        raise runs.RunError(f"{up_dir} has no metrics.csv to count its steps from")
+    return up_steps
 
 
 def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
@@ -100,7 +101,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
         state = TrainState(**payload["state"])
     else:
         es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
-    total = cfg.total_steps + up_steps  # up-cmaes: its own budget on top of the Control UP run's
+    total = runs.end_steps(cfg)
     bar = progress_bar(total, state.env_steps, enabled=progress)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:

@@ -170,14 +170,29 @@ def folder_is_finished(run_dir: Path) -> bool:
         return False
 
 
-def reached_its_steps(run_dir: Path, cfg) -> bool:
-    """Has the run in `run_dir` logged `cfg.total_steps`? (A finished run whose checkpoints and policy
-    were not kept, as in results/, still has its metrics.)"""
+def last_logged_steps(run_dir: Path) -> int | None:
+    """The environment steps of the last metrics row in `run_dir` (None without readable metrics)."""
     try:
         rows = read_metrics(run_dir)
     except (OSError, ValueError):
-        return False
-    return bool(rows) and int(float(rows[-1].get("env_steps") or 0)) >= cfg.total_steps
+        return None
+    return int(float(rows[-1].get("env_steps") or 0)) if rows else None
+
+
+def end_steps(cfg) -> int:
+    """The step count a run of `cfg` ends at. Up-cmaes counts on from its Control UP run's steps, so its
+    own budget comes on top of those; without the UP run's metrics (a clone of results/ that lacks
+    it) only the own budget is known."""
+    if cfg.method != "up-cmaes":
+        return cfg.total_steps
+    return cfg.total_steps + (last_logged_steps(Path(cfg.cmaes.up_run)) or 0)
+
+
+def reached_its_steps(run_dir: Path, cfg) -> bool:
+    """Has the run in `run_dir` logged the steps it ends at? (A finished run whose checkpoints and
+    policy were not kept, as in results/, still has its metrics.)"""
+    logged = last_logged_steps(run_dir)
+    return logged is not None and logged >= end_steps(cfg)
 
 
 # ---------------------------------------------------------------------------------------- checkpoints

@@ -260,3 +260,23 @@ def test_a_finished_run_kept_without_checkpoints_is_not_trained_over(tmp_path):
     (tmp_path / "metrics.csv").write_text("iteration,env_steps\n1,120\n2,240\n")
     with pytest.raises(runs.RunError, match="finished"):
         runs.prepare_run_dir(tmp_path, cfg, resume=False)
+
+
+def test_an_up_cmaes_run_killed_before_its_first_checkpoint_is_not_taken_as_finished(tmp_path):
+    """Up-cmaes counts its steps on from its Control UP run's, so its first rows already pass its own
+    budget: the run has finished only at the UP run's steps plus that budget."""
+    from learn.train_config import CmaesConfig
+
+    up = tmp_path / "up"
+    up.mkdir()
+    (up / "metrics.csv").write_text("iteration,env_steps\n1,1000\n")
+    cfg = tiny_config(task="box", design="handle", steps=200, method="up-cmaes",
+                      cmaes=CmaesConfig(up_run=str(up)))
+    run = tmp_path / "run"
+    runs.prepare_run_dir(run, cfg, resume=False)
+    (run / "metrics.csv").write_text("iteration,env_steps\n1,1060\n2,1120\n")
+    runs.prepare_run_dir(run, cfg, resume=False)  # killed early: starting again loses nothing
+    assert runs.end_steps(cfg) == 1200
+    (run / "metrics.csv").write_text("iteration,env_steps\n1,1060\n2,1120\n3,1210\n")
+    with pytest.raises(runs.RunError, match="finished"):
+        runs.prepare_run_dir(run, cfg, resume=False)

@@ -29,7 +29,9 @@ Spec (TOML; every key but `name` and `tasks` has a default):
 
 Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
 task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES
-cells wait for their Control UP run: they start in a second wave of each seed.
+cells wait for their Control UP run: they start in a second wave of each seed. results/ keeps a
+Control UP run's policy (up-cmaes starts from it); one kept without it is trained again under
+runs/.rebuilt/ and its policy taken only if the curve is reproduced bit for bit.
 
 Each cell becomes `results/<name>/runs/<task>-<hand>-<design>-<method>-s<seed>-f<friction>/`, a
 normal run folder. A cell whose final policy exists is skipped (and evaluated if it has no
@@ -47,6 +49,7 @@ import io
 import itertools
 import json
 import os
+import shutil
 import threading
 import time
 from dataclasses import dataclass, field
@@ -67,6 +70,7 @@ SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
+REBUILT_DIR = ".rebuilt"  # runs/.rebuilt/<run>: a Control UP run trained again for its policy
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
                    "best_success", "steps_to_80", "eval_success", "eval_return", "wall_s")
 
@@ -276,6 +280,8 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     # A finished run kept without its policy and checkpoints is done as well: training it again would
     # overwrite its results.
     if not runs.is_finished(run_dir, cfg):
+        if up_run:
+            restore_up_policy(Path(up_run))
         train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
     elif runs.load_config(run_dir) != cfg:
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
@@ -286,6 +292,31 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
                              f"over the spec's {spec.eval_episodes} episodes")
         result = evaluate(run_dir, spec.eval_episodes)
     return summary_row(cell, run_dir, result)
+
+
+def restore_up_policy(up_dir: Path) -> None:
+    """Give a finished Control UP run kept without its policy (results/ from before Control UP
+    policies were kept, or a machine lost with its ignored files) that policy back, for the up-cmaes run
+    that starts from it: the run is trained again from its config.json under runs/.rebuilt/ (training
+    is deterministic) and its policy moved in only if the curve matches the kept one bit for bit."""
+    from learn.methods import train_run
+    from learn.metrics import compare_metrics
+
+    if (up_dir / runs.POLICY_FILE).is_file() or not runs.folder_is_finished(up_dir):
+        return  # up-cmaes's own check names a missing or unfinished Control UP run
+    cfg = runs.load_config(up_dir)
+    rebuilt = up_dir.parent / REBUILT_DIR / up_dir.name
+    if not runs.is_finished(rebuilt, cfg):
+        print(f"{up_dir.name}: its policy is not kept; training it again for its up-cmaes run", flush=True)
+        train_run(cfg, rebuilt, resume=rebuilt.is_dir() and bool(runs.list_checkpoints(rebuilt)))
+    match = compare_metrics(rebuilt, up_dir)
+    if not match.identical:
+        where = (f"iteration {match.first_difference + 1}, {match.column}" if match.first_difference is not None
+                 else f"{match.rows} iterations against {match.reference_rows}")
+        raise SweepError(f"{up_dir} has no policy, and training it again in {rebuilt} did not reproduce its curve "
+                         f"({where}): compare the two, then move one of them away")
+    os.replace(rebuilt / runs.POLICY_FILE, up_dir / runs.POLICY_FILE)
+    shutil.rmtree(rebuilt)
 
 
 def summary_row(cell: Cell, run_dir: Path, result: dict) -> dict:

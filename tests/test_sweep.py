@@ -267,3 +267,47 @@ def test_grid_progress_counts_the_steps_left_and_prices_them_at_the_done_runs_pa
                                   "of training at 30.0 s per 1k steps (the median of its done runs, at the load "
                                   "they ran under)")
     assert "h of training" not in GridProgress((CellState(cell(0), "to do", 0, None),)).summary()
+
+
+UP_SPEC = SPEC.replace('methods = ["ours", "random"]', 'methods = ["control-up", "up-cmaes"]').replace(
+    "steps = 160", "steps = 240")
+
+
+def test_a_control_up_run_kept_without_its_policy_is_trained_again_for_its_up_cmaes_run(tmp_path):
+    """results/ from before Control UP policies were kept (or a machine lost with its ignored files):
+    the up-cmaes cell rebuilds the policy, deterministically, and leaves the kept run's files alone."""
+    (tmp_path / "up.toml").write_text(UP_SPEC)
+    done = sweep("up.toml", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    runs_dir = tmp_path / "results" / "tiny" / "runs"
+    up, = runs_dir.glob("*-control-up-*")
+    cmaes, = runs_dir.glob("*-up-cmaes-*")
+    policy = (up / "policy.pt").read_bytes()
+    cmaes_curve = deterministic_metrics(cmaes)
+    for _, checkpoint in runs.list_checkpoints(up):
+        checkpoint.unlink()
+    (up / "policy.pt").unlink()
+    kept = {f.name: f.read_bytes() for f in up.iterdir()}
+    for f in cmaes.iterdir():
+        f.unlink()
+
+    done = sweep("up.toml", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "its policy is not kept; training it again" in done.stdout
+    assert (up / "policy.pt").read_bytes() == policy
+    assert {f.name: f.read_bytes() for f in up.iterdir() if f.name != "policy.pt"} == kept
+    assert deterministic_metrics(cmaes) == cmaes_curve
+    assert not (runs_dir / ".rebuilt" / up.name).exists()
+
+    # A kept curve the retraining does not reproduce: the policy is not taken, the sweep says why.
+    (up / "policy.pt").unlink()
+    for f in cmaes.iterdir():
+        f.unlink()
+    rows = (up / "metrics.csv").read_text().splitlines()
+    header, first = rows[0].split(","), rows[1].split(",")
+    first[header.index("charts/episode_return")] = "12345.0"
+    (up / "metrics.csv").write_text("\n".join([rows[0], ",".join(first), *rows[2:]]) + "\n")
+    done = sweep("up.toml", cwd=tmp_path)
+    assert done.returncode != 0 and "Traceback" not in done.stderr
+    assert "did not reproduce its curve (iteration 1, charts/episode_return)" in done.stderr + done.stdout
+    assert not (up / "policy.pt").exists()

@@ -1,3 +1,5 @@
+import math
+import re
 from pathlib import Path
 
 import pytest
@@ -11,13 +13,28 @@ from objects.build_objects import BUILDERS, write_object
 REPO = Path(__file__).resolve().parent.parent
 
 
+NUMBER = re.compile(r"-?\d+\.?\d*(?:[eE][-+]?\d+)?")
+
+
+def assert_same_up_to_rounding(fresh: str, committed: str, hint: str) -> None:
+    """The generator's text and the committed one are the same, numbers equal to 1e-12 relative:
+    trigonometry differs in the last bit between machines (numpy's SIMD paths), and the committed
+    file, not a regenerated one, is what every run simulated."""
+    assert NUMBER.split(fresh) == NUMBER.split(committed), hint
+    pairs = zip(NUMBER.findall(fresh), NUMBER.findall(committed), strict=True)
+    assert all(math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-15) for a, b in pairs), hint
+
+
 def test_committed_assets_match_their_generators(tmp_path):
     for name in BUILDERS:
         fresh = write_object(name, tmp_path)
         committed = REPO / "objects" / name / f"{name}.urdf"
-        assert fresh.read_text() == committed.read_text(), f"run python -m objects.build_objects ({name})"
-        assert (tmp_path / name / "object.json").read_text() == (REPO / "objects" / name / "object.json").read_text()
-    assert write_barrett(tmp_path).read_text() == (REPO / "objects/barrett/barrett_hand.urdf").read_text()
+        hint = f"run python -m objects.build_objects ({name})"
+        assert_same_up_to_rounding(fresh.read_text(), committed.read_text(), hint)
+        assert_same_up_to_rounding((tmp_path / name / "object.json").read_text(),
+                                   (REPO / "objects" / name / "object.json").read_text(), hint)
+    barrett = (REPO / "objects/barrett/barrett_hand.urdf").read_text()
+    assert_same_up_to_rounding(write_barrett(tmp_path).read_text(), barrett, "run python -m objects.build_barrett")
 
 
 @pytest.mark.parametrize("task", TASKS)

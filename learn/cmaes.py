@@ -19,6 +19,7 @@ import dataclasses
 import json
 import pickle
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -82,8 +83,9 @@ def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
 
 
 def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-                processes: bool = True) -> dict:
-    """Run (or continue) the search in `run_dir`; returns the final metrics row."""
+                processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
+    """Run (or continue) the search in `run_dir`; returns the final metrics row. `on_checkpoint` as
+    for learn.ppo.train."""
     cfg.validate()
     run_dir = Path(run_dir)
     runs.prepare_run_dir(run_dir, cfg, resume)
@@ -129,6 +131,8 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
             state.log(run_dir, row, gen_steps, bar)
             if state.take_checkpoint(cfg.ppo.checkpoint_every, total):
                 _checkpoint(run_dir, es, state, agent, cfg)
+                if on_checkpoint is not None:
+                    on_checkpoint(run_dir)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()
     _set_agent(agent, *split(np.asarray(es.mean), dim, steps))

@@ -2,18 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from learn.train_config import TrainConfig
 
 
 def train_run(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-              processes: bool = True) -> dict:
-    """Train (or resume) `cfg` in `run_dir` with its method's optimiser; returns the last metrics row."""
+              processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
+    """Train (or resume) `cfg` in `run_dir` with its method's optimiser; returns the last metrics row.
+    `on_checkpoint(run_dir)` runs after each checkpoint (an exception from it stops the run there)."""
     if cfg.method in ("cmaes", "up-cmaes"):
         from learn.cmaes import train_cmaes
 
-        return train_cmaes(cfg, run_dir, resume=resume, progress=progress, processes=processes)
+        return train_cmaes(cfg, run_dir, resume=resume, progress=progress, processes=processes,
+                           on_checkpoint=on_checkpoint)
     from learn.ppo import train
 
-    return train(cfg, run_dir, resume=resume, progress=progress, processes=processes)
+    return train(cfg, run_dir, resume=resume, progress=progress, processes=processes, on_checkpoint=on_checkpoint)

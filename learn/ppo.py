@@ -33,6 +33,7 @@ import dataclasses
 import json
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -272,11 +273,12 @@ def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState
 
 
 def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-          processes: bool = True) -> dict:
+          processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
     """Train (or continue training) the run in `run_dir`; returns its final metrics row.
 
     Without `resume` the folder must be new or empty; with it, the folder's config and its latest
     checkpoint are used and `cfg` must equal the saved config. Raises runs.RunError otherwise.
+    `on_checkpoint(run_dir)` is called after each checkpoint; an exception it raises stops the run there.
     """
     cfg.validate()
     torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
@@ -332,6 +334,8 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
                 action, params = design_summary(agent, cfg)
                 write_design(run_dir, cfg.env.task, cfg.env.hand, params, action)
                 plot_curve(run_dir, state.metrics)
+                if on_checkpoint is not None:
+                    on_checkpoint(run_dir)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()
     runs.save_policy(run_dir, agent, cfg)

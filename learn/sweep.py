@@ -61,7 +61,7 @@ from learn import runs
 from learn.atomic_files import write_text_atomic
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
-from learn.metrics import read_metrics
+from learn.metrics import compare_metrics, read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
 from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
@@ -298,23 +298,31 @@ def restore_up_policy(up_dir: Path) -> None:
     """Give a finished Control UP run kept without its policy (results/ from before Control UP
     policies were kept, or a machine lost with its ignored files) that policy back, for the up-cmaes run
     that starts from it: the run is trained again from its config.json under runs/.rebuilt/ (training
-    is deterministic) and its policy moved in only if the curve matches the kept one bit for bit."""
+    is deterministic) and its policy moved in only if the curve matches the kept one bit for bit. The
+    curve so far is compared at every checkpoint, so a retraining that parts from it stops there."""
     from learn.methods import train_run
-    from learn.metrics import compare_metrics
 
     if (up_dir / runs.POLICY_FILE).is_file() or not runs.folder_is_finished(up_dir):
         return  # up-cmaes's own check names a missing or unfinished Control UP run
     cfg = runs.load_config(up_dir)
     rebuilt = up_dir.parent / REBUILT_DIR / up_dir.name
-    if not runs.is_finished(rebuilt, cfg):
-        print(f"{up_dir.name}: its policy is not kept; training it again for its up-cmaes run", flush=True)
-        train_run(cfg, rebuilt, resume=rebuilt.is_dir() and bool(runs.list_checkpoints(rebuilt)))
-    match = compare_metrics(rebuilt, up_dir)
-    if not match.identical:
+
+    def check_curve(_run_dir: Path, whole: bool = False) -> None:
+        match = compare_metrics(rebuilt, up_dir)
+        if match.first_difference is None and (match.identical or not whole):
+            return
         where = (f"iteration {match.first_difference + 1}, {match.column}" if match.first_difference is not None
                  else f"{match.rows} iterations against {match.reference_rows}")
         raise SweepError(f"{up_dir} has no policy, and training it again in {rebuilt} did not reproduce its curve "
                          f"({where}): compare the two, then move one of them away")
+
+    if not runs.is_finished(rebuilt, cfg):
+        resume = rebuilt.is_dir() and bool(runs.list_checkpoints(rebuilt))
+        if resume:
+            check_curve(rebuilt)
+        print(f"{up_dir.name}: its policy is not kept; training it again for its up-cmaes run", flush=True)
+        train_run(cfg, rebuilt, resume=resume, on_checkpoint=check_curve)
+    check_curve(rebuilt, whole=True)
     os.replace(rebuilt / runs.POLICY_FILE, up_dir / runs.POLICY_FILE)
     shutil.rmtree(rebuilt)
 

@@ -14,6 +14,7 @@ import pytest
 from _ppo_support import TINY, deterministic_metrics
 
 from learn import runs
+from learn.metrics import read_metrics
 from learn.sweep import SweepError
 
 SPEC = """
@@ -311,3 +312,5 @@ def test_a_control_up_run_kept_without_its_policy_is_trained_again_for_its_up_cm
     assert done.returncode != 0 and "Traceback" not in done.stderr
     assert "did not reproduce its curve (iteration 1, charts/episode_return)" in done.stderr + done.stdout
     assert not (up / "policy.pt").exists()
+    rebuilt = runs_dir / ".rebuilt" / up.name
+    assert len(read_metrics(rebuilt)) < len(rows) - 1, "the retraining goes on past the checkpoint where it parted"

@@ -369,7 +369,7 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
         for row in finished:
             rows.append(row)
             # Re-read just before writing: another spec's sweep may be writing the same folder.
-            write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
+            write_summary(out / SUMMARY_FILE, _kept_rows(out, names, {r["run"] for r in rows}) + rows)
             to80 = "-" if row["steps_to_80"] is None else f"{row['steps_to_80']}"
             report(f"[{len(rows)}/{total}] {row['run']}: eval success {row['eval_success']:.2f}, "
                    f"train final {row['final_success']:.2f}, steps to 80 % {to80}, {row['wall_s'] / 60:.1f} min")
@@ -387,7 +387,7 @@ def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
             if result.get("episodes") == spec.eval_episodes:
                 rows.append(summary_row(cell, run_dir, result))
     names = {c.name for c in spec.cells()}
-    write_summary(out / SUMMARY_FILE, _other_specs_rows(out / SUMMARY_FILE, names) + rows)
+    write_summary(out / SUMMARY_FILE, _kept_rows(out, names, rewritten=names) + rows)
     return rows
 
 
@@ -450,13 +450,17 @@ def _wall_s(run_dir: Path) -> float | None:
         return None
 
 
-def _other_specs_rows(path: Path, names: set[str]) -> list[dict]:
-    """Rows of an existing summary for runs outside this spec: several specs may share a results folder
-    (a campaign run in phases), and each keeps the others' rows."""
+def _kept_rows(out: Path, names: set[str], rewritten: set[str]) -> list[dict]:
+    """Rows of the existing summary kept beside the ones being written (`rewritten`): other specs' runs
+    (several specs may share a results folder, a campaign run in phases) and this spec's (`names`)
+    runs still finished there: a restarted sweep reaches its done runs one by one, and until it does
+    their rows stay."""
+    path = out / SUMMARY_FILE
     if not path.is_file():
         return []
     with path.open(newline="") as handle:
-        return [row for row in csv.DictReader(handle) if row["run"] not in names]
+        return [row for row in csv.DictReader(handle) if row["run"] not in rewritten
+                and (row["run"] not in names or runs.folder_is_finished(out / "runs" / row["run"]))]
 
 
 def _run_cell_args(args) -> dict:

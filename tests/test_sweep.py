@@ -143,13 +143,40 @@ def test_ray_backend_gives_the_local_results(tmp_path):
 
 
 def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
-    from learn.sweep import SUMMARY_COLUMNS, _other_specs_rows, write_summary
+    from learn.sweep import SUMMARY_COLUMNS, _kept_rows, write_summary
 
     rows = [dict.fromkeys(SUMMARY_COLUMNS, "1") | {"run": name} for name in ("a-run", "b-run")]
     write_summary(tmp_path / "summary.csv", rows)
-    kept = _other_specs_rows(tmp_path / "summary.csv", {"a-run"})
+    kept = _kept_rows(tmp_path, {"a-run"}, rewritten={"a-run"})
     assert [r["run"] for r in kept] == ["b-run"]
-    assert _other_specs_rows(tmp_path / "missing.csv", {"a-run"}) == []
+    assert _kept_rows(tmp_path / "missing", {"a-run"}, rewritten={"a-run"}) == []
+
+
+def test_a_restarted_sweep_keeps_the_rows_of_the_done_runs_it_has_not_reached(tmp_path):
+    """Four campaign sweeps restarted together: each rewrites summary.csv after its first run and must
+    not drop the rows of its finished runs further down the grid, nor keep one whose run is gone."""
+    from learn.sweep import load_spec, run_sweep
+
+    (tmp_path / "tiny.toml").write_text(SPEC)
+    assert sweep("tiny.toml", cwd=tmp_path).returncode == 0
+    out = tmp_path / "results" / "tiny"
+    rows = list(csv.DictReader((out / "summary.csv").open()))
+
+    class Stop(Exception):
+        pass
+
+    def stop_after_the_first_run(line):
+        raise Stop(line)
+
+    with pytest.raises(Stop):
+        run_sweep(load_spec(tmp_path / "tiny.toml"), out, report=stop_after_the_first_run)
+    assert list(csv.DictReader((out / "summary.csv").open())) == rows
+
+    (out / "runs" / rows[1]["run"] / "policy.pt").unlink()  # no longer finished: its row goes
+    (out / "runs" / rows[1]["run"] / "eval.json").unlink()
+    with pytest.raises(Stop):
+        run_sweep(load_spec(tmp_path / "tiny.toml"), out, report=stop_after_the_first_run)
+    assert list(csv.DictReader((out / "summary.csv").open())) == rows[:1]
 
 
 def _descendants(pid: int) -> set[int]:

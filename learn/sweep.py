@@ -307,9 +307,10 @@ def restore_up_policy(up_dir: Path) -> None:
     cfg = runs.load_config(up_dir)
     rebuilt = up_dir.parent / REBUILT_DIR / up_dir.name
 
-    def check_curve(_run_dir: Path, whole: bool = False) -> None:
-        match = compare_metrics(rebuilt, up_dir)
-        if match.first_difference is None and (match.identical or not whole):
+    def check_curve(run_dir: Path, whole: bool = False) -> None:
+        """Raise unless `run_dir`'s curve so far (or, `whole`, all of it) is the kept one."""
+        match = compare_metrics(run_dir, up_dir)
+        if match.identical or (match.first_difference is None and not whole):
             return
         where = (f"iteration {match.first_difference + 1}, {match.column}" if match.first_difference is not None
                  else f"{match.rows} iterations against {match.reference_rows}")

@@ -7,7 +7,8 @@ mean return of `episodes_per_candidate` episodes, each from its own seed of the 
 environment steps are counted exactly as PPO counts them and both share one x-axis. Every
 generation adds a `metrics.csv` row; checkpoints hold the pickled optimiser and the global numpy
 RNG state it samples from, so a resumed run ends where an uninterrupted one ends. The learned
-result is CMA-ES's mean (its best estimate), written as `design.json` and as `policy.pt` (an
+result is CMA-ES's mean (its best estimate) as the candidates see it, in bounds (`search_estimate`),
+written as `design.json` and as `policy.pt` (an
 `Agent` whose control is the open-loop sequence), so `learn eval`, `fab export` and `fab verify`
 read it like any run. For "up-cmaes" x is the design alone, the control is the Control UP run's
 policy (deterministic), and the step count starts at that run's, which the design search builds on.
@@ -45,6 +46,16 @@ def split(x: np.ndarray, dim: int, steps: int) -> tuple[np.ndarray, np.ndarray |
     design = x[:dim] if dim else np.zeros(1)
     rest = np.asarray(x[dim:], dtype=float)
     return design, (rest.reshape(steps, CONTROL_DIM) if rest.size else None)
+
+
+def search_estimate(es) -> np.ndarray:
+    """CMA-ES's mean where its candidates are: in [-1, 1], through cma's bound transformation.
+
+    `es.mean` is the mean before that transformation; with an optimum on a bound it drifts outside
+    [-1, 1], and the transformation (a reflection, periodic beyond the bounds) maps it to a point that
+    clipping it does not give: a drawer run's mean of (3.5, -0.1, -2.2) is sampled around
+    (-0.67, -0.09, 0.10), a cylinder, while its clip (1, -0.09, -1) is a cuboid the search never tried."""
+    return np.asarray(es.result.xfavorite, dtype=float)
 
 
 def _new_optimizer(cfg: TrainConfig, n: int):
@@ -135,7 +146,9 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
                     on_checkpoint(run_dir)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
     bar.close()
-    _set_agent(agent, *split(np.asarray(es.mean), dim, steps))
+    # Written again at the end, so `--resume` of a finished run rewrites its result from its last checkpoint.
+    _write_design(run_dir, cfg, es)
+    _set_agent(agent, *split(search_estimate(es), dim, steps))
     runs.save_policy(run_dir, agent, cfg)
     return state.metrics[-1] if state.metrics else {}
 
@@ -143,15 +156,19 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
 def _checkpoint(run_dir: Path, es, state: TrainState, agent: Agent, cfg: TrainConfig) -> None:
     payload = {"es": pickle.dumps(es), "numpy_rng": np.random.get_state(), "state": dataclasses.asdict(state)}
     replace_into(runs.checkpoint_path(run_dir, state.env_steps), lambda tmp: torch.save(payload, tmp))
-    space = get_design_space(cfg.env.design_space)
-    decoded = space.decode(np.asarray(es.mean)[: space.dim])
-    write_design(run_dir, cfg.env.task, cfg.env.hand, decoded.params, decoded.action)
+    _write_design(run_dir, cfg, es)
     plot_curve(run_dir, state.metrics)
+
+
+def _write_design(run_dir: Path, cfg: TrainConfig, es) -> None:
+    space = get_design_space(cfg.env.design_space)
+    decoded = space.decode(search_estimate(es)[: space.dim])
+    write_design(run_dir, cfg.env.task, cfg.env.hand, decoded.params, decoded.action)
 
 
 def _metrics_row(cfg: TrainConfig, es, state: TrainState, returns, successes, sps: float, wall_s: float) -> dict:
     space = get_design_space(cfg.env.design_space)
-    decoded = space.decode(np.asarray(es.mean)[: space.dim])
+    decoded = space.decode(search_estimate(es)[: space.dim])
     return {
         "iteration": state.iteration, "env_steps": state.env_steps, "episodes": state.episodes,
         "charts/episode_return": float(np.mean(returns)), "charts/success_rate": float(np.mean(successes)),

@@ -66,6 +66,32 @@ def test_cmaes_run_folder_resume_and_open_loop_evaluation(tmp_path):
     again = evaluate(whole, episodes=2, processes=False, num_envs=1)
     assert result["episode_returns"] == again["episode_returns"]
 
+    # --resume of a finished run writes its result again from the last checkpoint (how a run written
+    # by older code gets the design its search ended on)
+    kept = {name: (whole / name).read_bytes() for name in ("design.json", "policy.pt")}
+    for name in kept:
+        (whole / name).unlink()
+    train_cmaes(cfg, whole, resume=True, processes=False)
+    assert {name: (whole / name).read_bytes() for name in kept} == kept
+    assert deterministic_metrics(whole) == rows
+
+
+def test_the_learned_design_is_where_the_search_samples_not_its_clipped_mean():
+    """cma keeps its mean before the bound transformation; past a bound that mean, clipped, is a
+    point the candidates never come near, so the result must go through the transformation."""
+    import cma
+
+    from learn.cmaes import search_estimate
+
+    es = cma.CMAEvolutionStrategy(np.zeros(3), 0.3, {"bounds": [-1.0, 1.0], "seed": 3, "verbose": -9})
+    es.mean = np.array([3.5, -0.1, -2.2])  # where a drawer run's mean had drifted by 200k steps
+    es.sigma = 1e-6
+    candidates = np.asarray(es.ask())
+    estimate = search_estimate(es)
+    assert np.all(np.abs(estimate) <= 1.0)
+    assert np.allclose(candidates.mean(axis=0), estimate, atol=1e-4)
+    assert not np.allclose(np.clip(es.mean, -1.0, 1.0), estimate, atol=0.1)
+
 
 def test_up_cmaes_searches_a_design_for_the_control_up_policy(tmp_path):
     import dataclasses

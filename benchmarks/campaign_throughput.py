@@ -1,0 +1,88 @@
+"""Live throughput of the sweeps training into a results folder, and the time left at that rate
+(a benchmark, not a test: it measures whatever is running now, under the machine's load now).
+
+    python benchmarks/campaign_throughput.py [results/campaign] [--minutes 10] [--spec sweeps/X.toml ...]
+
+Reads the last row of `metrics.csv` of every unfinished run folder, waits `--minutes`, reads them
+again, and prints each run's environment steps per second over the window, their sum (the
+campaign's throughput: all lanes together), the load average, and the hours the grid's steps left
+need at that sum. Steps left are counted over the specs (default: every `sweeps/*.toml`) once per run,
+from the last checkpoint of a started run, as `learn sweep --list` counts them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from pathlib import Path
+
+from learn.metrics import read_metrics
+from learn.runs import folder_is_finished
+from learn.sweep import grid_progress, load_spec
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", type=Path, nargs="?", default=Path("results/campaign"))
+    parser.add_argument("--minutes", type=float, default=10.0)
+    parser.add_argument("--spec", dest="specs", type=Path, action="append", default=None)
+    args = parser.parse_args()
+    runs_dir = args.results / "runs"
+    if not runs_dir.is_dir():
+        raise SystemExit(f"error: {runs_dir} is not a folder of run folders")
+
+    before = training_steps(runs_dir)
+    start = time.monotonic()
+    print(f"{platform.node()}: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}; "
+          f"{len(before)} runs in progress; measuring {args.minutes:g} min ...", flush=True)
+    time.sleep(args.minutes * 60)
+    window_s = time.monotonic() - start
+    after = training_steps(runs_dir, also=set(before))
+
+    total = 0
+    for name in sorted(set(before) | set(after)):
+        delta = after.get(name, 0) - before.get(name, 0)
+        total += max(delta, 0)
+        print(f"  {name:<50} {before.get(name, 0):>7} -> {after.get(name, 0):>7} steps  "
+              f"{delta / window_s:6.1f} steps/s")
+    rate = total / window_s
+    print(f"all lanes: {rate:.1f} environment steps/s over {window_s / 60:.1f} min "
+          f"(load {os.getloadavg()[0]:.1f} at the end)")
+
+    specs = args.specs or sorted(Path("sweeps").glob("*.toml"))
+    left = steps_left(specs, args.results)
+    text = f"{left / 1e6:.2f}M environment steps left in {len(specs)} specs"
+    if rate > 0:
+        text += f": {left / rate / 3600:.1f} h at this rate"
+    print(text)
+
+
+def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, int]:
+    """Environment steps of each unfinished run's last metrics row; `also` adds runs that may have
+    finished since (read at their last row too)."""
+    steps = {}
+    # dot-folders (runs/.rebuilt/) are the sweep's own scratch, not the grid's runs
+    for run_dir in sorted(p for p in runs_dir.iterdir() if p.is_dir() and not p.name.startswith(".")):
+        if run_dir.name not in also and folder_is_finished(run_dir):
+            continue
+        try:
+            rows = read_metrics(run_dir)
+            steps[run_dir.name] = int(rows[-1]["env_steps"]) if rows else 0
+        except (OSError, KeyError, ValueError):
+            steps[run_dir.name] = 0  # config.json only: the run has not logged an iteration yet
+    return steps
+
+
+def steps_left(specs: list[Path], results: Path) -> int:
+    left: dict[str, int] = {}  # specs overlap: a run in two specs counts once
+    for path in specs:
+        for state in grid_progress(load_spec(path), results).cells:
+            if state.state != "done":
+                left[state.cell.name] = max(state.cell.steps - state.resumable_steps, 0)
+    return sum(left.values())
+
+
+if __name__ == "__main__":
+    main()

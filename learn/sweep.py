@@ -37,8 +37,11 @@ Each cell becomes `results/<name>/runs/<task>-<hand>-<design>-<method>-s<seed>-f
 normal run folder. A cell whose final policy exists is skipped (and evaluated if it has no
 `eval.json`); one with checkpoints is resumed; others start. So a second invocation after a kill
 completes the grid. Several specs may share one results folder (`--out`): each keeps the
-others' rows of `summary.csv`. `summary.csv` is rewritten (atomically) after every finished run: config, final
-and best training success, steps to 80 % training success, evaluation success and return, wall time.
+others' rows of `summary.csv`. Sweeps may run side by side, of overlapping specs or of one spec: a
+cell that another process is training (`learn.run_lock`, runs/.locks/) is passed over with a line
+saying so, and the next invocation picks it up. `summary.csv` is rewritten (atomically) after every
+finished run: config, final and best training success, steps to 80 % training success, evaluation
+success and return, wall time.
 """
 
 from __future__ import annotations
@@ -64,6 +67,7 @@ from learn.hands import HANDS
 from learn.metrics import compare_metrics, read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
+from learn.run_lock import RunBusyError, hold_run
 from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
@@ -261,7 +265,16 @@ def load_spec(path: Path) -> SweepSpec:
 
 
 def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
-    """Train (or resume, or skip) one cell, evaluate it, and return its summary row."""
+    """Train (or resume, or skip) one cell, evaluate it, and return its summary row; a cell that another
+    process is training (or whose Control UP run it is training) is passed over, as {"run", "busy"}."""
+    try:
+        with hold_run(run_dir):
+            return _run_cell(cell, run_dir, spec)
+    except RunBusyError as exc:
+        return {"run": cell.name, "busy": str(exc)}
+
+
+def _run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     from learn.evaluate import evaluate
     from learn.methods import train_run
     from learn.train_config import CmaesConfig, make_config
@@ -281,7 +294,8 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     # overwrite its results.
     if not runs.is_finished(run_dir, cfg):
         if up_run:
-            restore_up_policy(Path(up_run))
+            with hold_run(Path(up_run)):  # not while another sweep trains it
+                restore_up_policy(Path(up_run))
         train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
     elif runs.load_config(run_dir) != cfg:
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
@@ -368,6 +382,9 @@ def run_sweep(spec: SweepSpec, out: Path, report=print, backend: str = "local", 
         jobs_in = [(cell, out / "runs" / cell.name, spec) for cell in wave]
         finished = _run_ray(jobs_in, address) if backend == "ray" else _run_local(jobs_in, jobs)
         for row in finished:
+            if "busy" in row:
+                report(f"[passed over] {row['busy']}: run the sweep again once it is done")
+                continue
             rows.append(row)
             # Re-read just before writing: another spec's sweep may be writing the same folder.
             write_summary(out / SUMMARY_FILE, _kept_rows(out, names, {r["run"] for r in rows}) + rows)

@@ -11,6 +11,17 @@ from learn.ppo import train
 from learn.train_config import make_config
 
 TINY = dict(episodes_per_iter=4, minibatch_size=64, update_epochs=2, checkpoint_every=80)
+TINY_SWEEP_SPEC = """
+name = "tiny"
+tasks = ["box"]
+designs = ["handle"]
+methods = ["ours", "random"]
+seeds = [0]
+steps = 160
+eval_episodes = 2
+[ppo]
+""" + "\n".join(f"{k} = {v}" for k, v in TINY.items()) + "\n"
+"""Two tiny runs (box-panda handle, ours and random, seed 0) for the sweep tests."""
 
 
 def tiny_config(task="box", hand="panda", design="handle", steps=160, num_envs=1, **overrides):

@@ -11,22 +11,13 @@ import time
 from pathlib import Path
 
 import pytest
-from _ppo_support import TINY, deterministic_metrics
+from _ppo_support import TINY_SWEEP_SPEC, deterministic_metrics
 
 from learn import runs
 from learn.metrics import read_metrics
 from learn.sweep import SweepError
 
-SPEC = """
-name = "tiny"
-tasks = ["box"]
-designs = ["handle"]
-methods = ["ours", "random"]
-seeds = [0]
-steps = 160
-eval_episodes = 2
-[ppo]
-""" + "\n".join(f"{k} = {v}" for k, v in TINY.items()) + "\n"
+SPEC = TINY_SWEEP_SPEC
 
 
 def sweep(*args, cwd):

@@ -1,0 +1,46 @@
+"""How far two runs' training curves agree, value by value as written, leaving out chosen columns
+(a benchmark of reproducibility, not a test).
+
+    python benchmarks/curve_match.py RUN REFERENCE [--ignore time/ --ignore design/action ...]
+
+`learn train --like` compares every column but the wall times; this also leaves out the columns named
+(by prefix), e.g. the design columns of a CMA-ES run trained before its result became the in-bounds
+mean (its candidates, fitness and step size are the same, the design it reports is not). Prints the
+number of iterations that agree and the first that does not.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from learn.metrics import read_metrics
+
+CMAES_RESULT_COLUMNS = ("design/action", "design/shape", "design/width_m", "design/length_m")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run", type=Path)
+    parser.add_argument("reference", type=Path)
+    parser.add_argument("--ignore", action="append", default=None,
+                        help="a column prefix to leave out (repeatable) [default: time/ and the design "
+                             "columns a CMA-ES result writes]")
+    args = parser.parse_args()
+    ignore = tuple(args.ignore or ("time/", *CMAES_RESULT_COLUMNS))
+    try:
+        rows, reference = read_metrics(args.run), read_metrics(args.reference)
+    except OSError as exc:
+        raise SystemExit(f"error: {exc}") from None
+    for i, (row, ref) in enumerate(zip(rows, reference, strict=False)):
+        for column in ref:
+            if not column.startswith(ignore) and row.get(column) != ref[column]:
+                print(f"{len(rows)} vs {len(reference)} iterations: the first {i} agree; iteration {i + 1} "
+                      f"differs in {column}: {row.get(column)} vs {ref[column]}")
+                return
+    print(f"{len(rows)} vs {len(reference)} iterations: all {min(len(rows), len(reference))} compared agree "
+          f"(leaving out {', '.join(ignore)})")
+
+
+if __name__ == "__main__":
+    main()

@@ -18,8 +18,7 @@ import platform
 import time
 from pathlib import Path
 
-from learn.metrics import read_metrics
-from learn.runs import folder_is_finished
+from learn.runs import folder_is_finished, last_logged_steps
 from learn.sweep import grid_progress, load_spec
 
 
@@ -67,11 +66,7 @@ def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, in
     for run_dir in sorted(p for p in runs_dir.iterdir() if p.is_dir() and not p.name.startswith(".")):
         if run_dir.name not in also and folder_is_finished(run_dir):
             continue
-        try:
-            rows = read_metrics(run_dir)
-            steps[run_dir.name] = int(rows[-1]["env_steps"]) if rows else 0
-        except (OSError, KeyError, ValueError):
-            steps[run_dir.name] = 0  # config.json only: the run has not logged an iteration yet
+        steps[run_dir.name] = last_logged_steps(run_dir) or 0  # None: no iteration logged yet
     return steps
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from learn.metrics import read_metrics
+from learn.metrics import compare_metrics, read_metrics
 
 CMAES_RESULT_COLUMNS = ("design/action", "design/shape", "design/width_m", "design/length_m")
 
@@ -29,18 +29,17 @@ def main() -> None:
     args = parser.parse_args()
     ignore = tuple(args.ignore or ("time/", *CMAES_RESULT_COLUMNS))
     try:
+        match = compare_metrics(args.run, args.reference, ignore)
         rows, reference = read_metrics(args.run), read_metrics(args.reference)
     except OSError as exc:
         raise SystemExit(f"error: {exc}") from None
-    for i, (row, ref) in enumerate(zip(rows, reference, strict=False)):
-        for column in ref:
-            if not column.startswith(ignore) and row.get(column) != ref[column]:
-                print(f"{len(rows)} vs {len(reference)} iterations: the first {i} agree; iteration {i + 1} "
-                      f"differs in {column}: {row.get(column)} vs {ref[column]}")
-                return
-    print(f"{len(rows)} vs {len(reference)} iterations: all {min(len(rows), len(reference))} compared agree "
-          f"(leaving out {', '.join(ignore)})")
-
+    if match.first_difference is not None:
+        i, column = match.first_difference, match.column
+        print(f"{match.rows} vs {match.reference_rows} iterations: the first {i} agree; iteration {i + 1} "
+              f"differs in {column}: {rows[i].get(column)} vs {reference[i][column]}")
+        return
+    print(f"{match.rows} vs {match.reference_rows} iterations: all {min(match.rows, match.reference_rows)} "
+          f"compared agree (leaving out {', '.join(ignore)})")
 
 if __name__ == "__main__":
     main()

@@ -73,13 +73,13 @@ class CurveMatch:
         return self.first_difference is None and self.rows == self.reference_rows
 
 
-def compare_metrics(run_dir: Path, reference_dir: Path) -> CurveMatch:
+def compare_metrics(run_dir: Path, reference_dir: Path, ignore: tuple[str, ...] = ("time/",)) -> CurveMatch:
     """Compare two runs' metrics.csv value by value as written (repr floats: bit for bit), every column
-    but the wall-clock ones (time/...), which no two runs share."""
+    but those starting with an `ignore` prefix (by default the wall-clock ones, which no two runs share)."""
     rows, reference = read_metrics(run_dir), read_metrics(reference_dir)
     for i, (row, ref) in enumerate(zip(rows, reference, strict=False)):
         for column in ref:
-            if not column.startswith("time/") and row.get(column) != ref[column]:
+            if not column.startswith(ignore) and row.get(column) != ref[column]:
                 return CurveMatch(len(rows), len(reference), i, column)
     return CurveMatch(len(rows), len(reference), None, "")
 

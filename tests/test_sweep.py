@@ -90,6 +90,24 @@ def test_grid_order_per_task_designs_and_waves(tmp_path):
         load_spec(tmp_path / "bad.toml")
 
 
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("spec_path", sorted((REPO / "sweeps").glob("*.toml")), ids=lambda p: p.stem)
+def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folders(spec_path):
+    """A subset spec shares its parent's run folders; a cell it named apart would be trained twice."""
+    import re
+
+    from learn.sweep import load_spec
+
+    spec = load_spec(spec_path)
+    assert spec.cells()
+    parent = re.search(r"Local subset of (\S+\.toml)", spec_path.read_text())
+    if parent:
+        parent_spec = load_spec(REPO / "sweeps" / parent[1])
+        assert set(spec.cells()) <= set(parent_spec.cells())
+        assert spec.eval_episodes == parent_spec.eval_episodes
+
 def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
     from learn.sweep import load_spec
 

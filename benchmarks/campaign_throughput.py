@@ -6,7 +6,8 @@
 Reads the last row of `metrics.csv` of every unfinished run folder, waits `--minutes`, reads them
 again, and prints each run's environment steps per second over the window, their sum (the
 campaign's throughput: all lanes together), the load average, and the hours the grid's steps left
-need at that sum. Steps left are counted over the specs (default: every `sweeps/*.toml`) once per run,
+need at that sum. Steps left are counted over the specs (default: the `sweeps/*.toml` named after the
+results folder, `sweeps/campaign*.toml` for results/campaign, or every spec if none is) once per run,
 from the last checkpoint of a started run, as `learn sweep --list` counts them.
 """
 
@@ -50,12 +51,17 @@ def main() -> None:
     print(f"all lanes: {rate:.1f} environment steps/s over {window_s / 60:.1f} min "
           f"(load {os.getloadavg()[0]:.1f} at the end)")
 
-    specs = args.specs or sorted(Path("sweeps").glob("*.toml"))
+    specs = args.specs or default_specs(args.results)
     left = steps_left(specs, args.results)
     text = f"{left / 1e6:.2f}M environment steps left in {len(specs)} specs"
     if rate > 0:
         text += f": {left / rate / 3600:.1f} h at this rate"
     print(text)
+
+
+def default_specs(results: Path) -> list[Path]:
+    # the other specs in sweeps/ write elsewhere: counted against this folder, all their runs look undone
+    return sorted(Path("sweeps").glob(f"{results.name}*.toml")) or sorted(Path("sweeps").glob("*.toml"))
 
 
 def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, int]:

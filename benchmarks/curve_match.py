@@ -30,16 +30,17 @@ def main() -> None:
     ignore = tuple(args.ignore or ("time/", *CMAES_RESULT_COLUMNS))
     try:
         match = compare_metrics(args.run, args.reference, ignore)
-        rows, reference = read_metrics(args.run), read_metrics(args.reference)
     except OSError as exc:
         raise SystemExit(f"error: {exc}") from None
     if match.first_difference is not None:
         i, column = match.first_difference, match.column
+        rows, reference = read_metrics(args.run), read_metrics(args.reference)  # for the two values only
         print(f"{match.rows} vs {match.reference_rows} iterations: the first {i} agree; iteration {i + 1} "
               f"differs in {column}: {rows[i].get(column)} vs {reference[i][column]}")
         return
     print(f"{match.rows} vs {match.reference_rows} iterations: all {min(match.rows, match.reference_rows)} "
           f"compared agree (leaving out {', '.join(ignore)})")
+
 
 if __name__ == "__main__":
     main()

@@ -108,6 +108,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
         assert set(spec.cells()) <= set(parent_spec.cells())
         assert spec.eval_episodes == parent_spec.eval_episodes
 
+
 def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
     from learn.sweep import load_spec
 

@@ -19,7 +19,7 @@ import platform
 import time
 from pathlib import Path
 
-from learn.runs import folder_is_finished, last_logged_steps
+from learn.runs import folder_is_finished, last_logged_steps, load_config, start_steps
 from learn.sweep import grid_progress, load_spec
 
 
@@ -43,9 +43,12 @@ def main() -> None:
 
     total = 0
     for name in sorted(set(before) | set(after)):
-        delta = after.get(name, 0) - before.get(name, 0)
+        # a run that started in the window counts from its first step, not from 0: an up-cmaes run's
+        # first row already holds its Control UP run's steps, trained long before
+        start = before.get(name, first_step(runs_dir / name))
+        delta = after.get(name, start) - start
         total += max(delta, 0)
-        print(f"  {name:<50} {before.get(name, 0):>7} -> {after.get(name, 0):>7} steps  "
+        print(f"  {name:<50} {start:>7} -> {after.get(name, start):>7} steps  "
               f"{delta / window_s:6.1f} steps/s")
     rate = total / window_s
     print(f"all lanes: {rate:.1f} environment steps/s over {window_s / 60:.1f} min "
@@ -72,8 +75,17 @@ def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, in
     for run_dir in sorted(p for p in runs_dir.iterdir() if p.is_dir() and not p.name.startswith(".")):
         if run_dir.name not in also and folder_is_finished(run_dir):
             continue
-        steps[run_dir.name] = last_logged_steps(run_dir) or 0  # None: no iteration logged yet
+        logged = last_logged_steps(run_dir)  # None: no iteration logged yet
+        steps[run_dir.name] = first_step(run_dir) if logged is None else logged
     return steps
+
+
+def first_step(run_dir: Path) -> int:
+    """The step count `run_dir`'s training starts from (0 for a folder without a readable config)."""
+    try:
+        return start_steps(load_config(run_dir))
+    except (OSError, ValueError):  # RunError is a ValueError
+        return 0
 
 
 def steps_left(specs: list[Path], results: Path) -> int:

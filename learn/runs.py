@@ -179,13 +179,17 @@ def last_logged_steps(run_dir: Path) -> int | None:
     return int(float(rows[-1].get("env_steps") or 0)) if rows else None
 
 
-def end_steps(cfg) -> int:
-    """The step count a run of `cfg` ends at. Up-cmaes counts on from its Control UP run's steps, so its
-    own budget comes on top of those; without the UP run's metrics (a clone of results/ that lacks
-    it) only the own budget is known."""
+def start_steps(cfg) -> int:
+    """The step count a run of `cfg` starts from. Up-cmaes counts on from its Control UP run's steps;
+    without the UP run's metrics (a clone of results/ that lacks it) that offset is unknown: 0."""
     if cfg.method != "up-cmaes":
-        return cfg.total_steps
-    return cfg.total_steps + (last_logged_steps(Path(cfg.cmaes.up_run)) or 0)
+        return 0
+    return last_logged_steps(Path(cfg.cmaes.up_run)) or 0
+
+
+def end_steps(cfg) -> int:
+    """The step count a run of `cfg` ends at: its own budget on top of the steps it starts from."""
+    return start_steps(cfg) + cfg.total_steps
 
 
 def reached_its_steps(run_dir: Path, cfg) -> bool:

@@ -276,7 +276,8 @@ def test_an_up_cmaes_run_killed_before_its_first_checkpoint_is_not_taken_as_fini
     runs.prepare_run_dir(run, cfg, resume=False)
     (run / "metrics.csv").write_text("iteration,env_steps\n1,1060\n2,1120\n")
     runs.prepare_run_dir(run, cfg, resume=False)  # killed early: starting again loses nothing
-    assert runs.end_steps(cfg) == 1200
+    assert runs.start_steps(cfg) == 1000 and runs.end_steps(cfg) == 1200
+    assert runs.start_steps(tiny_config(task="box", design="handle", steps=200)) == 0
     (run / "metrics.csv").write_text("iteration,env_steps\n1,1060\n2,1120\n3,1210\n")
     with pytest.raises(runs.RunError, match="finished"):
         runs.prepare_run_dir(run, cfg, resume=False)

@@ -78,23 +78,22 @@ def render(task, hand, design_space, params_text, out):
 
 
 @main.command()
-@click.option("--task", type=click.Choice(TASKS), default="drawer", show_default=True)
-@click.option("--hand", type=click.Choice(HANDS), default="panda", show_default=True)
+@click.option("--task", type=click.Choice(TASKS), default=None, help="[default: drawer, or the run's task]")
+@click.option("--hand", type=click.Choice(HANDS), default=None, help="[default: panda, or the run's hand]")
 @click.option("--no-adaptation", is_flag=True, help="Run the same script on the bare object.")
+@click.option("--run", "run_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
+              help="Script the task with this run folder's learned design (its design.json) instead: "
+                   "can the part do the task, whatever its policy learned?")
 @click.option("--episodes", type=click.IntRange(1, 100), default=3, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Also write a PNG of the last episode's final state.")
-def demo(task, hand, no_adaptation, episodes, out):
-    """Run the scripted demonstration with its hand-picked adaptation and report success."""
-    from learn.demos import DEMO_DESIGNS, run_demo
-    from learn.design_spaces import get_design_space
+def demo(task, hand, no_adaptation, run_dir, episodes, out):
+    """Run the scripted demonstration with its hand-picked adaptation (or a run's design) and report
+    success."""
+    from learn.demos import run_demo
     from learn.envs import AdaptationEnv, EnvConfig
 
-    space_name, params = DEMO_DESIGNS[task]
-    if no_adaptation:
-        space_name = "none"
-    space = get_design_space(space_name)
-    action = space.encode(params) if space_name != "none" else []
+    space_name, action, task, hand = _demo_design(task, hand, no_adaptation, run_dir)
     env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space_name))
     wins = 0
     for seed in range(episodes):
@@ -107,6 +106,28 @@ def demo(task, hand, no_adaptation, episodes, out):
         click.echo(f"wrote {out}")
     env.close()
     click.echo(f"{task} {hand} ({space_name}): {wins}/{episodes} successful")
+
+
+def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
+    """(design space, design action, task, hand) that `demo` scripts."""
+    from learn.demos import DEMO_DESIGNS
+    from learn.design_file import DesignFileError, load_design
+    from learn.design_spaces import get_design_space
+
+    if run_dir is None:
+        task, hand = task or "drawer", hand or "panda"
+        space_name, params = ("none", None) if no_adaptation else DEMO_DESIGNS[task]
+        return space_name, (get_design_space(space_name).encode(params) if params else []), task, hand
+    if no_adaptation:
+        raise click.UsageError("--run scripts the run's design; --no-adaptation the bare object: pick one")
+    try:
+        design = load_design(run_dir)
+    except DesignFileError as exc:
+        raise click.ClickException(str(exc)) from None
+    for name, given, learned in (("task", task, design.task), ("hand", hand, design.hand)):
+        if given is not None and given != learned:
+            raise click.ClickException(f"--{name} {given}, but {run_dir} learned its design for {learned}")
+    return design.design_space, list(design.action), design.task, design.hand
 
 
 @main.command()

@@ -1,4 +1,5 @@
-"""The real `learn` CLI in a subprocess: render and demo, their errors, and what they import."""
+"""The real `learn` CLI in a subprocess: render and demo (of a run's design too), their errors, and what
+they import."""
 
 import subprocess
 import sys
@@ -7,6 +8,8 @@ import numpy as np
 from PIL import Image
 
 from learn.adapted_urdf import ADAPTATION_RGBA
+from learn.demos import DEMO_DESIGNS
+from learn.design_file import write_design
 
 NO_TORCH = ("import sys; from learn.cli import main; main(sys.argv[1:], standalone_mode=False); "
             "assert 'torch' not in sys.modules, 'torch was imported'")
@@ -57,3 +60,21 @@ def test_render_and_demo_do_not_import_torch(tmp_path):
         assert done.returncode == 0, done.stderr[-2000:]
     listed = run("--help", cwd=tmp_path)
     assert "train" in listed.stdout and "eval" in listed.stdout
+
+
+def test_demo_scripts_a_run_folders_design_and_refuses_a_wrong_one(tmp_path):
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    write_design(run_dir, "drawer", "panda", DEMO_DESIGNS["drawer"][1])
+    result = run("demo", "--run", str(run_dir), "--episodes", "1", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "drawer panda (primitive): 1/1 successful" in result.stdout
+    result = run("demo", "--run", str(run_dir), "--hand", "barrett", cwd=tmp_path)
+    assert result.returncode == 1 and "learned its design for panda" in result.stderr
+    missing = run("demo", "--run", str(tmp_path / "nope"), cwd=tmp_path)
+    assert missing.returncode == 1 and "does not exist" in missing.stderr
+    (run_dir / "design.json").write_text("not json")
+    broken = run("demo", "--run", str(run_dir), cwd=tmp_path)
+    assert broken.returncode == 1 and "Traceback" not in broken.stderr
+    both = run("demo", "--run", str(run_dir), "--no-adaptation", cwd=tmp_path)
+    assert both.returncode == 2 and "pick one" in both.stderr

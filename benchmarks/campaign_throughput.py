@@ -93,7 +93,7 @@ def steps_left(specs: list[Path], results: Path) -> int:
     for path in specs:
         for state in grid_progress(load_spec(path), results).cells:
             if state.state != "done":
-                left[state.cell.name] = max(state.cell.steps - state.resumable_steps, 0)
+                left[state.cell.name] = state.steps_left
     return sum(left.values())
 
 

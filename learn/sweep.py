@@ -280,7 +280,7 @@ def _run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     from learn.train_config import CmaesConfig, make_config
 
     # up-cmaes builds on the same cell's Control UP run (earlier in the grid's order).
-    up_run = str(run_dir.parent / dataclasses.replace(cell, method="control-up").name) \
+    up_run = str(run_dir.parent / _up_cell(cell).name) \
         if cell.method == "up-cmaes" else ""
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
@@ -413,8 +413,16 @@ def summarize_sweep(spec: SweepSpec, out: Path) -> list[dict]:
 class CellState:
     cell: Cell
     state: str  # "done", "started" or "to do"
-    resumable_steps: int  # steps of its latest checkpoint (0 unless started)
+    resumable_steps: int  # steps of its own budget trained at its latest checkpoint (0 unless started)
     wall_s: float | None  # training wall time of a done run (its metrics.csv), None otherwise
+    rebuild_steps: int = 0  # up-cmaes: steps of its Control UP run to train again first (policy not kept)
+
+
+    @property
+    def steps_left(self) -> int:
+        if self.state == "done":
+            return 0
+        return max(self.cell.steps - self.resumable_steps, 0) + self.rebuild_steps
 
 
 @dataclass(frozen=True)
@@ -428,7 +436,7 @@ class GridProgress:
 
     @property
     def steps_left(self) -> int:
-        return sum(max(c.cell.steps - c.resumable_steps, 0) for c in self.cells if c.state != "done")
+        return sum(c.steps_left for c in self.cells)
 
     @property
     def seconds_per_step(self) -> float | None:
@@ -453,11 +461,42 @@ def grid_progress(spec: SweepSpec, out: Path) -> GridProgress:
         if runs.folder_is_finished(run_dir):
             states.append(CellState(cell, "done", cell.steps, _wall_s(run_dir)))
         elif run_dir.is_dir():
-            checkpoints = runs.list_checkpoints(run_dir)
-            states.append(CellState(cell, "started", checkpoints[-1][0] if checkpoints else 0, None))
+            states.append(CellState(cell, "started", _trained_steps(cell, run_dir), None, _rebuild_steps(cell, out)))
         else:
-            states.append(CellState(cell, "to do", 0, None))
+            states.append(CellState(cell, "to do", 0, None, _rebuild_steps(cell, out)))
     return GridProgress(tuple(states))
+
+
+def _trained_steps(cell: Cell, run_dir: Path) -> int:
+    """Steps of the run's own budget at its latest checkpoint: an up-cmaes run's step count starts at
+    its Control UP run's (read from the sibling folder, not the config's path: a sweep run with a
+    relative --out stored one relative to where it ran)."""
+    checkpoints = runs.list_checkpoints(run_dir)
+    if not checkpoints:
+        return 0
+    start = 0
+    if cell.method == "up-cmaes":
+        start = runs.last_logged_steps(run_dir.parent / _up_cell(cell).name) or 0
+    return max(checkpoints[-1][0] - start, 0)
+
+
+def _up_cell(cell: Cell) -> Cell:
+    """The Control UP run an up-cmaes cell starts from."""
+    return dataclasses.replace(cell, method="control-up")
+
+
+def _rebuild_steps(cell: Cell, out: Path) -> int:
+    """An up-cmaes cell's Control UP run finished but kept without its policy is trained again before
+    the cell starts (`restore_up_policy`): those steps, less a retraining's latest checkpoint."""
+    if cell.method != "up-cmaes":
+        return 0
+    up_cell = _up_cell(cell)
+    up_dir = out / "runs" / up_cell.name
+    if not runs.folder_is_finished(up_dir) or (up_dir / runs.POLICY_FILE).is_file():
+        return 0
+    rebuilt = up_dir.parent / REBUILT_DIR / up_dir.name
+    checkpoints = runs.list_checkpoints(rebuilt) if rebuilt.is_dir() else []
+    return max(up_cell.steps - (checkpoints[-1][0] if checkpoints else 0), 0)
 
 
 def _wall_s(run_dir: Path) -> float | None:

@@ -212,7 +212,9 @@ def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_onl
         if list_only:
             progress = grid_progress(spec, out)
             for c in progress.cells:
-                at = f" (checkpoint at {c.resumable_steps})" if c.state == "started" else ""
+                at = f" ({c.resumable_steps} trained at its checkpoint)" if c.state == "started" else ""
+                if c.rebuild_steps:
+                    at += f" (and {c.rebuild_steps} to train its Control UP run again: its policy is not kept)"
                 click.echo(f"{c.cell.name:<48} {c.cell.steps:>8} steps  {c.state}{at}")
             click.echo(progress.summary())
             return

@@ -15,7 +15,7 @@ from _ppo_support import TINY_SWEEP_SPEC, deterministic_metrics
 
 from learn import runs
 from learn.metrics import read_metrics
-from learn.sweep import SweepError
+from learn.sweep import SweepError, grid_progress, load_spec
 
 SPEC = TINY_SWEEP_SPEC
 
@@ -322,12 +322,28 @@ def test_a_control_up_run_kept_without_its_policy_is_trained_again_for_its_up_cm
     cmaes, = runs_dir.glob("*-up-cmaes-*")
     policy = (up / "policy.pt").read_bytes()
     cmaes_curve = deterministic_metrics(cmaes)
+    spec, out = load_spec(tmp_path / "up.toml"), tmp_path / "results" / "tiny"
+
+    def up_cmaes_state():
+        return {c.cell.method: c for c in grid_progress(spec, out).cells}["up-cmaes"]
+
+    # An up-cmaes run stopped at a checkpoint 100 steps into its budget has its own steps less those
+    # left, not its budget less the checkpoint's step count (which starts at its UP run's steps).
+    (cmaes / "policy.pt").rename(tmp_path / "up-cmaes-policy.pt")
+    (_, last), = runs.list_checkpoints(cmaes)
+    early = runs.checkpoint_path(cmaes, runs.last_logged_steps(up) + 100)
+    last.rename(early)  # grid_progress reads a checkpoint's steps from its name
+    stopped = up_cmaes_state()
+    assert (stopped.state, stopped.resumable_steps, stopped.steps_left) == ("started", 100, 240 - 100)
+    early.rename(last)
+    (tmp_path / "up-cmaes-policy.pt").rename(cmaes / "policy.pt")
     for _, checkpoint in runs.list_checkpoints(up):
         checkpoint.unlink()
     (up / "policy.pt").unlink()
     kept = {f.name: f.read_bytes() for f in up.iterdir()}
     for f in cmaes.iterdir():
         f.unlink()
+    assert up_cmaes_state().rebuild_steps == 240 and up_cmaes_state().steps_left == 240 + 240
 
     done = sweep("up.toml", cwd=tmp_path)
     assert done.returncode == 0, done.stderr

@@ -166,34 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="-0.001033209431947036 -0.001474567098339161 0.01976294027465566" rpy="0.0 -0.0 0.0" />
-      <mass value="0.02158365318937545" />
-      <inertia ixx="3.837817208633902e-06" ixy="8.874048073283393e-08" ixz="-1.493808631320298e-07" iyy="4.326140732320551e-06" iyz="-5.328467189546858e-07" izz="4.382973162816464e-06" />
+      <origin xyz="-1.0842021724855044e-19 -5.759824041329242e-19 0.04772610146066229" rpy="0.0 -0.0 0.0" />
+      <mass value="0.038301545799941654" />
+      <inertia ixx="3.475632921375866e-05" ixy="-7.386877159642306e-19" ixz="3.6803450103165706e-22" iyy="3.492026606409384e-05" iyz="-1.2930941928139302e-23" izz="4.199792649576814e-06" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_fdca23d67063abda.obj" />
+        <mesh filename="meshes/adaptation_7fa1b2cd7b74d2dc.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.049275041441079775" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull0_4bbc93fc1417a9bb.obj" />
+        <box size="0.024714191691049693 0.024714191691049693 0.09855008288215955" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull1_e707bfa04fdff043.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part2">
-      <origin xyz="-0.0007739542874449157 -0.010815167170017957 0.0015" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <box size="0.06392797489110073 0.015537862874567508 0.003" />
+        <box size="0.04271419169104969 0.030714191690087315 0.003" />
       </geometry>
     </collision>
   </link>

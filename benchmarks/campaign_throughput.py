@@ -92,8 +92,7 @@ def steps_left(specs: list[Path], results: Path) -> int:
     left: dict[str, int] = {}  # specs overlap: a run in two specs counts once
     for path in specs:
         for state in grid_progress(load_spec(path), results).cells:
-            if state.state != "done":
-                left[state.cell.name] = state.steps_left
+            left[state.cell.name] = state.steps_left  # 0 for a done run
     return sum(left.values())
 
 

@@ -417,7 +417,6 @@ class CellState:
     wall_s: float | None  # training wall time of a done run (its metrics.csv), None otherwise
     rebuild_steps: int = 0  # up-cmaes: steps of its Control UP run to train again first (policy not kept)
 
-
     @property
     def steps_left(self) -> int:
         if self.state == "done":

@@ -281,16 +281,22 @@ def slice_cmd(folder: Path, printer: str) -> None:
               help="Least parity ratio that passes.")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Verification worker processes (0: this process).")
+@click.option("--min-strength", type=click.FloatRange(min=0.0), default=1.0, show_default=True,
+              help="Least safety factor of a part's weakest strength check under the design finger load; a "
+                   "weaker part is printed only if none of the first --tries verified parts reaches it.")
+@click.option("--tries", type=click.IntRange(min=1), default=3, show_default=True,
+              help="Verified parts per environment compared for strength at most (minutes each).")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (evaluation success, "
                    "estimated print time, steps to 80 %); export nothing.")
-def printouts(results, out, min_success, printer, episodes, threshold, workers, no_slice, list_only):
+def printouts(results, out, min_success, printer, episodes, threshold, workers, min_strength, tries, no_slice,
+              list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
     options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
-                              workers=workers, slice=not no_slice)
+                              workers=workers, min_strength=min_strength, tries=tries, slice=not no_slice)
     if list_only:
         try:
             click.echo("\n".join(ranking_lines(list(results), out, options)))

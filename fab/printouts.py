@@ -7,8 +7,11 @@ design: it is evaluated on a new uniform design per episode), the final policy o
 evaluation success >= `min_success`. They are ranked by evaluation success, then the shorter print
 (`learn.print_cost`'s estimate from the design: among parts that work as well, a maker prints the
 cheaper one; the drawer's 120 mm knob takes a day), then fewer steps to 80 % training success, then
-name. The first that exports (every printability check) and passes `fab verify`'s parity is the
-environment's part; the ones before it are listed with the reason.
+name. The first that exports (every printability check), passes `fab verify`'s parity and holds (its
+weakest strength check, layers or glued joint, at least `min_strength` under the verification's design
+finger load) is the environment's part. Strength is only known after verification, so a tie on success
+does not rank by it; when none of the first `tries` verified parts holds, the strongest of them is the
+part and README.md says it may break. The ones before it are listed with the reason.
 
 The runs already carried in `out/<task>-<hand>/<run name>/` are candidates as well: results/ keeps
 no policies, so on a fresh clone they are the only runs that can be exported again, and an
@@ -48,6 +51,7 @@ from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_re
 from .errors import FabError
 from .export import REPORT_FILE, export_run, replace_dir
 from .options import FabOptions, get_printer
+from .strength import weakest_factor
 
 log = logging.getLogger(__name__)
 
@@ -73,6 +77,11 @@ class PrintoutOptions:
     """verification worker processes"""
     slice: bool = True
     """slice with PrusaSlicer for print time and grams"""
+    min_strength: float = 1.0
+    """the least safety factor of a part's weakest strength check (its layers, its glued joint) under
+    the verification's design finger load; a weaker part is printed only if no part tried holds"""
+    tries: int = 3
+    """verified parts per environment compared for strength at most (each verification takes minutes)"""
 
 
 @dataclass(frozen=True)
@@ -210,22 +219,51 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
 
 
 def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress) -> Printout:
+    """The first candidate whose part exports, passes parity and holds (`min_strength`); if none of
+    the first `tries` verified parts holds, the strongest of them."""
     ranked = with_design(runs, task, hand)
-    rejected = []
-    for run in candidates(runs, task, hand, options.min_success):
-        progress(f"{task}-{hand}: exporting {run.name} (eval success {run.eval_success:.2f})")
+    rejected, weak = [], []  # weak: (factor, check, run, report) of verified parts below min_strength
+    chosen = None
+    for run, report in _verified_parts(candidates(runs, task, hand, options.min_success), staging, options,
+                                       progress, rejected):
+        factor, check = weakest_factor(report["strength"])
+        if factor >= options.min_strength:
+            chosen = (run, report)
+            break
+        progress(f"{task}-{hand}: {run.name} is predicted to break ({check} safety factor {factor:.2f})")
+        weak.append((factor, check, run, report))
+        if len(weak) == options.tries:
+            break
+    if chosen is None and weak:
+        strongest = max(weak, key=lambda w: w[0])
+        weak.remove(strongest)
+        chosen = strongest[2:]
+    for factor, check, run, _ in weak:
+        shutil.rmtree(staging / run.name)
+        rejected.append((run.name, f"predicted to break under the design load: {check} safety factor {factor:.2f} "
+                                   f"(< {options.min_strength:g})"))
+    if chosen is None:
+        return Printout(task, hand, None, None, tuple(rejected), ranked[0] if ranked else None)
+    run, report = chosen
+    if options.slice:
+        report = slice_kept(run, staging / run.name, options)
+    return Printout(task, hand, run, report, tuple(rejected), ranked[0])
+
+
+def _verified_parts(runs: list[RunRecord], staging: Path, options: PrintoutOptions, progress, rejected: list):
+    """(run, report) of each run whose part exports and passes parity, in order; the others are
+    appended to `rejected` with the reason."""
+    for run in runs:
+        progress(f"{run.cell.task}-{run.cell.hand}: exporting {run.name} (eval success {run.eval_success:.2f})")
         try:
-            report = export_verified(run, staging, options)
+            yield run, export_verified(run, staging, options)
         except (FabError, DesignError, ObjectError) as exc:
             if isinstance(exc, PrintoutError):
                 raise
             reason = str(exc).splitlines()[0]
             log.warning("%s: %s", run.name, reason)
-            progress(f"{task}-{hand}: {run.name} turned down: {reason}")
+            progress(f"{run.cell.task}-{run.cell.hand}: {run.name} turned down: {reason}")
             rejected.append((run.name, reason))
-            continue
-        return Printout(task, hand, run, report, tuple(rejected), ranked[0])
-    return Printout(task, hand, None, None, tuple(rejected), ranked[0] if ranked else None)
 
 
 class ParityFailed(FabError):
@@ -234,7 +272,7 @@ class ParityFailed(FabError):
 
 def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> dict:
     """`fab export` (with verification) of `run` into `staging/<run name>/`, carrying the run's small
-    files and policy, then `fab slice` without keeping the G-code; returns the final report."""
+    files and policy; returns the report (parity and strength measured, not yet sliced)."""
     from .handoff import verify_export
     from .verify import VerifyOptions
 
@@ -256,16 +294,20 @@ def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> 
         ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
         raise ParityFailed(f"sim-print parity {parity.verdict}: exported {parity.exported:.2f} vs ideal "
                            f"{parity.ideal:.2f} (ratio {ratio}, threshold {options.threshold})")
-    if options.slice:
-        from .slice import slice_export
-
-        try:
-            slice_export(result.out_dir, options.printer)
-        except FabError as exc:
-            raise PrintoutError(f"{run.name}: {exc}") from None
-        for gcode in result.out_dir.glob("*.gcode"):
-            gcode.unlink()
     return json.loads((result.out_dir / REPORT_FILE).read_text())
+
+
+def slice_kept(run: RunRecord, folder: Path, options: PrintoutOptions) -> dict:
+    """`fab slice` of the chosen part (report.json gains print time and grams), G-code not kept."""
+    from .slice import slice_export
+
+    try:
+        slice_export(folder, options.printer)
+    except FabError as exc:
+        raise PrintoutError(f"{run.name}: {exc}") from None
+    for gcode in folder.glob("*.gcode"):
+        gcode.unlink()
+    return json.loads((folder / REPORT_FILE).read_text())
 
 
 # ---------------------------------------------------------------------------------------- README.md
@@ -279,18 +321,21 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         "print as the design step estimates it, then fewer steps to 80 % training success; the runs carried here "
         "count too), exported by `fab export` for the "
         f"{options.printer} and verified ({options.episodes} episodes per condition, parity threshold "
-        f"{options.threshold:g}){', then sliced by PrusaSlicer' if options.slice else ''}. "
+        f"{options.threshold:g}), taken if its weakest strength check (interlayer or glued joint, under the "
+        "verification's design finger load, a simulated upper bound) has a safety factor of at least "
+        f"{options.min_strength:g}, else the next (if none of the first {options.tries} verified parts reaches it: "
+        f"the strongest of them){', then sliced by PrusaSlicer' if options.slice else ''}. "
         "Each folder holds the print-ready STLs (mm, print orientation), `part.png`, `report.json` (checks, "
         "parity, strength, slicing), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
         "itself (`<run name>/`: config, design, metrics, evaluation and the final policy). G-code is not kept; "
         "other exports written here (`fab export --out printouts/`) are not committed.\n",
         "| environment | part | run | design | eval success | parity ratio (exported / ideal) | robust success "
-        "| open loop | print time | PLA |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| open loop | strength (weakest safety factor) | print time | PLA |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for p in printouts:
         if p.run is None:
-            lines.append(f"| {p.env} | no part: {_why_none(p, options)} | | | | | | | | |")
+            lines.append(f"| {p.env} | no part: {_why_none(p, options)} | | | | | | | | | |")
             continue
         r, parity = p.report, p.report["parity"]
         slicing = (r.get("slicing") or {}).get(options.printer)
@@ -300,10 +345,10 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
             f"| {p.env} | [{p.env}/]({p.env}/) | `{p.run.name}` | {_design_text(r)} | "
             f"{p.run.eval_success:.2f} ({p.run.eval_episodes} episodes) | {parity['ratio']:.2f} "
             f"({parity['exported_success']:.2f} / {parity['ideal_success']:.2f}) | {parity['robust_success']:.2f} | "
-            f"{parity['open_loop_success']:.2f} | {time_text} | {grams} |")
+            f"{parity['open_loop_success']:.2f} | {_strength_text(r['strength'], options)} | {time_text} | {grams} |")
     turned_down = [(p.env, name, why) for p in printouts for name, why in p.rejected]
     if turned_down:
-        lines += ["", "Turned down (a better-ranked run whose part failed):", ""]
+        lines += ["", "Turned down (a better-ranked run whose part failed or is predicted to break):", ""]
         lines += [f"- {env}: `{name}`: {why}" for env, name, why in turned_down]
     lines += ["", "On a fresh clone, without training:", "", "```bash",
               "fab verify printouts/<environment>                   # re-simulates the part with the carried policy",
@@ -322,6 +367,15 @@ def _why_none(p: Printout, options: PrintoutOptions) -> str:
         return (f"no run reaches {options.min_success:g} evaluation success yet (best: `{p.best.name}`, "
                 f"{p.best.eval_success:.2f})")
     return f"the best run `{p.best.name}` has no final policy (policy.pt) here"
+
+
+def _strength_text(section: dict, options: PrintoutOptions) -> str:
+    factor, check = weakest_factor(section)
+    if check is None:
+        return "not loaded"
+    where = "glued joint" if check.startswith("strength_joint") else "layers"
+    warning = f", below {options.min_strength:g}: may break" if factor < options.min_strength else ""
+    return f"{factor:.2f} ({where}{warning})"
 
 
 def _design_text(report: dict) -> str:

@@ -148,3 +148,10 @@ def load_case(samples: list[tuple[int, int, np.ndarray, np.ndarray, float]]) -> 
     seed, step, force, point, _ = ranked[min(len(ranked) - 1, int(LOAD_PERCENTILE / 100.0 * len(ranked)))]
     peak = max(float(s[4]) for s in samples)
     return LoadCase(tuple(map(float, force)), tuple(map(float, point)), peak, int(seed), int(step))
+
+
+def weakest_factor(section: dict) -> tuple[float, str | None]:
+    """The smallest safety factor of a report's strength section and its check's name; (inf, None)
+    when nothing is loaded (the fingers never touched the part, or no layer carries the load)."""
+    factors = [(c["value"], c["name"]) for c in section.get("checks", []) if c.get("value") is not None]
+    return min(factors) if factors else (float("inf"), None)

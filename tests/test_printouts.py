@@ -95,6 +95,52 @@ def test_environments_without_a_qualifying_run_get_a_line_and_lose_a_stale_part(
     assert sorted(p.name for p in (tmp_path / "printouts").iterdir()) == ["README.md"]
 
 
+def _fake_export(weakest: dict):
+    """export_verified's stand-in: a verified part whose weakest strength check is `weakest[seed]`
+    (a layer check for a factor of at least 0.4, else the glued joint)."""
+    def export(run, staging, options):
+        folder = staging / run.name
+        folder.mkdir()
+        factor = weakest[run.cell.seed]
+        check = "strength_layers_part" if factor >= 0.4 else "strength_joint_part"
+        return {"strength": {"checks": [{"name": check, "value": factor}, {"name": "strength_x", "value": None}]},
+                "parity": {"ratio": 1.0, "exported_success": 1.0, "ideal_success": 1.0, "robust_success": 1.0,
+                           "open_loop_success": 1.0},
+                "params": {}, "design_space": "primitive", "pieces": [{"size_mm": [20, 30, 40]}],
+                "simulation": {"mass_kg": 0.02}}
+    return export
+
+
+def _four_drawer_runs(results: Path) -> None:
+    for seed, success in enumerate((1.0, 0.98, 0.96, 0.9)):  # tried in seed order
+        _with_policy(write_run(results, "drawer", "panda", "primitive", "ours", seed, success, RISING))
+
+
+def test_a_part_predicted_to_break_gives_way_to_the_next_that_holds(tmp_path, monkeypatch):
+    _four_drawer_runs(tmp_path / "results")
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 2.0, 2: 0.5, 3: 5.0}))
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False))
+    (part,) = [p for p in made if p.run is not None]
+    assert part.run.name == "drawer-panda-primitive-ours-s1-f1"
+    assert part.rejected == (("drawer-panda-primitive-ours-s0-f1", "predicted to break under the design load: "
+                              "strength_joint_part safety factor 0.09 (< 1)"),)
+    assert sorted(p.name for p in (tmp_path / "printouts").iterdir()) == ["README.md", "drawer-panda"]
+    readme = (tmp_path / "printouts" / "README.md").read_text()
+    assert "| 1.00 | 2.00 (layers) | not sliced |" in readme
+    assert "- drawer-panda: `drawer-panda-primitive-ours-s0-f1`: predicted to break" in readme
+
+
+def test_when_no_tried_part_holds_the_strongest_is_printed_with_a_warning(tmp_path, monkeypatch):
+    _four_drawer_runs(tmp_path / "results")
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 0.6, 2: 0.5, 3: 5.0}))
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False, tries=3))
+    (part,) = [p for p in made if p.run is not None]
+    assert part.run.name == "drawer-panda-primitive-ours-s1-f1"  # seed 3 (holds) lies beyond the 3 tries
+    assert [name for name, _ in part.rejected] == ["drawer-panda-primitive-ours-s0-f1",
+                                                   "drawer-panda-primitive-ours-s2-f1"]
+    assert "| 0.60 (layers, below 1: may break) |" in (tmp_path / "printouts" / "README.md").read_text()
+
+
 @pytest.mark.parametrize("make", ["missing", "empty", "unfinished"])
 def test_no_finished_runs_is_a_clear_error_and_writes_nothing(tmp_path, make):
     results = tmp_path / "results"

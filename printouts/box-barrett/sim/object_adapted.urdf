@@ -106,13 +106,13 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="4.391018798566293e-18 -2.168404344971009e-19 0.031034392009365096" rpy="0.0 -0.0 0.0" />
-      <mass value="0.021839197161240862" />
-      <inertia ixx="1.4194049333755e-05" ixy="-1.0727696724087431e-15" ixz="3.672680003527154e-21" iyy="6.0706615494371085e-05" iyz="4.464030943513668e-22" izz="4.7069558545753126e-05" />
+      <origin xyz="0.0007728070139181853 0.00017965707723399844 0.02507703040147903" rpy="0.0 -0.0 0.0" />
+      <mass value="0.0490463227307894" />
+      <inertia ixx="1.6259380886759617e-05" ixy="4.1608318154317597e-07" ixz="-5.4240953643989333e-08" iyy="1.6489290425437962e-05" iyz="8.193962381230737e-07" izz="1.4887641801581366e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_1202656d3f6020c1.obj" />
+        <mesh filename="meshes/adaptation_3e0494a629266c0a.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
@@ -121,55 +121,19 @@
     <collision name="adaptation_part0">
       <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull0_e3ce84bdb0fb7ead.obj" />
+        <mesh filename="meshes/hull0_368133ae8cb4edf2.obj" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull1_f5312c0c4cd6cff9.obj" />
+        <mesh filename="meshes/hull1_0618bd60531aa132.obj" />
       </geometry>
     </collision>
     <collision name="adaptation_part2">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0004831711256626754 0.00199199128523469 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull2_aa62f11dac21733e.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part3">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull3_e0421a9d480f6d9d.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part4">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull4_d069fcce22b2038b.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part5">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull5_3f4f12475ecf479f.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part6">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull6_7d0306424cd253ee.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part7">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull7_2115ad5caae1d817.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part8">
-      <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <box size="0.1617722149003043 0.017168796971440317 0.003" />
+        <box size="0.06922930144479886 0.039418870903551576 0.003" />
       </geometry>
     </collision>
   </link>

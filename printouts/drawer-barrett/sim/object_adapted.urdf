@@ -166,28 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="-1.0842021724855044e-19 -5.759824041329242e-19 0.04772610146066229" rpy="0.0 -0.0 0.0" />
-      <mass value="0.038301545799941654" />
-      <inertia ixx="3.475632921375866e-05" ixy="-7.386877159642306e-19" ixz="3.6803450103165706e-22" iyy="3.492026606409384e-05" iyz="-1.2930941928139302e-23" izz="4.199792649576814e-06" />
+      <origin xyz="-5.149960319306146e-19 1.0842021724855044e-19 0.030818800454635597" rpy="0.0 -0.0 0.0" />
+      <mass value="0.08824312143102882" />
+      <inertia ixx="4.919660194082449e-05" ixy="1.2614604636336617e-18" ixz="-9.478804917959773e-22" iyy="5.014457546840681e-05" iyz="3.998870824764279e-22" izz="3.518767277290715e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_7fa1b2cd7b74d2dc.obj" />
+        <mesh filename="meshes/adaptation_ed9550b00aa26c93.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.049275041441079775" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.03201849824868134" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.024714191691049693 0.024714191691049693 0.09855008288215955" />
+        <cylinder radius="0.02714126196352153" length="0.06403699649736268" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.04271419169104969 0.030714191690087315 0.003" />
+        <box size="0.07228252392704305 0.06028252393007278 0.003" />
       </geometry>
     </collision>
   </link>

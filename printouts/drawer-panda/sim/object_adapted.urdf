@@ -166,28 +166,34 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="-1.0842021724855044e-19 -5.759824041329242e-19 0.04772610146066229" rpy="0.0 -0.0 0.0" />
-      <mass value="0.038301545799941654" />
-      <inertia ixx="3.475632921375866e-05" ixy="-7.386877159642306e-19" ixz="3.6803450103165706e-22" iyy="3.492026606409384e-05" iyz="-1.2930941928139302e-23" izz="4.199792649576814e-06" />
+      <origin xyz="-3.3132749367925846e-05 0.0015401501264036208 0.030223918594533376" rpy="0.0 -0.0 0.0" />
+      <mass value="0.08461493426349427" />
+      <inertia ixx="3.733722167460486e-05" ixy="8.558314702102354e-07" ixz="9.630383891324352e-07" iyy="4.234577024688767e-05" iyz="-1.263046429371566e-06" izz="3.914622570969389e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_7fa1b2cd7b74d2dc.obj" />
+        <mesh filename="meshes/adaptation_bdef806052ab0e03.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.049275041441079775" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.024714191691049693 0.024714191691049693 0.09855008288215955" />
+        <mesh filename="meshes/hull0_4ac1b3e5cc3da82a.obj" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
-      <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.04271419169104969 0.030714191690087315 0.003" />
+        <mesh filename="meshes/hull1_284b37cc2cfdd1ce.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part2">
+      <origin xyz="0.0017421105754989376 0.00010331462696194827 0.0015" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.08915261134047893 0.04136013450473547 0.003" />
       </geometry>
     </collision>
   </link>

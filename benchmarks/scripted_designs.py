@@ -9,7 +9,8 @@ approach, close, the task's motion) tells them apart for primitives and handles:
 succeeds with is one a policy could have used. For meshes the script aims at the hull's centre line, a
 guess for a deformed hull, so a mesh's scripted failure says less. Runs without one design (no
 adaptation, Control UP) are left out; `--all` takes every other finished run, not only the failed ones.
-Same as `learn demo --run RUN --episodes N`, per run.
+Each run's part is scripted under the conditions it trained in (its friction, start noise). Same as
+`learn demo --run RUN --episodes N`, per run.
 """
 
 from __future__ import annotations
@@ -18,11 +19,11 @@ import argparse
 from dataclasses import fields
 from pathlib import Path
 
-from learn.demos import run_demo
+from learn.demos import run_demo, trained_conditions
 from learn.design_file import DesignFileError, load_design
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.results_data import ResultsError, read_run
-from learn.runs import folder_is_finished
+from learn.runs import RunError, folder_is_finished
 
 
 def main() -> None:
@@ -50,7 +51,11 @@ def main() -> None:
             continue
         if not args.all and record.eval_success >= args.below:
             continue
-        wins = scripted_wins(design, args.episodes)
+        try:
+            wins = scripted_wins(run_dir, design, args.episodes)
+        except RunError as exc:
+            print(f"{run_dir.name:<52} skipped: {exc}")
+            continue
         failed += record.eval_success < args.below
         usable += record.eval_success < args.below and wins >= args.episodes / 2
         print(f"{run_dir.name:<52} {record.eval_success:6.2f} {wins:>3}/{args.episodes:<3}  "
@@ -76,8 +81,9 @@ def short(params) -> str:
     return f"{type(params).__name__}({', '.join(parts)})"
 
 
-def scripted_wins(design, episodes: int) -> int:
-    env = AdaptationEnv(EnvConfig(task=design.task, hand=design.hand, design_space=design.design_space))
+def scripted_wins(run_dir: Path, design, episodes: int) -> int:
+    config = EnvConfig(task=design.task, hand=design.hand, design_space=design.design_space)
+    env = AdaptationEnv(trained_conditions(run_dir, config))  # a low-friction run scripted at its friction
     try:
         return sum(run_demo(env, list(design.action), seed=seed).success for seed in range(episodes))
     finally:

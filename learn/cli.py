@@ -82,8 +82,9 @@ def render(task, hand, design_space, params_text, out):
 @click.option("--hand", type=click.Choice(HANDS), default=None, help="[default: panda, or the run's hand]")
 @click.option("--no-adaptation", is_flag=True, help="Run the same script on the bare object.")
 @click.option("--run", "run_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
-              help="Script the task with this run folder's learned design (its design.json) instead: "
-                   "can the part do the task, whatever its policy learned?")
+              help="Script the task with this run folder's learned design (its design.json) instead, under "
+                   "the conditions it trained in (its config.json: friction, start noise): can the "
+                   "part do the task, whatever its policy learned?")
 @click.option("--episodes", type=click.IntRange(1, 100), default=3, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Also write a PNG of the last episode's final state.")
@@ -94,7 +95,16 @@ def demo(task, hand, no_adaptation, run_dir, episodes, out):
     from learn.envs import AdaptationEnv, EnvConfig
 
     space_name, action, task, hand = _demo_design(task, hand, no_adaptation, run_dir)
-    env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space_name))
+    config = EnvConfig(task=task, hand=hand, design_space=space_name)
+    if run_dir is not None:
+        from learn.demos import trained_conditions
+        from learn.runs import RunError
+
+        try:
+            config = trained_conditions(run_dir, config)
+        except RunError as exc:
+            raise click.ClickException(str(exc)) from None
+    env = AdaptationEnv(config)
     wins = 0
     for seed in range(episodes):
         result = run_demo(env, action, seed=seed)
@@ -105,7 +115,9 @@ def demo(task, hand, no_adaptation, run_dir, episodes, out):
         _save_png(env.render(width=640, height=480), out)
         click.echo(f"wrote {out}")
     env.close()
-    click.echo(f"{task} {hand} ({space_name}): {wins}/{episodes} successful")
+    setting = "" if config.friction == EnvConfig.friction else f", friction {config.friction:g}"
+    click.echo(f"{task} {hand} ({space_name}{setting}): {wins}/{episodes} successful")
+
 
 
 def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):

@@ -10,6 +10,9 @@ from PIL import Image
 from learn.adapted_urdf import ADAPTATION_RGBA
 from learn.demos import DEMO_DESIGNS
 from learn.design_file import write_design
+from learn.envs import EnvConfig
+from learn.runs import save_config
+from learn.train_config import TrainConfig
 
 NO_TORCH = ("import sys; from learn.cli import main; main(sys.argv[1:], standalone_mode=False); "
             "assert 'torch' not in sys.modules, 'torch was imported'")
@@ -78,3 +81,21 @@ def test_demo_scripts_a_run_folders_design_and_refuses_a_wrong_one(tmp_path):
     assert broken.returncode == 1 and "Traceback" not in broken.stderr
     both = run("demo", "--run", str(run_dir), "--no-adaptation", cwd=tmp_path)
     assert both.returncode == 2 and "pick one" in both.stderr
+
+
+def test_demo_scripts_a_run_under_the_friction_it_trained_with(tmp_path):
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    write_design(run_dir, "drawer", "panda", DEMO_DESIGNS["drawer"][1])
+    low = EnvConfig(task="drawer", hand="panda", design_space="primitive", friction=0.3)
+    save_config(run_dir, TrainConfig(env=low))
+    result = run("demo", "--run", str(run_dir), "--episodes", "1", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "drawer panda (primitive, friction 0.3): " in result.stdout
+    save_config(run_dir, TrainConfig(env=EnvConfig(task="box", hand="panda", design_space="handle")))
+    other = run("demo", "--run", str(run_dir), cwd=tmp_path)
+    assert other.returncode == 1 and "trained box/panda/handle" in other.stderr
+    assert "Traceback" not in other.stderr
+    (run_dir / "config.json").write_text("not json")
+    broken = run("demo", "--run", str(run_dir), cwd=tmp_path)
+    assert broken.returncode == 1 and "Traceback" not in broken.stderr

@@ -119,7 +119,6 @@ def demo(task, hand, no_adaptation, run_dir, episodes, out):
     click.echo(f"{task} {hand} ({space_name}{setting}): {wins}/{episodes} successful")
 
 
-
 def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
     """(design space, design action, task, hand) that `demo` scripts."""
     from learn.demos import DEMO_DESIGNS

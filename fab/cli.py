@@ -283,7 +283,8 @@ def slice_cmd(folder: Path, printer: str) -> None:
               help="Verification worker processes (0: this process).")
 @click.option("--min-strength", type=click.FloatRange(min=0.0), default=1.0, show_default=True,
               help="Least safety factor of a part's weakest strength check under the design finger load; a "
-                   "weaker part is printed only if none of the first --tries verified parts reaches it.")
+                   "weaker part is printed only if neither the first --tries verified parts nor the part "
+                   "carried in --out reaches it.")
 @click.option("--tries", type=click.IntRange(min=1), default=3, show_default=True,
               help="Verified parts per environment compared for strength at most (minutes each).")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")

@@ -10,8 +10,10 @@ cheaper one; the drawer's 120 mm knob takes a day), then fewer steps to 80 % tra
 name. The first that exports (every printability check), passes `fab verify`'s parity and holds (its
 weakest strength check, layers or glued joint, at least `min_strength` under the verification's design
 finger load) is the environment's part. Strength is only known after verification, so a tie on success
-does not rank by it; when none of the first `tries` verified parts holds, the strongest of them is the
-part and README.md says it may break. The ones before it are listed with the reason.
+does not rank by it; when none of the first `tries` verified parts holds, the part carried from the
+last printouts is tried next (it held then: a weaker part does not replace it), and if it does not
+hold either, the strongest tried is the part and README.md says it may break. The ones before it are
+listed with the reason.
 
 The runs already carried in `out/<task>-<hand>/<run name>/` are candidates as well: results/ keeps
 no policies, so on a fresh clone they are the only runs that can be exported again, and an
@@ -192,7 +194,8 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise PrintoutError(f"--out {out} is a file; give a folder")
-    runs = with_carried(runs, carried_runs(out))
+    carried = carried_runs(out)
+    runs = with_carried(runs, carried)
     if options.slice:
         from .slice import find_slicer
 
@@ -201,7 +204,8 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     out.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".printouts.tmp-", dir=out))
     try:
-        printouts = [_choose(runs, task, hand, staging, options, progress) for task, hand in ENVS]
+        carried_names = frozenset(r.name for r in carried)
+        printouts = [_choose(runs, task, hand, staging, options, progress, carried_names) for task, hand in ENVS]
         for p in printouts:
             final = out / p.env
             if p.run is not None:
@@ -218,22 +222,25 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     return printouts
 
 
-def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress) -> Printout:
-    """The first candidate whose part exports, passes parity and holds (`min_strength`); if none of
-    the first `tries` verified parts holds, the strongest of them."""
+def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress, carried: frozenset[str]) -> Printout:
+    """The first candidate whose part exports, passes parity and holds (`min_strength`); once `tries`
+    verified parts have not held, only the parts carried in `out` are still tried (an environment keeps
+    a part that holds rather than print a weaker one); if none holds, the strongest tried."""
     ranked = with_design(runs, task, hand)
     rejected, weak = [], []  # weak: (factor, check, run, report) of verified parts below min_strength
     chosen = None
-    for run, report in _verified_parts(candidates(runs, task, hand, options.min_success), staging, options,
-                                       progress, rejected):
+    for run in candidates(runs, task, hand, options.min_success):
+        if len(weak) >= options.tries and run.name not in carried:
+            continue
+        report = _verified_part(run, staging, options, progress, rejected)
+        if report is None:
+            continue
         factor, check = weakest_factor(report["strength"])
         if factor >= options.min_strength:
             chosen = (run, report)
             break
         progress(f"{task}-{hand}: {run.name} is predicted to break ({check} safety factor {factor:.2f})")
         weak.append((factor, check, run, report))
-        if len(weak) == options.tries:
-            break
     if chosen is None and weak:
         strongest = max(weak, key=lambda w: w[0])
         weak.remove(strongest)
@@ -250,20 +257,20 @@ def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress)
     return Printout(task, hand, run, report, tuple(rejected), ranked[0])
 
 
-def _verified_parts(runs: list[RunRecord], staging: Path, options: PrintoutOptions, progress, rejected: list):
-    """(run, report) of each run whose part exports and passes parity, in order; the others are
+def _verified_part(run: RunRecord, staging: Path, options: PrintoutOptions, progress, rejected: list) -> dict | None:
+    """The report of `run`'s exported part if it exports and passes parity; else None, and the run is
     appended to `rejected` with the reason."""
-    for run in runs:
-        progress(f"{run.cell.task}-{run.cell.hand}: exporting {run.name} (eval success {run.eval_success:.2f})")
-        try:
-            yield run, export_verified(run, staging, options)
-        except (FabError, DesignError, ObjectError) as exc:
-            if isinstance(exc, PrintoutError):
-                raise
-            reason = str(exc).splitlines()[0]
-            log.warning("%s: %s", run.name, reason)
-            progress(f"{run.cell.task}-{run.cell.hand}: {run.name} turned down: {reason}")
-            rejected.append((run.name, reason))
+    progress(f"{run.cell.task}-{run.cell.hand}: exporting {run.name} (eval success {run.eval_success:.2f})")
+    try:
+        return export_verified(run, staging, options)
+    except (FabError, DesignError, ObjectError) as exc:
+        if isinstance(exc, PrintoutError):
+            raise
+        reason = str(exc).splitlines()[0]
+        log.warning("%s: %s", run.name, reason)
+        progress(f"{run.cell.task}-{run.cell.hand}: {run.name} turned down: {reason}")
+        rejected.append((run.name, reason))
+        return None
 
 
 class ParityFailed(FabError):
@@ -324,7 +331,8 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         f"{options.threshold:g}), taken if its weakest strength check (interlayer or glued joint, under the "
         "verification's design finger load, a simulated upper bound) has a safety factor of at least "
         f"{options.min_strength:g}, else the next (if none of the first {options.tries} verified parts reaches it: "
-        f"the strongest of them){', then sliced by PrusaSlicer' if options.slice else ''}. "
+        "the part carried here if it does, else the strongest tried)"
+        f"{', then sliced by PrusaSlicer' if options.slice else ''}. "
         "Each folder holds the print-ready STLs (mm, print orientation), `part.png`, `report.json` (checks, "
         "parity, strength, slicing), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
         "itself (`<run name>/`: config, design, metrics, evaluation and the final policy). G-code is not kept; "

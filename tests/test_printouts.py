@@ -141,6 +141,21 @@ def test_when_no_tried_part_holds_the_strongest_is_printed_with_a_warning(tmp_pa
     assert "| 0.60 (layers, below 1: may break) |" in (tmp_path / "printouts" / "README.md").read_text()
 
 
+def test_a_carried_part_that_holds_is_not_replaced_by_a_weaker_one(tmp_path, monkeypatch):
+    """Better-ranked new runs all break: the part the last printouts carry is tried past the --tries
+    budget, and kept, where the strongest of the weak ones would otherwise be printed."""
+    _four_drawer_runs(tmp_path / "results")
+    _with_policy(write_run(tmp_path / "results", "drawer", "panda", "primitive", "ours", 4, 0.85, RISING))
+    kept = tmp_path / "results" / "runs" / "drawer-panda-primitive-ours-s4-f1"
+    shutil.copytree(kept, tmp_path / "printouts" / "drawer-panda" / kept.name)
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 0.6, 2: 0.5, 3: 5.0, 4: 2.0}))
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False, tries=3))
+    (part,) = [p for p in made if p.run is not None]
+    assert part.run.name == "drawer-panda-primitive-ours-s4-f1"  # seed 3 holds too, but is neither tried nor carried
+    assert [name for name, _ in part.rejected] == [f"drawer-panda-primitive-ours-s{seed}-f1" for seed in (0, 1, 2)]
+    assert "| 2.00 (layers) |" in (tmp_path / "printouts" / "README.md").read_text()
+
+
 @pytest.mark.parametrize("make", ["missing", "empty", "unfinished"])
 def test_no_finished_runs_is_a_clear_error_and_writes_nothing(tmp_path, make):
     results = tmp_path / "results"

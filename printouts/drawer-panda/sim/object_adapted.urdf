@@ -166,13 +166,13 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="-3.3132749367925846e-05 0.0015401501264036208 0.030223918594533376" rpy="0.0 -0.0 0.0" />
-      <mass value="0.08461493426349427" />
-      <inertia ixx="3.733722167460486e-05" ixy="8.558314702102354e-07" ixz="9.630383891324352e-07" iyy="4.234577024688767e-05" iyz="-1.263046429371566e-06" izz="3.914622570969389e-05" />
+      <origin xyz="3.469446951953614e-18 2.168404344971009e-19 0.032433142329899585" rpy="0.0 -0.0 0.0" />
+      <mass value="0.017250576032906553" />
+      <inertia ixx="1.6600759874478014e-05" ixy="8.838829858199613e-16" ixz="1.887479061474048e-21" iyy="6.835966022321787e-05" iyz="3.1457984357900804e-22" izz="5.2062701452914055e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_bdef806052ab0e03.obj" />
+        <mesh filename="meshes/adaptation_6d19a8ae2bbba696.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
@@ -181,19 +181,55 @@
     <collision name="adaptation_part0">
       <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull0_4ac1b3e5cc3da82a.obj" />
+        <mesh filename="meshes/hull0_69ab3e2e5a470a55.obj" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull1_284b37cc2cfdd1ce.obj" />
+        <mesh filename="meshes/hull1_ab2671bf67a498ad.obj" />
       </geometry>
     </collision>
     <collision name="adaptation_part2">
-      <origin xyz="0.0017421105754989376 0.00010331462696194827 0.0015" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.08915261134047893 0.04136013450473547 0.003" />
+        <mesh filename="meshes/hull2_c08879ef824af813.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part3">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull3_a6f7e9408c77036f.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part4">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull4_17b3a38e9bd0fea6.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part5">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull5_357acfae45572717.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part6">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull6_a6db0bba5df3782c.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part7">
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <mesh filename="meshes/hull7_78b86f779c2cc2a5.obj" />
+      </geometry>
+    </collision>
+    <collision name="adaptation_part8">
+      <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
+      <geometry>
+        <box size="0.18600000000000003 0.014 0.003" />
       </geometry>
     </collision>
   </link>

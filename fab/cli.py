@@ -286,7 +286,8 @@ def slice_cmd(folder: Path, printer: str) -> None:
                    "weaker part is printed only if neither the first --tries verified parts nor the part "
                    "carried in --out reaches it.")
 @click.option("--tries", type=click.IntRange(min=1), default=3, show_default=True,
-              help="Verified parts per environment compared for strength at most (minutes each).")
+              help="Verified parts per environment compared for strength (minutes each); the part carried "
+                   "in --out is still tried after them.")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (evaluation success, "

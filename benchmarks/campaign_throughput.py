@@ -19,6 +19,7 @@ import platform
 import time
 from pathlib import Path
 
+from learn.run_lock import is_held
 from learn.runs import folder_is_finished, last_logged_steps, load_config, start_steps
 from learn.sweep import grid_progress, load_spec
 
@@ -35,8 +36,10 @@ def main() -> None:
 
     before = training_steps(runs_dir)
     start = time.monotonic()
+    held = [is_held(runs_dir / name) for name in before]
+    training = "" if None in held else f", {sum(held)} of them training now"
     print(f"{platform.node()}: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}; "
-          f"{len(before)} runs in progress; measuring {args.minutes:g} min ...", flush=True)
+          f"{len(before)} runs started{training}; measuring {args.minutes:g} min ...", flush=True)
     time.sleep(args.minutes * 60)
     window_s = time.monotonic() - start
     after = training_steps(runs_dir, also=set(before))
@@ -48,8 +51,10 @@ def main() -> None:
         start = before.get(name, first_step(runs_dir / name))
         delta = after.get(name, start) - start
         total += max(delta, 0)
+        # a started folder that no sweep holds (its spec has no lane) is not a slow run
+        idle = "" if delta or is_held(runs_dir / name) is not False else "  (waiting: no sweep trains it)"
         print(f"  {name:<50} {start:>7} -> {after.get(name, start):>7} steps  "
-              f"{delta / window_s:6.1f} steps/s")
+              f"{delta / window_s:6.1f} steps/s{idle}")
     rate = total / window_s
     print(f"all lanes: {rate:.1f} environment steps/s over {window_s / 60:.1f} min "
           f"(load {os.getloadavg()[0]:.1f} at the end)")

@@ -30,6 +30,23 @@ def lock_path(run_dir: Path) -> Path:
     return run_dir.parent / LOCKS_DIR / f"{run_dir.name}.lock"
 
 
+def is_held(run_dir: Path) -> bool | None:
+    """Whether some process holds `run_dir`'s lock now; None where the kernel does not say (no
+    /proc/locks). Read from /proc/locks rather than by trying the lock, which for an instant would
+    turn away a sweep that wants the folder."""
+    path = lock_path(run_dir)
+    if not path.is_file():
+        return False
+    try:
+        table = Path("/proc/locks").read_text()
+    except OSError:
+        return None
+    st = path.stat()
+    # a line: "1: FLOCK  ADVISORY  WRITE 3127 00:2a:123456 0 EOF" (major:minor:inode in hex, inode decimal)
+    device = f"{os.major(st.st_dev):02x}:{os.minor(st.st_dev):02x}:{st.st_ino}"
+    return any(f" {device} " in line and "FLOCK" in line for line in table.splitlines())
+
+
 @contextmanager
 def hold_run(run_dir: Path) -> Iterator[None]:
     """Hold `run_dir`'s lock for the block; RunBusyError at once if another process holds it."""

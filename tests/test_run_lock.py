@@ -8,11 +8,12 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 from _ppo_support import TINY_SWEEP_SPEC
 
-from learn.run_lock import RunBusyError, hold_run, lock_path
+from learn.run_lock import RunBusyError, hold_run, is_held, lock_path
 from learn.sweep import load_spec, run_sweep
 
 SPEC = TINY_SWEEP_SPEC
@@ -29,6 +30,19 @@ def test_a_held_run_cannot_be_held_again_until_released(tmp_path):
     with hold_run(run_dir):  # released
         pass
     assert not run_dir.exists()  # the lock lies beside the run folder, not in it
+
+
+@pytest.mark.skipif(not Path("/proc/locks").is_file(), reason="is_held reads /proc/locks (Linux)")
+def test_is_held_says_whether_a_process_holds_the_lock_without_taking_it(tmp_path):
+    run_dir = tmp_path / "runs" / "a"
+    assert is_held(run_dir) is False  # never locked: no lock file
+    with hold_run(run_dir):
+        assert is_held(run_dir) is True
+        assert is_held(tmp_path / "runs" / "b") is False
+        with pytest.raises(RunBusyError):  # asking took nothing: the holder still holds it alone
+            with hold_run(run_dir):
+                pass
+    assert lock_path(run_dir).is_file() and is_held(run_dir) is False  # released, the file stays
 
 
 def test_a_killed_holder_leaves_the_run_free(tmp_path):

@@ -157,8 +157,8 @@ def export(
 @main.command()
 @click.argument("folder", type=click.Path(path_type=Path))
 @click.option("--run", "run_dir", type=click.Path(path_type=Path), default=None,
-              help="The trained run [default: the run folder recorded in report.json, else the folder's own copy "
-                   "of it, as `fab printouts` writes].")
+              help="The trained run [default: the run folder recorded in report.json (relative to FOLDER), "
+                   "else the folder's own copy of it, as `fab printouts` writes].")
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True)
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio (exported / ideal success) that passes.")

@@ -200,6 +200,14 @@ def export_run(
     return ExportResult(out_dir=final, report=report, timings_s=timings)
 
 
+def recorded_run_dir(run_dir: Path, folder: Path) -> str:
+    """`run_dir` as report.json records it: relative to the export folder, so that an export and its
+    run that move together (a clone, a copied project) still find each other; an absolute path would
+    name the machine the export was made on. The staging folder is the final folder's sibling, so a
+    path recorded from it holds after the move into place."""
+    return Path(os.path.relpath(Path(run_dir).resolve(), Path(folder).resolve())).as_posix()
+
+
 def write_simulation(
     folder: Path, spec: ObjectSpec, part: Part, options: FabOptions, use_coacd: bool
 ) -> SimFiles:
@@ -241,7 +249,7 @@ def _report(
     return {
         "format": REPORT_FORMAT,
         "run": name,
-        "run_dir": str(run_dir.resolve()),
+        "run_dir": recorded_run_dir(run_dir, folder),
         "task": design.task,
         "hand": design.hand,
         "design_space": design.design_space,

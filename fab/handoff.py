@@ -18,7 +18,7 @@ import numpy as np
 from learn.atomic_files import write_json_atomic, write_text_atomic
 
 from . import pictures, strength, trajectory
-from .export import REPORT_FILE, file_hashes, load_stl_bytes
+from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir
 from .verify import (
     PARITY_PICTURE_FILE,
     Condition,
@@ -54,8 +54,11 @@ def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) 
     if run_dir is not None:
         return Path(run_dir)
     recorded = report.get("run_dir")
-    if recorded and Path(recorded).is_dir():
-        return Path(recorded)
+    if recorded:
+        # relative to the export folder since 2026-12-21; earlier reports hold absolute paths
+        where = Path(recorded) if Path(recorded).is_absolute() or folder is None else Path(folder) / recorded
+        if where.is_dir():
+            return where
     carried = Path(folder) / report["run"] if folder is not None else None
     if carried is not None and carried.is_dir():
         return carried
@@ -89,7 +92,8 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
         write_text_atomic(folder / TRAJECTORY_CSV_FILE, csv_text)
         write_json_atomic(folder / TRAJECTORY_JSON_FILE, section)
     report["parity"] = {**parity.to_json(), "picture": PARITY_PICTURE_FILE,
-                        "rollout_gif": ROLLOUT_GIF_FILE if frames else None, "run_dir": str(run.run_dir.resolve())}
+                        "rollout_gif": ROLLOUT_GIF_FILE if frames else None,
+                        "run_dir": recorded_run_dir(run.run_dir, folder)}
     report["strength"] = strength_section(folder, report, parity)
     report["trajectory"] = section if section is not None else {
         "file": None, "reason": "the Barrett hand is driven floating: no joint trajectory"

@@ -51,7 +51,7 @@ from learn.print_cost import estimate as estimate_print_cost
 from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
 
 from .errors import FabError
-from .export import REPORT_FILE, export_run, replace_dir
+from .export import REPORT_FILE, export_run, recorded_run_dir, replace_dir
 from .options import FabOptions, get_printer
 from .strength import weakest_factor
 
@@ -291,7 +291,10 @@ def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> 
         for name in RUN_FILES:
             if (run.run_dir / name).is_file():
                 shutil.copy2(run.run_dir / name, carried / name)
-        verified["parity"] = verify_export(folder, run.run_dir, VerifyOptions(
+        # the printout is verified with, and names, the copy it carries: the results folder it came
+        # from is not in the printout, and the staging folder is not where the printout ends up
+        report["run_dir"] = recorded_run_dir(carried, folder)
+        verified["parity"] = verify_export(folder, carried, VerifyOptions(
             episodes=options.episodes, threshold=options.threshold, workers=options.workers), report=report).parity
 
     result = export_run(run.run_dir, staging, FabOptions(printer=get_printer(options.printer)), finish=finish)

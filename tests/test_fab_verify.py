@@ -20,7 +20,7 @@ import pytest
 from fab import trajectory
 from fab.cad import offset_body
 from fab.export import export_run
-from fab.handoff import verify_export
+from fab.handoff import resolve_run, verify_export
 from fab.units import HandleMM, MeshMM, PrimitiveMM
 from fab.verify import (
     Condition,
@@ -236,6 +236,22 @@ def test_export_verifies_by_default_and_refuses_a_run_without_policy(run_copy, t
     assert done.returncode == 1 and "config.json" in done.stderr and "nothing was written" in done.stderr
     assert not (tmp_path / "other" / "design_only").exists()
     assert not [p for p in (tmp_path / "other").iterdir()] if (tmp_path / "other").exists() else True
+
+
+def test_an_export_and_its_run_moved_together_still_find_each_other(run_copy, tmp_path):
+    """report.json records the run relative to the export folder: a copied project (a clone) verifies
+    without --run, and no path of the machine that exported it is in the report."""
+    project = tmp_path / "project"
+    shutil.copytree(run_copy, project / "runs" / "knob")
+    folder = export_run(project / "runs" / "knob", project / "printouts").out_dir
+    report = json.loads((folder / "report.json").read_text())
+    assert report["run_dir"] == "../../runs/knob" and str(tmp_path) not in json.dumps(report)
+    moved = tmp_path / "elsewhere"
+    project.rename(moved)
+    assert resolve_run(report, None, moved / "printouts" / "knob") == moved / "printouts" / "knob" / "../../runs/knob"
+    shutil.rmtree(moved / "runs")
+    with pytest.raises(VerifyError, match=r"\(\.\./\.\./runs/knob\) is not here: pass --run RUN"):
+        resolve_run(report, None, moved / "printouts" / "knob")
 
 
 def test_verify_options_are_checked():

@@ -191,3 +191,6 @@ def test_printouts_export_verify_and_carry_the_run(tmp_path):
     from fab.handoff import resolve_run
 
     assert resolve_run(report, None, folder) == carried
+    # and it names that copy, not the folder it came from: nothing in the report is this machine's path
+    assert report["run_dir"] == report["parity"]["run_dir"] == run.name
+    assert str(tmp_path) not in (folder / "report.json").read_text()

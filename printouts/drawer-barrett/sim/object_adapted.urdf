@@ -166,28 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="-5.149960319306146e-19 1.0842021724855044e-19 0.030818800454635597" rpy="0.0 -0.0 0.0" />
-      <mass value="0.08824312143102882" />
-      <inertia ixx="4.919660194082449e-05" ixy="1.2614604636336617e-18" ixz="-9.478804917959773e-22" iyy="5.014457546840681e-05" iyz="3.998870824764279e-22" izz="3.518767277290715e-05" />
+      <origin xyz="1.0672615135404184e-18 -3.0086610286472748e-18 0.03594426238438369" rpy="0.0 -0.0 0.0" />
+      <mass value="0.08549152952602498" />
+      <inertia ixx="5.437758338673878e-05" ixy="4.558736252173779e-18" ixz="-3.904606684815736e-22" iyy="5.495903044358749e-05" iyz="-9.93773411586713e-22" izz="2.9302521424589915e-05" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_ed9550b00aa26c93.obj" />
+        <mesh filename="meshes/adaptation_48f6557f8b84adf9.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.03201849824868134" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.03675885660551948" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <cylinder radius="0.02714126196352153" length="0.06403699649736268" />
+        <box size="0.04448447658186967 0.04448447658186967 0.07351771321103896" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
       <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.07228252392704305 0.06028252393007278 0.003" />
+        <box size="0.062484476581869675 0.050484476581215854 0.003" />
       </geometry>
     </collision>
   </link>

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from learn.run_lock import is_held
 from learn.runs import folder_is_finished, last_logged_steps, load_config, start_steps
-from learn.sweep import grid_progress, load_spec
+from learn.sweep import REBUILT_DIR, grid_progress, load_spec
 
 
 def main() -> None:
@@ -36,7 +36,7 @@ def main() -> None:
 
     before = training_steps(runs_dir)
     start = time.monotonic()
-    held = [is_held(runs_dir / name) for name in before]
+    held = [is_held(lock_dir(runs_dir, name)) for name in before]
     training = "" if None in held else f", {sum(held)} of them training now"
     print(f"{platform.node()}: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}; "
           f"{len(before)} runs started{training}; measuring {args.minutes:g} min ...", flush=True)
@@ -52,7 +52,7 @@ def main() -> None:
         delta = after.get(name, start) - start
         total += max(delta, 0)
         # a started folder that no sweep holds (its spec has no lane) is not a slow run
-        idle = "" if delta or is_held(runs_dir / name) is not False else "  (waiting: no sweep trains it)"
+        idle = "" if delta or is_held(lock_dir(runs_dir, name)) is not False else "  (waiting: no sweep trains it)"
         print(f"  {name:<50} {start:>7} -> {after.get(name, start):>7} steps  "
               f"{delta / window_s:6.1f} steps/s{idle}")
     rate = total / window_s
@@ -74,15 +74,31 @@ def default_specs(results: Path) -> list[Path]:
 
 def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, int]:
     """Environment steps of each unfinished run's last metrics row; `also` adds runs that may have
-    finished since (read at their last row too)."""
+    finished since (read at their last row too). A Control UP run trained again for its policy, in
+    runs/.rebuilt/<run>, is a lane's work as well (its steps are in the steps left): it is listed as
+    `.rebuilt/<run>`."""
     steps = {}
-    # dot-folders (runs/.rebuilt/) are the sweep's own scratch, not the grid's runs
+    # other dot-folders are the sweep's own scratch, not the grid's runs
     for run_dir in sorted(p for p in runs_dir.iterdir() if p.is_dir() and not p.name.startswith(".")):
         if run_dir.name not in also and folder_is_finished(run_dir):
             continue
         logged = last_logged_steps(run_dir)  # None: no iteration logged yet
         steps[run_dir.name] = first_step(run_dir) if logged is None else logged
+    rebuilt_dir = runs_dir / REBUILT_DIR
+    rebuilt = sorted(p.name for p in rebuilt_dir.iterdir() if p.is_dir()) if rebuilt_dir.is_dir() else []
+    for name in rebuilt + [key.split("/", 1)[1] for key in also if key.startswith(f"{REBUILT_DIR}/")]:
+        logged = last_logged_steps(rebuilt_dir / name) if (rebuilt_dir / name).is_dir() else None
+        if logged is None and not (rebuilt_dir / name).is_dir():
+            # finished in the window and moved in: its curve is the kept run's, bit for bit
+            logged = last_logged_steps(runs_dir / name)
+        steps[f"{REBUILT_DIR}/{name}"] = logged or 0
     return steps
+
+
+def lock_dir(runs_dir: Path, name: str) -> Path:
+    """The folder whose lock says a lane trains `name`: a run trained again in runs/.rebuilt/ is
+    trained under its kept run folder's lock."""
+    return runs_dir / Path(name).name
 
 
 def first_step(run_dir: Path) -> int:

@@ -85,12 +85,12 @@ def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, in
         logged = last_logged_steps(run_dir)  # None: no iteration logged yet
         steps[run_dir.name] = first_step(run_dir) if logged is None else logged
     rebuilt_dir = runs_dir / REBUILT_DIR
-    rebuilt = sorted(p.name for p in rebuilt_dir.iterdir() if p.is_dir()) if rebuilt_dir.is_dir() else []
-    for name in rebuilt + [key.split("/", 1)[1] for key in also if key.startswith(f"{REBUILT_DIR}/")]:
-        logged = last_logged_steps(rebuilt_dir / name) if (rebuilt_dir / name).is_dir() else None
-        if logged is None and not (rebuilt_dir / name).is_dir():
-            # finished in the window and moved in: its curve is the kept run's, bit for bit
-            logged = last_logged_steps(runs_dir / name)
+    rebuilt = {p.name for p in rebuilt_dir.iterdir() if p.is_dir()} if rebuilt_dir.is_dir() else set()
+    rebuilt |= {Path(key).name for key in also if key.startswith(f"{REBUILT_DIR}/")}
+    for name in sorted(rebuilt):
+        folder = rebuilt_dir / name
+        # a retraining that finished in the window was moved in: its curve is the kept run's, bit for bit
+        logged = last_logged_steps(folder if folder.is_dir() else runs_dir / name)
         steps[f"{REBUILT_DIR}/{name}"] = logged or 0
     return steps
 

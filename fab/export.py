@@ -36,6 +36,7 @@ from learn.adapted_urdf import PLA_DENSITY_KG_M3
 from learn.atomic_files import write_bytes_atomic, write_json_atomic
 from learn.design_file import Design, load_design
 from learn.design_params import params_to_json
+from learn.machine_seal import seal
 from learn.objects import ObjectSpec
 
 from . import orient, pictures, printability, solids, urdf
@@ -250,6 +251,7 @@ def _report(
         "format": REPORT_FORMAT,
         "run": name,
         "run_dir": recorded_run_dir(run_dir, folder),
+        "run_dir_seal": seal(recorded_run_dir(run_dir, folder).encode()),
         "task": design.task,
         "hand": design.hand,
         "design_space": design.design_space,

@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from learn.atomic_files import write_json_atomic, write_text_atomic
+from learn.folder_files import is_inside, path_inside
+from learn.machine_seal import is_sealed
 
 from . import pictures, strength, trajectory
 from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir
@@ -54,10 +56,12 @@ def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) 
     if run_dir is not None:
         return Path(run_dir)
     recorded = report.get("run_dir")
-    if recorded:
-        # relative to the export folder since 2026-12-21; earlier reports hold absolute paths
-        where = Path(recorded) if Path(recorded).is_absolute() or folder is None else Path(folder) / recorded
-        if where.is_dir():
+    if recorded and folder is not None:
+        # A report is shared with its folder: the run it names is followed inside that folder (as
+        # `fab printouts` carries it), or elsewhere only when this machine's export sealed the name.
+        where = Path(folder) / str(recorded)
+        trusted = is_inside(folder, where) or is_sealed(str(recorded).encode(), report.get("run_dir_seal"))
+        if not Path(str(recorded)).is_absolute() and trusted and where.is_dir():
             return where
     carried = Path(folder) / report["run"] if folder is not None else None
     if carried is not None and carried.is_dir():
@@ -115,7 +119,7 @@ def strength_section(folder: Path, report: dict, parity: Parity) -> dict:
     layer_mm = float(report["options"]["layer_height_mm"])
     checks = []
     for piece in report["pieces"]:
-        mesh = load_stl_bytes((folder / piece["file"]).read_bytes())
+        mesh = load_stl_bytes(path_inside(folder, piece["file"], VerifyError, "piece").read_bytes())
         transform = np.asarray(piece["orientation"]["transform_part_to_print_mm"], float)
         checks += strength.check_piece_strength(piece["name"], mesh, transform, load, layer_mm, fraction)
     return {

@@ -294,6 +294,7 @@ def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> 
         # the printout is verified with, and names, the copy it carries: the results folder it came
         # from is not in the printout, and the staging folder is not where the printout ends up
         report["run_dir"] = recorded_run_dir(carried, folder)
+        report.pop("run_dir_seal", None)  # the carried copy is inside the printout: no seal needed
         verified["parity"] = verify_export(folder, carried, VerifyOptions(
             episodes=options.episodes, threshold=options.threshold, workers=options.workers), report=report).parity
 

@@ -41,6 +41,7 @@ from learn.agent import ControlPolicy, NetSpec
 from learn.design_file import Design, DesignFileError, load_design
 from learn.design_params import DesignError
 from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
+from learn.folder_files import check_urdf_meshes, path_inside
 from learn.hands import HandCommand
 from learn.json_files import read_json
 from learn.objects import pose_matrix
@@ -315,10 +316,12 @@ def load_run(run_dir: Path, report: dict) -> VerifiedRun:
 
 
 def exported_adaptation(folder: Path) -> AdaptedObjectFile:
-    mesh_path, urdf_path = Path(folder) / SIM_MESH_FILE, Path(folder) / URDF_FILE
+    """The export's simulation files, each inside the folder, its URDF naming meshes inside it only."""
+    mesh_path, urdf_path = (path_inside(folder, name, VerifyError, "file") for name in (SIM_MESH_FILE, URDF_FILE))
     for path in (mesh_path, urdf_path):
         if not path.is_file():
             raise VerifyError(f"{path} is missing: the export folder is incomplete, re-export the run")
+    check_urdf_meshes(urdf_path, VerifyError)
     return AdaptedObjectFile(urdf_path, read_stl(mesh_path, VerifyError))
 
 

@@ -6,7 +6,9 @@ package (bounds at -1 and 1, start at the centre, step size `sigma0`). A candida
 mean return of `episodes_per_candidate` episodes, each from its own seed of the training stream, so
 environment steps are counted exactly as PPO counts them and both share one x-axis. Every
 generation adds a `metrics.csv` row; checkpoints hold the pickled optimiser and the global numpy
-RNG state it samples from, so a resumed run ends where an uninterrupted one ends. The learned
+RNG state it samples from, so a resumed run ends where an uninterrupted one ends. The pickle is
+sealed by this machine's key (`learn.machine_seal`) and unpickled only when the seal checks out: a
+CMA-ES checkpoint is resumed only where it was written, never from a folder someone else made. The learned
 result is CMA-ES's mean (its best estimate) as the candidates see it, in bounds (`search_estimate`),
 written as `design.json` and as `policy.pt` (an
 `Agent` whose control is the open-loop sequence), so `learn eval`, `fab export` and `fab verify`
@@ -28,15 +30,16 @@ import torch
 
 from learn import runs
 from learn.agent import CONTROL_DIM, Agent
-from learn.atomic_files import replace_into
 from learn.design_file import write_design
 from learn.design_spaces import get_design_space
+from learn.machine_seal import is_sealed, seal
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, episode_return
 from learn.seeds import STREAM_ENV, STREAM_INIT, derive_seed
+from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.train_config import TrainConfig
 
 
@@ -108,10 +111,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     up_steps = load_up_policy(cfg, agent) if cfg.method == "up-cmaes" else 0
     state = TrainState(env_steps=up_steps, last_checkpoint_steps=up_steps)
     if resume:
-        payload = torch.load(runs.latest_checkpoint(run_dir), weights_only=False)
-        es = pickle.loads(payload["es"])
-        np.random.set_state(payload["numpy_rng"])
-        state = TrainState(**payload["state"])
+        es, state = _resume(runs.latest_checkpoint(run_dir))
     else:
         es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
     total = runs.end_steps(cfg)
@@ -153,9 +153,23 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     return state.metrics[-1] if state.metrics else {}
 
 
+def _resume(path: Path):
+    """The optimiser and counters of a checkpoint this machine wrote (RunError for any other)."""
+    payload = load_torch(path, ("es", "numpy_rng", "state"), runs.RunError)
+    if not isinstance(payload["es"], bytes) or not is_sealed(payload["es"], payload.get("es_seal")):
+        raise runs.RunError(f"{path} is a CMA-ES checkpoint not written on this machine (or before checkpoints "
+                            "were sealed): its optimiser is a pickle, which is only resumed where it was written; "
+                            "train the run again in a new folder")
+    es = pickle.loads(payload["es"])  # sealed by this machine's key: written by this project here
+    set_numpy_rng_state(payload["numpy_rng"])
+    return es, TrainState(**payload["state"])
+
+
 def _checkpoint(run_dir: Path, es, state: TrainState, agent: Agent, cfg: TrainConfig) -> None:
-    payload = {"es": pickle.dumps(es), "numpy_rng": np.random.get_state(), "state": dataclasses.asdict(state)}
-    replace_into(runs.checkpoint_path(run_dir, state.env_steps), lambda tmp: torch.save(payload, tmp))
+    es_bytes = pickle.dumps(es)
+    payload = {"es": es_bytes, "es_seal": seal(es_bytes), "numpy_rng": numpy_rng_state(),
+               "state": dataclasses.asdict(state)}
+    save_torch(runs.checkpoint_path(run_dir, state.env_steps), payload)
     _write_design(run_dir, cfg, es)
     plot_curve(run_dir, state.metrics)
 

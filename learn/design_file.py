@@ -25,6 +25,7 @@ import numpy as np
 from learn.atomic_files import write_json_atomic
 from learn.design_params import DesignError, Params, params_from_json, params_to_json
 from learn.design_spaces import get_design_space
+from learn.folder_files import path_inside
 from learn.json_files import read_json
 from learn.objects import ObjectError, ObjectSpec, load_object
 
@@ -54,9 +55,9 @@ class Design:
 
 def load_design(run_dir: Path) -> Design:
     """Read and validate `run_dir/design.json`; raises DesignFileError naming the problem."""
-    path = Path(run_dir) / DESIGN_FILE
     if not Path(run_dir).is_dir():
         raise DesignFileError(f"run folder {run_dir} does not exist")
+    path = path_inside(run_dir, DESIGN_FILE, DesignFileError)
     if not path.is_file():
         raise DesignFileError(f"{path} is missing: the run folder holds no learned design (yet)")
     data = read_json(path, DesignFileError)

@@ -145,6 +145,12 @@ class EnvConfig:
             raise ValueError("init_noise_m must be >= 0")
         if not (0.0 <= self.gripper_deadband < 1.0):
             raise ValueError(f"gripper_deadband must be in [0, 1), got {self.gripper_deadband}")
+        if not (1 <= self.control_steps <= 10_000 and 0.0 < self.episode_s <= 600.0):
+            raise ValueError(f"control_steps must be in [1, 10000] and episode_s in (0, 600], got "
+                             f"{self.control_steps}, {self.episode_s}")
+        if not (1e-5 <= self.physics.dt_s <= 0.1 and 1 <= self.physics.solver_iterations <= 10_000
+                and abs(self.physics.gravity_m_s2) <= 100.0):
+            raise ValueError(f"physics out of range: {self.physics}")
         self.cost.validate()
         self.mass.validate()
 

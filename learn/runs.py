@@ -9,25 +9,29 @@
     <run>/eval*.json             evaluations (`learn.evaluate`)
 
 This module holds the folder's config, checkpoints and final policy. Every file is written through
-`learn.atomic_files`, so a kill leaves either the old or the new file. Loading a config rejects
-unknown and missing keys.
+`learn.atomic_files`, so a kill leaves either the old or the new file. A run folder may come from
+someone else, so reading one trusts nothing in it: a config with unknown or missing keys, values of
+the wrong type, NaN or out of range is refused; torch files hold tensors and plain data only
+(`learn.torch_files`); a file that is a symlink out of the folder is not read (`learn.folder_files`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import re
 import typing
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from learn.adapted_urdf import SOLID
-from learn.atomic_files import replace_into, write_json_atomic
+from learn.atomic_files import write_json_atomic
+from learn.folder_files import path_inside
 from learn.json_files import read_json
 from learn.metrics import read_metrics
+from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.train_config import TrainConfig
 
 RUN_FORMAT = "robot-adaptations/run@1"
@@ -60,12 +64,44 @@ def from_jsonable(cls, data: dict):
     values = {}
     for name in set(fields) & set(data):
         hint, value = hints[name], data[name]
-        if dataclasses.is_dataclass(hint):
-            value = from_jsonable(hint, value)
-        elif typing.get_origin(hint) is tuple:
-            value = tuple(value)
-        values[name] = value
+        values[name] = from_jsonable(hint, value) if dataclasses.is_dataclass(hint) else \
+            _checked_value(f"{cls.__name__}.{name}", hint, value)
     return cls(**values)
+
+
+MAX_JSON_INT = 2**53  # beyond it a JSON number is no count a run uses
+MAX_JSON_FLOAT = 1e15
+MAX_TEXT = 4096
+
+
+def _checked_value(name: str, hint, value):
+    """`value` as a field of type `hint` (int, float, bool, str, `float | None`, `tuple[int, ...]`), or
+    RunError naming the field: a shared config is untrusted, so its types and magnitudes are checked
+    before anything is built from it (the ranges each setting allows are `TrainConfig.validate`'s)."""
+    args = typing.get_args(hint)
+    if type(None) in args:
+        if value is None:
+            return None
+        hint = next(a for a in args if a is not type(None))
+    if typing.get_origin(hint) is tuple:
+        if not isinstance(value, list) or len(value) > 64:
+            raise RunError(f"{name} must be a list of at most 64 numbers, got {_shown(value)}")
+        return tuple(_checked_value(name, args[0] if args else int, v) for v in value)
+    is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if hint is bool and isinstance(value, bool):
+        return value
+    if hint is int and is_number and isinstance(value, int) and abs(value) <= MAX_JSON_INT:
+        return value
+    if hint is float and is_number and math.isfinite(value) and abs(value) <= MAX_JSON_FLOAT:
+        return float(value)
+    if hint is str and isinstance(value, str) and len(value) <= MAX_TEXT:
+        return value
+    raise RunError(f"{name} must be a {getattr(hint, '__name__', hint)} of sensible size, got {_shown(value)}")
+
+
+def _shown(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def save_config(run_dir: Path, cfg) -> None:
@@ -74,7 +110,7 @@ def save_config(run_dir: Path, cfg) -> None:
 
 def load_config(run_dir: Path):
     """The TrainConfig of a run folder."""
-    path = Path(run_dir) / CONFIG_FILE
+    path = path_inside(run_dir, CONFIG_FILE, RunError)
     if not path.is_file():
         raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")
     data = read_json(path, RunError)
@@ -116,9 +152,11 @@ def load_config(run_dir: Path):
     if isinstance(demo, dict) and "hold_design_steps" not in demo:
         demo["hold_design_steps"] = 0  # written before the setting: the design learned from the start
     try:
-        return from_jsonable(TrainConfig, data)
-    except (TypeError, ValueError) as exc:
+        cfg = from_jsonable(TrainConfig, data)
+        cfg.validate()
+    except (TypeError, ValueError) as exc:  # RunError, ConfigError, and the typed errors of unknown names
         raise RunError(f"{path}: {exc}") from None
+    return cfg
 
 
 def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
@@ -215,37 +253,36 @@ def latest_checkpoint(run_dir: Path) -> Path:
     found = list_checkpoints(run_dir)
     if not found:
         raise RunError(f"{run_dir} has no checkpoint (ckpt_*.pt) to resume from")
-    return found[-1][1]
-
-
-def _rng_states() -> dict:
-    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state()}
+    return path_inside(run_dir, found[-1][1].name, RunError, "checkpoint")
 
 
 def save_checkpoint(run_dir: Path, env_steps: int, agent, optimizer, state: dict) -> Path:
     """Weights, optimiser state, training counters (the env and noise seeds derive from them) and
     the global RNG states (unused by training, restored for code that draws from them)."""
     payload = {"agent": agent.state_dict(), "optimizer": optimizer.state_dict(), "state": state,
-               "rng": _rng_states()}
-    return replace_into(checkpoint_path(run_dir, env_steps), lambda tmp: torch.save(payload, tmp))
+               "rng": {"torch": torch.get_rng_state(), "numpy": numpy_rng_state()}}
+    return save_torch(checkpoint_path(run_dir, env_steps), payload)
 
 
 def load_checkpoint(path: Path, agent, optimizer) -> dict:
-    payload = _load_torch(path, "agent", "optimizer", "state", "rng")
-    agent.load_state_dict(payload["agent"])
-    optimizer.load_state_dict(payload["optimizer"])
-    torch.set_rng_state(payload["rng"]["torch"])
-    np.random.set_state(payload["rng"]["numpy"])
-    return payload["state"]
+    payload = load_torch(path, ("agent", "optimizer", "state", "rng"), RunError)
+    try:
+        agent.load_state_dict(payload["agent"])
+        optimizer.load_state_dict(payload["optimizer"])
+        torch.set_rng_state(payload["rng"]["torch"])
+        set_numpy_rng_state(payload["rng"]["numpy"])
+        state = dict(payload["state"])
+    except (RuntimeError, ValueError, TypeError, KeyError) as exc:  # another network, a foreign layout
+        raise RunError(f"{path} does not fit this run: {str(exc).splitlines()[0]}") from None
+    return state
 
 
 def save_policy(run_dir: Path, agent, cfg) -> Path:
-    payload = {"agent": agent.state_dict(), "config": to_jsonable(cfg)}
-    return replace_into(Path(run_dir) / POLICY_FILE, lambda tmp: torch.save(payload, tmp))
+    return save_torch(Path(run_dir) / POLICY_FILE, {"agent": agent.state_dict(), "config": to_jsonable(cfg)})
 
 
 def load_policy(run_dir: Path, agent) -> None:
-    path = Path(run_dir) / POLICY_FILE
+    path = path_inside(run_dir, POLICY_FILE, RunError)
     if not path.is_file():
         if list_checkpoints(run_dir):
             raise RunError(f"{run_dir} has no final policy ({POLICY_FILE}); finish it with "
@@ -258,18 +295,10 @@ def load_policy(run_dir: Path, agent) -> None:
 
 def load_weights(path: Path, agent) -> None:
     """The agent's weights (design Gaussian included) from a policy or checkpoint file."""
+    weights = load_torch(path, ("agent",), RunError)["agent"]
     try:
-        agent.load_state_dict(_load_torch(path, "agent")["agent"])
-    except RuntimeError as exc:  # weights of another network shape
+        agent.load_state_dict(weights)
+    except (RuntimeError, TypeError, AttributeError) as exc:  # weights of another network shape, or no weights
         raise RunError(f"{path} does not fit this run's networks: {str(exc).splitlines()[0]}") from None
-
-
-def _load_torch(path: Path, *keys: str) -> dict:
-    """A checkpoint or policy file with `keys`; RunError for a file torch cannot read."""
-    try:
-        payload = torch.load(path, weights_only=False)
-    except Exception as exc:  # torch raises assorted errors on a corrupt or foreign file
-        raise RunError(f"{path} cannot be loaded: {exc}") from None
-    if not isinstance(payload, dict) or not set(keys) <= set(payload):
-        raise RunError(f"{path} is not a checkpoint of this project (it lacks {list(keys)})")
-    return payload
+    if not all(torch.isfinite(v).all() for v in agent.state_dict().values() if v.is_floating_point()):
+        raise RunError(f"{path} holds NaN or infinite weights")

@@ -73,6 +73,23 @@ class PPOConfig:
     checkpoint_every: int = 20_000
     """environment (control) steps between checkpoints"""
 
+    def validate(self) -> None:
+        """Sizes a 2-core machine can hold and rates that mean something (a config may come from elsewhere)."""
+        for name in ("policy_hidden", "value_hidden"):
+            sizes = getattr(self, name)
+            if not (1 <= len(sizes) <= 8 and all(1 <= n <= 4096 for n in sizes)):
+                raise ConfigError(f"{name} must be 1-8 layers of 1-4096 units, got {list(sizes)}")
+        counts = {"episodes_per_iter": 100_000, "minibatch_size": 10_000_000, "update_epochs": 10_000,
+                  "checkpoint_every": 10**12}
+        for name, most in counts.items():
+            if not 1 <= getattr(self, name) <= most:
+                raise ConfigError(f"{name} must be in [1, {most}], got {getattr(self, name)}")
+        for name in ("init_std", "design_init_std", "policy_lr", "value_lr", "design_lr", "clip_coef"):
+            if not 0.0 < getattr(self, name) <= 10.0:
+                raise ConfigError(f"{name} must be in (0, 10], got {getattr(self, name)}")
+        if not (0.0 <= self.gamma <= 1.0 and 0.0 <= self.gae_lambda <= 1.0):
+            raise ConfigError(f"gamma and gae_lambda must be in [0, 1], got {self.gamma}, {self.gae_lambda}")
+
 
 PRESETS: dict[str, PPOConfig] = {
     # Faster learner for a 2-core machine: small nets, larger learning rates, wider exploration.
@@ -187,8 +204,10 @@ class TrainConfig:
             raise ConfigError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
         if (self.method == "up-cmaes") != bool(self.cmaes.up_run):
             raise ConfigError("method up-cmaes needs the Control UP run (--up-run), and only it takes one")
-        if self.total_steps < 1 or self.num_envs < 1 or self.ppo.episodes_per_iter < 1:
-            raise ConfigError("total_steps, num_envs and episodes_per_iter must be positive")
+        if not (1 <= self.total_steps <= 10**12 and 1 <= self.num_envs <= 256):
+            raise ConfigError(f"total_steps must be in [1, 1e12] and num_envs in [1, 256], got {self.total_steps}, "
+                              f"{self.num_envs}")
+        self.ppo.validate()
         self.demo.validate()
         if self.demo.active and (self.method not in ("ours", "random") or self.env.design_space == "none"):
             raise ConfigError("a demonstration-seeded start needs an adaptation and method ours or random "

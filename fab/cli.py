@@ -281,10 +281,12 @@ def slice_cmd(folder: Path, printer: str) -> None:
               help="Least parity ratio that passes.")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Verification worker processes (0: this process).")
-@click.option("--min-strength", type=click.FloatRange(min=0.0), default=1.0, show_default=True,
-              help="Least safety factor of a part's weakest strength check under the design finger load; a "
-                   "weaker part is printed only if neither the first --tries verified parts nor the part "
-                   "carried in --out reaches it.")
+@click.option("--min-strength", type=click.FloatRange(min=0.0), default=3.0, show_default=True,
+              help="Least safety factor of a part's weakest strength check under the design load (capped at the "
+                   "hand's documented limit); a weaker part is not printed.")
+@click.option("--allow-weak", is_flag=True,
+              help="When neither the first --tries verified parts nor the part carried in --out reaches "
+                   "--min-strength, print the strongest of them (with a warning) instead of none.")
 @click.option("--tries", type=click.IntRange(min=1), default=3, show_default=True,
               help="Verified parts per environment compared for strength (minutes each); the part carried "
                    "in --out is still tried after them.")
@@ -292,13 +294,14 @@ def slice_cmd(folder: Path, printer: str) -> None:
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (evaluation success, "
                    "estimated print time, steps to 80 %); export nothing.")
-def printouts(results, out, min_success, printer, episodes, threshold, workers, min_strength, tries, no_slice,
-              list_only):
+def printouts(results, out, min_success, printer, episodes, threshold, workers, min_strength, allow_weak, tries,
+              no_slice, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
     options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
-                              workers=workers, min_strength=min_strength, tries=tries, slice=not no_slice)
+                              workers=workers, min_strength=min_strength, allow_weak=allow_weak, tries=tries,
+                              slice=not no_slice)
     if list_only:
         try:
             click.echo("\n".join(ranking_lines(list(results), out, options)))

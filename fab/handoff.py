@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from learn import part_strength
 from learn.atomic_files import write_json_atomic, write_text_atomic
 from learn.folder_files import is_inside, path_inside
 from learn.machine_seal import is_sealed
@@ -112,7 +113,8 @@ def strength_section(folder: Path, report: dict, parity: Parity) -> dict:
     """The strength checks of every piece under the peak finger load of the exported part's rollouts."""
     outcomes = parity.result("exported").outcomes
     samples = [(seed, *load) for seed, o in zip(parity.seeds, outcomes, strict=True) for load in o.loads]
-    load = strength.load_case([(seed, step, force, point, peak) for seed, step, force, point, peak in samples])
+    load = strength.load_case([(seed, step, force, point, peak) for seed, step, force, point, peak in samples],
+                              report["hand"])
     if load is None:
         return {"load": None, "checks": [], "passed": None, "reason": "the fingers never touched the part"}
     fraction = float(report["simulation"]["solid_fraction"])
@@ -121,15 +123,19 @@ def strength_section(folder: Path, report: dict, parity: Parity) -> dict:
     for piece in report["pieces"]:
         mesh = load_stl_bytes(path_inside(folder, piece["file"], VerifyError, "piece").read_bytes())
         transform = np.asarray(piece["orientation"]["transform_part_to_print_mm"], float)
-        checks += strength.check_piece_strength(piece["name"], mesh, transform, load, layer_mm, fraction)
+        holes = report["mount"].get("screw_holes_mm", []) if report["mount"].get("kind") == "flange" else []
+        checks += strength.check_piece_strength(piece["name"], mesh, transform, load, layer_mm, fraction, holes)
     return {
         "load": load.to_json(), "checks": [c.to_json() for c in checks], "passed": all(c.passed for c in checks),
         "safety_factor": strength.SAFETY_FACTOR,
         "interlayer_tensile_mpa": strength.PLA_INTERLAYER_TENSILE_MPA, "solid_fraction": fraction,
-        "glue_tensile_mpa": strength.GLUE_TENSILE_MPA,
+        "glue_tensile_mpa": strength.GLUE_TENSILE_MPA, "m3_pullout_n": strength.M3_PULLOUT_N,
+        "load_limit_n": part_strength.hand_load_limit_n(report["hand"]),
         "sources": {"interlayer": "Perez et al., 3D Printing and Additive Manufacturing 8(1):23-32 (2021), "
                                   "doi:10.1089/3dp.2020.0109 (22.8 MPa across layers)",
-                    "glue": "assumed (hand-glued PLA joint); screws and pins not counted"},
+                    "glue": "assumed (hand-glued PLA joint)",
+                    "screws": "assumed pull-out of an M3 screw into wood or thick plastic; pins not counted",
+                    "load_limit": part_strength.HAND_LOAD_SOURCES[report["hand"]]},
     }
 
 

@@ -53,7 +53,7 @@ from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_re
 from .errors import FabError
 from .export import REPORT_FILE, export_run, recorded_run_dir, replace_dir
 from .options import FabOptions, get_printer
-from .strength import weakest_factor
+from .strength import SAFETY_FACTOR, weakest_factor
 
 log = logging.getLogger(__name__)
 
@@ -79,9 +79,11 @@ class PrintoutOptions:
     """verification worker processes"""
     slice: bool = True
     """slice with PrusaSlicer for print time and grams"""
-    min_strength: float = 1.0
-    """the least safety factor of a part's weakest strength check (its layers, its glued joint) under
-    the verification's design finger load; a weaker part is printed only if no part tried holds"""
+    min_strength: float = SAFETY_FACTOR
+    """the least safety factor of a part's weakest strength check (its layers, its mount) under the
+    verification's design load (capped at the hand's limit); a weaker part is not printed"""
+    allow_weak: bool = False
+    """print the strongest part tried when none reaches `min_strength` (with a warning), instead of none"""
     tries: int = 3
     """verified parts per environment compared for strength at most (each verification takes minutes)"""
 
@@ -241,7 +243,7 @@ def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress,
             break
         progress(f"{task}-{hand}: {run.name} is predicted to break ({check} safety factor {factor:.2f})")
         weak.append((factor, check, run, report))
-    if chosen is None and weak:
+    if chosen is None and weak and options.allow_weak:
         strongest = max(weak, key=lambda w: w[0])
         weak.remove(strongest)
         chosen = strongest[2:]

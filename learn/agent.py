@@ -16,6 +16,7 @@ Both are plain `torch.nn.Module`s so their `state_dict` travels to the rollout w
 from __future__ import annotations
 
 import math
+import zlib
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -25,7 +26,9 @@ from torch import nn
 from torch.distributions import Normal
 
 from learn.design_spaces import get_design_space
+from learn.objects import load_object
 from learn.observations import TIME_INDEX
+from learn.print_cost import random_design_within
 from learn.seeds import STREAM_RANDOM_DESIGN, derive_seed
 
 if TYPE_CHECKING:  # annotations only: the configuration module pulls in the simulator
@@ -146,6 +149,22 @@ class DesignPolicy(nn.Module):
         return actions.numpy().astype(np.float64), self.log_prob(actions).numpy().astype(np.float64)
 
 
+def random_fixed_design(cfg: TrainConfig) -> np.ndarray:
+    """The random baseline's fixed design action (`TrainConfig.random_draw`)."""
+    space = get_design_space(cfg.env.design_space)
+    if cfg.random_draw == "shared":
+        return np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, space.dim)
+    env = cfg.env
+    key = zlib.crc32(f"{env.task}/{env.hand}/{env.design_space}/{env.friction:g}".encode())
+    rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN, key))
+    try:
+        return random_design_within(space, load_object(env.task).site, env.hand, env.cost, env.mass, rng)
+    except ValueError as exc:
+        from learn.train_config import ConfigError
+
+        raise ConfigError(f"the random baseline: {exc}") from None
+
+
 class Agent(nn.Module):
     """The control actor-critic and, for method "ours" with a design space, the design Gaussian.
 
@@ -178,7 +197,7 @@ class Agent(nn.Module):
                                            space.initial_action())
         fixed = np.zeros(max(dim, 1))
         if cfg.method == "random" and dim > 0:
-            fixed = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, dim)
+            fixed = random_fixed_design(cfg)
         self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
 
     def start_design_at(self, action: np.ndarray, std: float | None = None) -> None:

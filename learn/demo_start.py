@@ -27,6 +27,8 @@ from learn.agent import Agent
 from learn.demos import DEMO_DESIGNS, run_demo
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
+from learn.objects import load_object
+from learn.print_cost import DesignRefusal, check_design
 from learn.seeds import STREAM_DEMO, STREAM_DEMO_NOISE, derive_seed
 from learn.train_config import ConfigError, TrainConfig
 
@@ -49,14 +51,24 @@ class Demonstrations:
 
 def start_at_demo_design(cfg: TrainConfig, agent: Agent) -> np.ndarray:
     """Move `agent`'s design Gaussian to the script's own adaptation (with `cfg.demo.design_std` as its
-    spread, if set) when the run learns in the script's design space, and return the design the
-    demonstrations hold (that one, else the run's start design)."""
+    spread, if set) when the run learns in the script's design space and its objective accepts that
+    design, and return the design the demonstrations hold (that one, else the run's start design)."""
     space_name, params = DEMO_DESIGNS[cfg.env.task]
-    if agent.learns_design and cfg.env.design_space == space_name:
+    if agent.learns_design and cfg.env.design_space == space_name and _within_objective(cfg, params):
         action = get_design_space(space_name).encode(params)
         agent.start_design_at(action, cfg.demo.design_std or None)
         return action
     return agent.design_mean()
+
+
+def _within_objective(cfg: TrainConfig, params) -> bool:
+    """Does the objective accept the script's design (else the run keeps the start inside its budgets)?"""
+    env = cfg.env
+    try:
+        check_design(params, load_object(env.task).site, env.hand, env.cost, env.cost.max_print_min, env.mass)
+    except DesignRefusal:
+        return False
+    return True
 
 
 def record_demonstrations(cfg: TrainConfig, design_action: np.ndarray) -> Demonstrations:

@@ -19,7 +19,7 @@ from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv, EnvConfig
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
 DEMO_DESIGNS: dict[str, tuple[str, Params]] = {
-    "drawer": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.03, length_m=0.07)),
+    "drawer": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.018, length_m=0.045)),  # within the practical budgets
     "box": ("handle", HandleParams(r_major_m=0.05, r_minor_m=0.008)),
     "bucket": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.04, length_m=0.08)),
 }

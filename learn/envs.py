@@ -62,8 +62,7 @@ from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
 from learn.mountability import check_mountable
 from learn.objects import ObjectSpec, load_object
 from learn.observations import ObservationLayout
-from learn.print_cost import PrintCostConfig
-from learn.print_cost import estimate as estimate_print_cost
+from learn.print_cost import PRACTICAL, PrintCostConfig, check_design
 from learn.sim import PhysicsConfig, Sim
 
 MAX_DP_M = 0.04
@@ -122,8 +121,9 @@ class EnvConfig:
     control_steps: int = 40
     episode_s: float = 5.0
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
-    cost: PrintCostConfig = field(default_factory=PrintCostConfig)
-    """what the design step charges for the print (learn.print_cost); free by default"""
+    cost: PrintCostConfig = PRACTICAL
+    """what the design step asks of the print (learn.print_cost): by default `PRACTICAL` (90 min,
+    20 g, three times the hand's load); `PAPER` is the paper's free design step"""
     mass: PrintedMass = field(default_factory=PrintedMass)
     """the part's mass as printed (shell and infill), the same model `fab export` writes"""
     refuse_unmountable: bool = True
@@ -157,24 +157,6 @@ class EnvConfig:
     @property
     def substeps(self) -> int:
         return max(1, round(self.episode_s / self.control_steps / self.physics.dt_s))
-
-
-class PrintBudgetError(DesignError):
-    """A design refused because its estimated print time is over the budget (`EnvConfig.cost`)."""
-
-    def __init__(self, minutes: float, budget_min: float, refusal_at_budget: float = 1.0):
-        super().__init__(f"the design prints in about {minutes:.0f} min, over the {budget_min:g} min budget")
-        self.minutes, self.budget_min, self.refusal_at_budget = minutes, budget_min, refusal_at_budget
-
-    @property
-    def excess(self) -> float:
-        """How far over the budget, as a fraction of it (0.5 = half as long again)."""
-        return self.minutes / self.budget_min - 1.0
-
-    @property
-    def refusal_scale(self) -> float:
-        """The multiple of the invalid-design return this refusal gets (`PrintCostConfig.refusal_at_budget`)."""
-        return self.refusal_at_budget + self.excess
 
 
 @dataclass(frozen=True)
@@ -289,13 +271,12 @@ class AdaptationEnv(gym.Env):
 
     def _price(self, params: Params):
         """The design step's reward (minus the material weight times the estimated grams) and the
-        estimate; a design over the print-time budget is refused (PrintBudgetError)."""
+        estimate; a design that misses a budget or the strength floor is refused (a DesignRefusal)."""
         cost_config = self.config.cost
         if not (cost_config.active or self._budget_min > 0.0):
             return 0.0, None
-        cost = estimate_print_cost(params, self.spec_obj.site.kind)
-        if self._budget_min > 0.0 and cost.minutes > self._budget_min:
-            raise PrintBudgetError(cost.minutes, self._budget_min, cost_config.refusal_at_budget)
+        cost = check_design(params, self.spec_obj.site, self.config.hand, cost_config, self._budget_min,
+                            self.config.mass)
         return -cost_config.material_weight_per_g * cost.grams, cost
 
     def _gripper_closes(self, action: float, closed: bool) -> bool:

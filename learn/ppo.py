@@ -51,7 +51,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.objects import load_object
-from learn.print_cost import annealed_budget_min, estimate, start_within_budget
+from learn.print_cost import annealed_budget_min, estimate, start_within_objective
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, EpisodeRecord, episode_return
 from learn.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
@@ -235,13 +235,20 @@ def design_summary(agent: Agent, cfg: TrainConfig) -> tuple[np.ndarray, Params]:
 
 
 def budget_start(cfg: TrainConfig, start: np.ndarray) -> np.ndarray:
-    """Where a budgeted design starts (see `learn.print_cost.start_within_budget`)."""
-    site_kind = load_object(cfg.env.task).site.kind
+    """Where a budgeted design starts (see `learn.print_cost.start_within_objective`); ConfigError
+    when no design of the space meets the budgets."""
     try:
-        return start_within_budget(get_design_space(cfg.env.design_space), site_kind,
-                                   cfg.env.cost.max_print_min, start)
+        return start_within_objective(get_design_space(cfg.env.design_space), load_object(cfg.env.task).site,
+                                      cfg.env.hand, cfg.env.cost, cfg.env.cost.max_print_min, cfg.env.mass, start)
     except ValueError as exc:
-        raise ConfigError(f"--max-print-min {cfg.env.cost.max_print_min:g}: {exc}") from None
+        raise ConfigError(f"the design budgets: {exc}") from None
+
+
+def starts_in_budget(cfg: TrainConfig) -> bool:
+    """Does this run's design start inside its budgets (a fixed budget; an annealed one starts loose)?"""
+    cost = cfg.env.cost
+    budgeted = cost.max_print_min > 0.0 or cost.max_grams > 0.0 or cost.min_safety_factor > 0.0
+    return budgeted and cfg.ppo.design_start_in_budget and cost.budget_anneal_steps <= 0
 
 
 def anneal_start_min(cfg: TrainConfig, agent: Agent) -> float:
@@ -289,8 +296,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     torch.manual_seed(derive_seed(cfg.seed, STREAM_INIT))  # the network initialisation
     agent = Agent(cfg, obs_dim)
     annealing = cfg.env.cost.budget_anneal_steps > 0
-    if (not resume and agent.learns_design and cfg.env.cost.max_print_min > 0.0 and cfg.ppo.design_start_in_budget
-            and not annealing):  # an annealed budget starts loose around the usual start instead
+    if not resume and agent.learns_design and starts_in_budget(cfg):
         agent.start_design_at(budget_start(cfg, agent.design_mean()))
     state = TrainState()
     demos = None

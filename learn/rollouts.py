@@ -21,7 +21,8 @@ import torch
 
 from learn.agent import CONTROL_DIM, ControlPolicy, NetSpec
 from learn.design_params import DesignError
-from learn.envs import AdaptationEnv, EnvConfig, PrintBudgetError
+from learn.envs import AdaptationEnv, EnvConfig
+from learn.print_cost import DesignRefusal
 
 
 class RolloutError(RuntimeError):
@@ -64,7 +65,7 @@ class EpisodeRecord(NamedTuple):
     design: dict | None  # params_to_json of the design used; None if refused
     design_error: str | None
     design_reward: float = 0.0  # the design step's own reward (the print's cost, when priced)
-    over_budget: float = 0.0  # refused over the print-time budget: by this fraction of the budget
+    over_budget: float = 0.0  # refused by the objective (a budget, the strength floor): by this fraction
     refusal_scale: float = 1.0  # a refused design's return, in invalid-design returns
 
 
@@ -90,8 +91,8 @@ def run_episode(env: AdaptationEnv, policy: ControlPolicy, job: EpisodeJob) -> E
         empty = np.zeros(0, dtype=np.float32)
         return EpisodeRecord(np.zeros((0, env.obs_dim), np.float32), np.zeros((0, CONTROL_DIM), np.float32),
                              empty, empty, empty, True, False, False, None, str(exc),
-                             over_budget=exc.excess if isinstance(exc, PrintBudgetError) else 0.0,
-                             refusal_scale=exc.refusal_scale if isinstance(exc, PrintBudgetError) else 1.0)
+                             over_budget=exc.excess if isinstance(exc, DesignRefusal) else 0.0,
+                             refusal_scale=exc.refusal_scale if isinstance(exc, DesignRefusal) else 1.0)
     design = info["design"]
     steps = {"obs": [], "actions": [], "logprobs": [], "values": [], "rewards": []}
     terminated = success = held = False

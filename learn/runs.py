@@ -31,6 +31,7 @@ from learn.atomic_files import write_json_atomic
 from learn.folder_files import path_inside
 from learn.json_files import read_json
 from learn.metrics import read_metrics
+from learn.print_cost import PAPER
 from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.train_config import TrainConfig
 
@@ -131,7 +132,12 @@ def load_config(run_dir: Path):
         # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,
         # so the other spaces' folders load as today's configs (a sweep compares them).
         ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
+    if isinstance(env, dict) and "cost" not in env:
+        env["cost"] = to_jsonable(PAPER)  # written before the design step priced a print: free
     cost = env.get("cost") if isinstance(env, dict) else None
+    if isinstance(cost, dict):  # written before the filament budget and the strength floor: neither
+        cost.setdefault("max_grams", 0.0)
+        cost.setdefault("min_safety_factor", 0.0)
     if isinstance(cost, dict) and "refusal_at_budget" not in cost:
         cost["refusal_at_budget"] = 1.0  # written before the setting: a refusal cost 1 + the excess
     if isinstance(cost, dict) and "budget_anneal_steps" not in cost:
@@ -140,6 +146,7 @@ def load_config(run_dir: Path):
         # Written before budgeted designs started inside their budget; without a budget the setting
         # changes nothing, so those folders load as today's configs.
         ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
+    data.setdefault("random_draw", "shared")  # written before the per-environment draw: one action for all
     demo = data.get("demo")
     if isinstance(demo, dict) and "control_std" not in demo:
         demo["control_std"] = 0.0  # written before the setting: the clone explored with the preset's std

@@ -23,9 +23,11 @@ Spec (TOML; every key but `name` and `tasks` has a default):
     [steps_per_env]                # optional: per "task-hand" budgets, e.g. "bucket-panda" = 240000
     [ppo]                          # optional: PPOConfig overrides of the preset, e.g. policy_lr = 1e-4;
                                    # run names gain -ppo.policy_lr=0.0001 (the settings that differ)
-    [cost]                         # optional: the print's price in the design step (PrintCostConfig),
-                                   # e.g. material_weight_per_g = 0.5, max_print_min = 90; run names
-                                   # then end in -w<weight>-b<budget> so they sit beside the free ones
+    objective = "practical"        # the design step's objective: "practical" (the default: 90 min, 20 g,
+                                   # a safety factor of 3) or "paper" (the paper's free design step)
+    [cost]                         # optional: PrintCostConfig fields over the objective's, e.g.
+                                   # material_weight_per_g = 0.5, max_print_min = 120; a priced run's name
+                                   # ends in -w<weight>-b<budget>[-m<grams>][-sf<floor>] beside the free ones
 
 Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
 task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES
@@ -66,12 +68,12 @@ from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import compare_metrics, read_metrics
 from learn.objects import TASKS
-from learn.print_cost import PrintCostConfig
+from learn.print_cost import OBJECTIVES, PrintCostConfig
 from learn.run_lock import RunBusyError, hold_run
 from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
-             "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo"}
+             "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo", "objective"}
 SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 REBUILT_DIR = ".rebuilt"  # runs/.rebuilt/<run>: a Control UP run trained again for its policy
@@ -86,12 +88,15 @@ class SweepError(ValueError):
 def price_tag(cost: PrintCostConfig) -> str:
     """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget,
     then "-r0" if a refusal just over the budget is not a full invalid design, "-a80000" if the budget
-    anneals over 80000 steps); "" when the print is free."""
+    anneals over 80000 steps, "-m20" for a 20 g filament budget, "-sf3" for a strength floor of 3);
+    "" when the print is free."""
     if not cost.active:
         return ""
     refusal = f"-r{cost.refusal_at_budget:g}" if cost.refusal_at_budget != 1.0 else ""
     anneal = f"-a{cost.budget_anneal_steps}" if cost.budget_anneal_steps else ""
-    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}"
+    grams = f"-m{cost.max_grams:g}" if cost.max_grams else ""
+    floor = f"-sf{cost.min_safety_factor:g}" if cost.min_safety_factor else ""
+    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}{grams}{floor}"
 
 
 def demo_tag(demo: DemoStartConfig) -> str:
@@ -179,10 +184,13 @@ class SweepSpec:
     demo: dict = field(default_factory=dict)
     ppo: dict = field(default_factory=dict)
     cost: dict = field(default_factory=dict)
+    objective: str = "practical"
 
     @property
     def cost_config(self) -> PrintCostConfig:
-        return PrintCostConfig(**self.cost)
+        if self.objective not in OBJECTIVES:
+            raise SweepError(f"objective must be one of {sorted(OBJECTIVES)}, got {self.objective!r}")
+        return dataclasses.replace(OBJECTIVES[self.objective], **self.cost)
 
     @property
     def demo_config(self) -> DemoStartConfig:

@@ -15,6 +15,7 @@ these commands only, so `learn render` and `learn demo` start without it.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import signal
 import sys
@@ -23,7 +24,7 @@ from pathlib import Path
 import click
 
 from learn.design_params import DesignError
-from learn.design_spaces import DESIGN_SPACES
+from learn.design_spaces import DESIGN_SPACES, get_design_space
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
 from learn.train_config import ConfigError
@@ -39,14 +40,25 @@ def library_errors() -> tuple[type[Exception], ...]:
 
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
-               "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps",
-               "gripper_deadband", "demo_episodes")
+               "material_weight", "max_print_min", "max_grams", "min_safety_factor", "refusal_at_budget",
+               "budget_anneal_steps", "no_print_budget", "gripper_deadband", "demo_episodes", "demo_noise",
+               "demo_control_std", "demo_design_std")
+COST_OPTIONS = {"material_weight": "material_weight_per_g", "max_print_min": "max_print_min", "max_grams": "max_grams",
+                "min_safety_factor": "min_safety_factor", "refusal_at_budget": "refusal_at_budget",
+                "budget_anneal_steps": "budget_anneal_steps"}
+
+
+def _finite(ctx, param, value):
+    """click's FloatRange lets NaN through (every comparison with it is false): refuse it here."""
+    if value is not None and value != value:
+        raise click.BadParameter("must be a number, not NaN")
+    return value
 
 
 @click.command("train")
 @click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
-@click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: handle]")
+@click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: primitive]")
 @click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes", "up-cmaes"]),
               help="ours: learn the design; random: one uniform design, fixed; control-up: a universal "
                    "control policy over uniform designs, one per episode; cmaes: CMA-ES over the design and "
@@ -54,13 +66,22 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
                    "--up-run  [default: ours]")
 @click.option("--up-run", type=click.Path(path_type=Path, file_okay=False),
               help="up-cmaes: the trained Control UP run folder")
-@click.option("--material-weight", type=click.FloatRange(min=0.0),
+@click.option("--no-print-budget", is_flag=True,
+              help="the paper's free design step: no print-time, filament or strength budget (also what "
+                   "--preset paper means); the options below still set single budgets")
+@click.option("--material-weight", callback=_finite, type=click.FloatRange(min=0.0),
               help="design-step penalty per gram of PLA (estimated, learn.print_cost)  [default: 0]")
-@click.option("--max-print-min", type=click.FloatRange(min=0.0),
-              help="refuse designs estimated to print longer than this (minutes)  [default: no budget]")
-@click.option("--refusal-at-budget", type=click.FloatRange(min=0.0),
-              help="a design just over --max-print-min returns this many invalid-design returns, plus one "
-                   "per budget further over; 0 scores it like a failed episode  [default: 1]")
+@click.option("--max-print-min", callback=_finite, type=click.FloatRange(min=0.0),
+              help="refuse designs estimated to print longer than this on the Ender-3 (minutes; 0: no budget)"
+                   "  [default: 90]")
+@click.option("--max-grams", callback=_finite, type=click.FloatRange(min=0.0),
+              help="refuse designs estimated to take more PLA than this (grams; 0: no budget)  [default: 20]")
+@click.option("--min-safety-factor", callback=_finite, type=click.FloatRange(min=0.0),
+              help="refuse designs estimated to hold the hand's load limit fewer times over than this "
+                   "(learn.part_strength; 0: no floor)  [default: 3]")
+@click.option("--refusal-at-budget", callback=_finite, type=click.FloatRange(min=0.0),
+              help="a design just over a budget returns this many invalid-design returns, plus one "
+                   "per budget further over; 0 scores it like a failed episode  [default: 0]")
 @click.option("--budget-anneal-steps", type=click.IntRange(min=0),
               help="start --max-print-min loose (1.5 x the start design's estimate) and tighten it to its "
                    "value over this many steps  [default: 0, the budget from the first step]")
@@ -76,23 +97,30 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--preset", type=click.Choice(["default", "paper"]),
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
-@click.option("--friction", type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
+@click.option("--friction", callback=_finite, type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
 @click.option("--gripper-deadband", type=click.FloatRange(0.0, 1.0, max_open=True),
               help="gripper hysteresis: close above +B, open below -B, keep the state between  [default: 0]")
 @click.option("--demo-episodes", type=click.IntRange(min=0),
               help="start the control actor as a clone of this many scripted demonstrations (executed with "
                    "noise, learn.demo_start); they count as training steps  [default: 0, a random actor]")
+@click.option("--demo-noise", callback=_finite, type=click.FloatRange(min=0.0),
+              help="noise on the demonstrations' executed arm actions  [default: 0.6]")
+@click.option("--demo-control-std", callback=_finite, type=click.FloatRange(min=0.0),
+              help="the cloned actor's exploration std (0: the preset's)  [default: 0]")
+@click.option("--demo-design-std", callback=_finite, type=click.FloatRange(min=0.0),
+              help="the design Gaussian's std at the demonstrations' design (0: the preset's)  [default: 0]")
 def train_command(task, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
-                  material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband,
-                  demo_episodes):
+                  no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor, refusal_at_budget,
+                  budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std, demo_design_std):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.methods import train_run
-    from learn.print_cost import PrintCostConfig
+    from learn.ppo import budget_start, starts_in_budget
+    from learn.print_cost import PAPER, PRACTICAL
     from learn.train_config import CmaesConfig, DemoStartConfig, make_config
 
     errors = library_errors()
-    given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
+    given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v not in (None, False)}
     try:
         if resume is not None:
             if out is not None or given or like is not None:
@@ -105,19 +133,21 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
         else:
             if out is None:
                 raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
-            cfg = make_config(task or "box", hand or "panda", design or "handle", method=method or "ours",
+            cfg = make_config(task or "box", hand or "panda", design or "primitive", method=method or "ours",
                               seed=0 if seed is None else seed, steps=steps or 200_000,
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
                               gripper_deadband=gripper_deadband or 0.0,
-                              demo=DemoStartConfig(episodes=demo_episodes or 0),
+                              demo=dataclasses.replace(DemoStartConfig(episodes=demo_episodes or 0), **{
+                                  field: value for field, value in (("noise", demo_noise), ("control_std", demo_control_std),
+                                                                    ("design_std", demo_design_std)) if value is not None}),
                               cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
-                              cost=PrintCostConfig(material_weight_per_g=material_weight or 0.0,
-                                                   max_print_min=max_print_min or 0.0,
-                                                   refusal_at_budget=1.0 if refusal_at_budget is None
-                                                   else refusal_at_budget,
-                                                   budget_anneal_steps=budget_anneal_steps or 0))
+                              cost=dataclasses.replace(PAPER if no_print_budget or preset == "paper" else PRACTICAL,
+                                                       **{COST_OPTIONS[k]: v for k, v in given.items()
+                                                          if k in COST_OPTIONS}))
             run_dir = out
+            if starts_in_budget(cfg) and cfg.method == "ours":  # a budget no design meets: say so before any folder
+                budget_start(cfg, get_design_space(cfg.env.design_space).initial_action())
         final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
     except errors as exc:
         raise click.ClickException(str(exc)) from None

@@ -12,7 +12,7 @@ from learn.design_params import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
 from learn.objects import ObjectError
-from learn.print_cost import PrintCostConfig
+from learn.print_cost import PRACTICAL, PrintCostConfig
 
 METHODS = ("ours", "random", "control-up", "cmaes", "up-cmaes")
 
@@ -183,6 +183,11 @@ class TrainConfig:
     env: EnvConfig = field(default_factory=EnvConfig)
     method: str = "ours"
     """ours | random | control-up | cmaes | up-cmaes"""
+    random_draw: str = "environment"
+    """method random: "environment" draws the fixed design from the seed and the environment (task,
+    hand, design space, friction), among the designs the objective accepts (mountable, within the
+    budgets); "shared": from the seed alone, uniform over the space, the same action in every
+    environment (run folders written before the setting)"""
     seed: int = 0
     total_steps: int = 200_000
     """environment (control) steps to train for"""
@@ -200,6 +205,8 @@ class TrainConfig:
         validate_env_config(self.env)
         if self.method not in METHODS:
             raise ConfigError(f"unknown method {self.method!r}; choose one of {list(METHODS)}")
+        if self.random_draw not in ("environment", "shared"):
+            raise ConfigError(f"random_draw must be 'environment' or 'shared', got {self.random_draw!r}")
         if self.preset not in PRESETS:
             raise ConfigError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
         if (self.method == "up-cmaes") != bool(self.cmaes.up_run):
@@ -273,7 +280,7 @@ def make_config(task: str, hand: str, design: str, method: str = "ours", seed: i
                 **ppo_overrides) -> TrainConfig:
     ppo = ppo_config(preset, ppo_overrides)
     env = EnvConfig(task=task, hand=hand, design_space=design, friction=friction,
-                    cost=PrintCostConfig() if cost is None else cost, gripper_deadband=gripper_deadband)
+                    cost=PRACTICAL if cost is None else cost, gripper_deadband=gripper_deadband)
     cfg = TrainConfig(env=env,
                       method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
                       cmaes=CmaesConfig() if cmaes is None else cmaes,

@@ -8,11 +8,13 @@ from pathlib import Path
 import pytest
 
 from learn.ppo import train
+from learn.print_cost import PAPER
 from learn.train_config import make_config
 
 TINY = dict(episodes_per_iter=4, minibatch_size=64, update_epochs=2, checkpoint_every=80)
 TINY_SWEEP_SPEC = """
 name = "tiny"
+objective = "paper"
 tasks = ["box"]
 designs = ["handle"]
 methods = ["ours", "random"]
@@ -24,8 +26,9 @@ eval_episodes = 2
 """Two tiny runs (box-panda handle, ours and random, seed 0) for the sweep tests."""
 
 
-def tiny_config(task="box", hand="panda", design="handle", steps=160, num_envs=1, **overrides):
-    return make_config(task, hand, design, steps=steps, num_envs=num_envs, **{**TINY, **overrides})
+def tiny_config(task="box", hand="panda", design="handle", steps=160, num_envs=1, cost=PAPER, **overrides):
+    """A tiny run of the paper's free design step (the default objective's tests say so)."""
+    return make_config(task, hand, design, steps=steps, num_envs=num_envs, cost=cost, **{**TINY, **overrides})
 
 
 def deterministic_metrics(run_dir: Path) -> list[dict]:

@@ -4,12 +4,13 @@ from gymnasium.utils.env_checker import check_env
 
 from learn import bullet_records as bullet
 from learn.agent import NetSpec
-from learn.design_params import DesignError
+from learn.design_params import DesignError, HandleParams, PrimitiveParams
 from learn.design_spaces import get_design_space
 from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
 from learn.hands import HANDS
 from learn.mountability import MountabilityError, is_mountable
 from learn.objects import TASKS
+from learn.print_cost import PAPER
 from learn.rollouts import EpisodeJob, run_episode
 
 SIX = [(t, h) for t in TASKS for h in HANDS]
@@ -27,7 +28,7 @@ def design_action(env, rng):
 def test_each_environment_resets_and_steps_with_every_design_space(task, hand):
     rng = np.random.default_rng(0)
     for space in ("none", "primitive", "handle", "mesh", "mesh_axes", "chain"):
-        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space))
+        env = AdaptationEnv(EnvConfig(cost=PAPER, task=task, hand=hand, design_space=space))
         obs, _ = env.reset(seed=0)
         assert obs[0] == 1.0 and obs.shape == env.observation_space.shape
         obs, reward, terminated, truncated, info = env.step({"design": design_action(env, rng)})
@@ -45,13 +46,13 @@ def test_each_environment_resets_and_steps_with_every_design_space(task, hand):
 
 @pytest.mark.parametrize("hand", HANDS)
 def test_gymnasium_env_checker_passes(hand):
-    env = AdaptationEnv(EnvConfig(task="drawer", hand=hand, design_space="primitive"))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", hand=hand, design_space="primitive"))
     check_env(env, skip_render_check=True)
     env.close()
 
 
 def test_episode_is_a_design_step_then_forty_control_steps():
-    env = AdaptationEnv(EnvConfig(task="drawer", design_space="handle"))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", design_space="handle"))
     env.reset(seed=1)
     env.step({"design": np.zeros(2)})
     steps, done = 0, False
@@ -71,7 +72,7 @@ def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
     from learn.demos import DEMO_DESIGNS, TASK_MOTIONS, action_toward, grasp_offset_m
 
     space, params = DEMO_DESIGNS["drawer"]
-    env = AdaptationEnv(EnvConfig(task="drawer", design_space=space))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", design_space=space))
     env.reset(seed=0)
     env.step({"design": get_design_space(space).encode(params)})
     site = env.site_pose()
@@ -98,7 +99,7 @@ def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
 
 def test_same_seed_gives_the_same_episode():
     def rollout():
-        env = AdaptationEnv(EnvConfig(task="bucket", hand="panda", design_space="primitive"))
+        env = AdaptationEnv(EnvConfig(cost=PAPER, task="bucket", hand="panda", design_space="primitive"))
         rng = np.random.default_rng(5)
         obs, _ = env.reset(seed=11)
         trace = [obs]
@@ -114,7 +115,7 @@ def test_same_seed_gives_the_same_episode():
 
 
 def test_bad_actions_get_clear_errors():
-    env = AdaptationEnv(EnvConfig(task="box", design_space="handle"))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="box", design_space="handle"))
     env.reset(seed=0)
     with pytest.raises(DesignError, match="NaN"):
         env.step({"design": np.array([np.nan, 0.0])})
@@ -129,13 +130,13 @@ def test_bad_actions_get_clear_errors():
 
 def test_unknown_names_are_refused_with_the_choices():
     with pytest.raises(ValueError, match="choose one of"):
-        AdaptationEnv(EnvConfig(hand="shadow"))
+        AdaptationEnv(EnvConfig(cost=PAPER, hand="shadow"))
     with pytest.raises(ValueError, match="choose one of"):
-        AdaptationEnv(EnvConfig(task="fridge"))
+        AdaptationEnv(EnvConfig(cost=PAPER, task="fridge"))
 
 
 def test_low_friction_option_reaches_the_adaptation_link():
-    env = AdaptationEnv(EnvConfig(task="box", design_space="handle", friction=0.3))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="box", design_space="handle", friction=0.3))
     env.reset(seed=0)
     env.step({"design": np.zeros(2)})
     assert bullet.dynamics_info(env.sim.p, env.object_body, env.adaptation_index).lateral_friction == pytest.approx(0.3)
@@ -149,7 +150,7 @@ def test_the_simulated_part_weighs_what_the_print_will():
 
     masses = {}
     for name, mass in (("printed", PrintedMass()), ("solid", SOLID)):
-        env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive", mass=mass))
+        env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", design_space="primitive", mass=mass))
         env.reset(seed=0)
         env.step({"design": np.zeros(3)})
         masses[name] = bullet.dynamics_info(env.sim.p, env.object_body, env.adaptation_index).mass
@@ -164,7 +165,7 @@ def test_the_simulated_part_weighs_what_the_print_will():
 
 @pytest.mark.parametrize("hand", HANDS)
 def test_observation_fields_sit_where_the_layout_says(hand):
-    env = AdaptationEnv(EnvConfig(task="drawer", hand=hand, design_space="primitive"))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", hand=hand, design_space="primitive"))
     where = env.obs_layout.slices()
     assert sum(s.stop - s.start for s in where.values()) == env.obs_dim == env.observation_space.shape[0]
     obs, _ = env.reset(seed=0)
@@ -184,7 +185,7 @@ def test_observation_fields_sit_where_the_layout_says(hand):
 
 
 def test_the_design_step_refuses_a_hull_wider_than_the_box_lid():
-    env = AdaptationEnv(EnvConfig(task="box", design_space="mesh"))
+    env = AdaptationEnv(EnvConfig(cost=PAPER, task="box", design_space="mesh"))
     env.reset(seed=0)
     with pytest.raises(MountabilityError, match=r"flange \(\d+ x \d+ mm\) does not lie on the 200 x 70 mm face"):
         env.step({"design": np.ones(37)})
@@ -192,7 +193,7 @@ def test_the_design_step_refuses_a_hull_wider_than_the_box_lid():
     record = run_episode(env, policy, EpisodeJob(np.ones(37), env_seed=0, noise_seed=0, deterministic=True))
     assert "flange" in record.design_error and len(record.rewards) == 0  # scored as an invalid design
     env.close()
-    old = AdaptationEnv(EnvConfig(task="box", design_space="mesh", refuse_unmountable=False))
+    old = AdaptationEnv(EnvConfig(cost=PAPER, task="box", design_space="mesh", refuse_unmountable=False))
     old.reset(seed=0)
     old.step({"design": np.ones(37)})  # run folders written before the check train as they did
     old.close()
@@ -203,7 +204,7 @@ def test_the_gripper_deadband_keeps_the_gripper_between_its_thresholds(hand):
     """With hysteresis a gripper action inside +-band leaves the gripper as it is; without it (the
     paper's command) the sign decides at every step."""
     def closed_after(gripper_actions, band):
-        env = AdaptationEnv(EnvConfig(task="bucket", hand=hand, design_space="primitive", gripper_deadband=band))
+        env = AdaptationEnv(EnvConfig(cost=PAPER, task="bucket", hand=hand, design_space="primitive", gripper_deadband=band))
         env.reset(seed=0)
         env.step({"design": np.zeros(3)})
         states = []
@@ -217,4 +218,27 @@ def test_the_gripper_deadband_keeps_the_gripper_between_its_thresholds(hand):
     assert closed_after(actions, 0.5) == [True, True, True, True, False, False, False]
     assert closed_after(actions, 0.0) == [True, True, False, True, False, False, True]
     with pytest.raises(ValueError, match="gripper_deadband"):
-        EnvConfig(gripper_deadband=1.0).validate()
+        EnvConfig(cost=PAPER, gripper_deadband=1.0).validate()
+
+
+def test_the_default_objective_refuses_a_part_that_prints_too_long_or_would_break():
+    """gym.make and EnvConfig() ask for a part of 90 min, 20 g and three times the hand's load: the
+    design step refuses others with the reason (a DesignRefusal), and prices the ones it accepts."""
+    from learn.print_cost import DesignRefusal, PrintBudgetError, StrengthFloorError
+
+    env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive"))
+    space = get_design_space("primitive")
+    env.reset(seed=0)
+    with pytest.raises(PrintBudgetError, match="over the 90 min budget"):
+        env.step({"design": space.encode(PrimitiveParams("cylinder", 0.06, 0.12))})
+    env.reset(seed=0)
+    _, _, _, _, info = env.step({"design": space.encode(PrimitiveParams("cylinder", 0.02, 0.035))})
+    assert info["print_cost"]["minutes"] <= 90.0 and info["print_cost"]["grams"] <= 20.0
+    env.close()
+    # the smallest handle prints in time (about 67 min, 9 g), but its 4 mm tube would not hold 70 N
+    handles = AdaptationEnv(EnvConfig(task="drawer", design_space="handle"))
+    handles.reset(seed=0)
+    with pytest.raises(StrengthFloorError, match="strength floor of 3"):
+        handles.step({"design": get_design_space("handle").encode(HandleParams(0.025, 0.004))})
+    handles.close()
+    assert issubclass(StrengthFloorError, DesignRefusal) and issubclass(PrintBudgetError, DesignRefusal)

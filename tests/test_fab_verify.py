@@ -290,7 +290,7 @@ def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_p
         checked, _ = build_and_check(load_design(run), FabOptions())
         piece = checked.pieces[0]
         tip = (0.0, 0.0, params.length_m * 1000.0 - 2.0)  # near the knob's end, attachment frame mm
-        load = strength.LoadCase(force_n, tip, float(np.linalg.norm(force_n)), 0, 0)
+        load = strength.LoadCase(force_n, tip, float(np.linalg.norm(force_n)), float(np.linalg.norm(force_n)), 0, 0)
         return strength.check_piece_strength("part", piece.mesh_mm, piece.orientation.transform, load, 0.2, 0.5)
 
     sideways_pull = (20.0, 0.0, 20.0)  # a 28 N pull at the tip, half of it sideways

@@ -11,6 +11,7 @@ from learn.adapted_urdf import ADAPTATION_RGBA
 from learn.demos import DEMO_DESIGNS
 from learn.design_file import write_design
 from learn.envs import EnvConfig
+from learn.print_cost import PAPER
 from learn.runs import save_config
 from learn.train_config import TrainConfig
 
@@ -87,12 +88,12 @@ def test_demo_scripts_a_run_under_the_friction_it_trained_with(tmp_path):
     run_dir = tmp_path / "run"
     run_dir.mkdir()
     write_design(run_dir, "drawer", "panda", DEMO_DESIGNS["drawer"][1])
-    low = EnvConfig(task="drawer", hand="panda", design_space="primitive", friction=0.3)
+    low = EnvConfig(cost=PAPER, task="drawer", hand="panda", design_space="primitive", friction=0.3)
     save_config(run_dir, TrainConfig(env=low))
     result = run("demo", "--run", str(run_dir), "--episodes", "1", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "drawer panda (primitive, friction 0.3): " in result.stdout
-    save_config(run_dir, TrainConfig(env=EnvConfig(task="box", hand="panda", design_space="handle")))
+    save_config(run_dir, TrainConfig(env=EnvConfig(cost=PAPER, task="box", hand="panda", design_space="handle")))
     other = run("demo", "--run", str(run_dir), cwd=tmp_path)
     assert other.returncode == 1 and "trained box/panda/handle" in other.stderr
     assert "Traceback" not in other.stderr

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 from pathlib import Path
 
@@ -11,6 +12,10 @@ import pytest
 from _ppo_support import tiny_config
 
 from learn import print_cost
+from learn.adapted_urdf import PrintedMass
+from learn.geometry import build_mesh
+from learn.objects import load_object
+from learn.part_strength import estimate_safety_factor
 from learn.agent import NetSpec
 from learn.design_file import load_design
 from learn.design_params import DesignError
@@ -90,14 +95,102 @@ def test_the_material_weight_lowers_the_learned_design_mass(tmp_path):
     assert grams[2.0] < grams[0.0]
 
 
+def _start(space, budget_min, cost=None):
+    cost = PrintCostConfig(max_print_min=budget_min) if cost is None else cost
+    return print_cost.start_within_objective(space, load_object("drawer").site, "panda", cost, budget_min,
+                                             PrintedMass(), space.initial_action())
+
+
 def test_a_budgeted_design_starts_inside_its_budget():
     space = get_design_space("primitive")
-    start = print_cost.start_within_budget(space, "face", 90.0, space.initial_action())
+    start = _start(space, 90.0)
     assert print_cost.estimate(space.decode(start).params, "face").minutes <= 0.75 * 90.0
     # the usual start is over this budget, so the start moved; a budget the usual start fits keeps it
     assert print_cost.estimate(space.decode(space.initial_action()).params, "face").minutes > 90.0
-    kept = print_cost.start_within_budget(space, "face", 10_000.0, space.initial_action())
+    kept = _start(space, 10_000.0)
     assert np.array_equal(kept, space.initial_action())
+
+
+def test_the_practical_start_meets_every_budget_with_room():
+    space, site = get_design_space("primitive"), load_object("drawer").site
+    start = _start(space, 90.0, print_cost.PRACTICAL)
+    params = space.decode(start).params
+    cost = print_cost.estimate(params, "face")
+    assert cost.minutes <= 0.75 * 90.0 and cost.grams <= 0.75 * 20.0
+    mesh = build_mesh(params, "face")
+    strength = estimate_safety_factor(params, site, "panda", PrintedMass().solid_fraction(mesh))
+    assert strength.safety_factor * 0.75 >= 3.0
+
+
+def test_the_default_objective_is_practical_and_the_paper_keeps_its_free_design_step(tmp_path):
+    """`learn train` without flags trains under 90 min, 20 g and a safety factor of 3; --preset paper and
+    --no-print-budget the paper's free design step; the config says which."""
+    from click.testing import CliRunner
+
+    from learn import runs
+    from learn.train_cli import train_command
+
+    assert EnvConfig().cost == print_cost.PRACTICAL
+    assert (print_cost.PRACTICAL.max_print_min, print_cost.PRACTICAL.max_grams,
+            print_cost.PRACTICAL.min_safety_factor) == (90.0, 20.0, 3.0)
+    for flags, expected in (([], print_cost.PRACTICAL), (["--no-print-budget"], print_cost.PAPER),
+                            (["--preset", "paper"], print_cost.PAPER),
+                            (["--max-grams", "25"], dataclasses.replace(print_cost.PRACTICAL, max_grams=25.0))):
+        out = tmp_path / f"run{len(list(tmp_path.iterdir()))}"
+        done = CliRunner().invoke(train_command, ["--task", "drawer", "--steps", "600", "--num-envs", "1",
+                                                  "--out", str(out), *flags])
+        assert done.exit_code == 0, done.output
+        assert runs.load_config(out).env.cost == expected
+        written = json.loads((out / "config.json").read_text())["env"]["cost"]
+        assert written["max_grams"] == expected.max_grams and written["min_safety_factor"] == expected.min_safety_factor
+
+
+def test_a_budget_no_design_meets_is_refused_before_any_folder_naming_what_the_space_can_reach(tmp_path):
+    from click.testing import CliRunner
+
+    from learn.train_cli import train_command
+
+    for flags, words in ((["--max-print-min", "5"], "the quickest takes"),
+                         (["--max-grams", "1"], "the lightest takes"),
+                         (["--min-safety-factor", "1000"], "safety factor of 1000")):
+        done = CliRunner().invoke(train_command, ["--task", "drawer", "--out", str(tmp_path / "run"), *flags])
+        assert done.exit_code != 0 and words in done.output and "Traceback" not in done.output, done.output
+        assert not (tmp_path / "run").exists()
+    done = CliRunner().invoke(train_command, ["--task", "drawer", "--max-grams", "nan", "--out", str(tmp_path / "r")])
+    assert done.exit_code == 2 and not (tmp_path / "r").exists()
+
+
+def test_designs_under_the_strength_floor_are_refused_and_the_estimate_is_more_cautious_than_fab(tmp_path):
+    """The design step's estimate (tip load, a cone of directions) against fab's check of the exported
+    part under the same load limit along the pull: the estimate never passes a part fab would fail."""
+    from fab import strength
+    from fab.export import build_and_check
+    from fab.options import FabOptions
+    from learn.design_file import load_design, write_design
+    from learn.design_params import PrimitiveParams
+
+    site = load_object("drawer").site
+    for width_m, length_m in ((0.016, 0.08), (0.02, 0.04), (0.03, 0.05), (0.016, 0.06)):
+        params = PrimitiveParams("cylinder", width_m, length_m)
+        mesh = build_mesh(params, "face")
+        estimate = estimate_safety_factor(params, site, "panda", PrintedMass().solid_fraction(mesh))
+        run = tmp_path / f"strength-{width_m}-{length_m}"
+        write_design(run, "drawer", "panda", params)
+        checked, _ = build_and_check(load_design(run), FabOptions())
+        piece = checked.pieces[0]
+        tip = (0.0, 0.0, length_m * 1000.0 - 4.0)
+        load = strength.LoadCase((0.0, 0.0, 70.0), tip, 70.0, 70.0, 0, 0)
+        holes = checked.part.mount_info.get("screw_holes_mm", ())
+        fab_checks = strength.check_piece_strength("part", piece.mesh_mm, piece.orientation.transform, load, 0.2,
+                                                   PrintedMass().solid_fraction(mesh), holes)
+        fab_factor = min(c.value for c in fab_checks if c.value is not None)
+        assert estimate.safety_factor <= fab_factor * 1.05, (params, estimate, fab_factor)
+        cost = dataclasses.replace(print_cost.PAPER, min_safety_factor=3.0)
+        if estimate.safety_factor < 3.0:
+            with pytest.raises(print_cost.StrengthFloorError, match="strength floor"):
+                print_cost.check_design(params, site, "panda", cost, 0.0, PrintedMass())
+        else:
+            print_cost.check_design(params, site, "panda", cost, 0.0, PrintedMass())
 
 
 def test_training_under_a_budget_starts_inside_it_and_a_budget_no_design_meets_is_a_clear_error(tmp_path):

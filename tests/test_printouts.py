@@ -118,22 +118,31 @@ def _four_drawer_runs(results: Path) -> None:
 
 def test_a_part_predicted_to_break_gives_way_to_the_next_that_holds(tmp_path, monkeypatch):
     _four_drawer_runs(tmp_path / "results")
-    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 2.0, 2: 0.5, 3: 5.0}))
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 4.0, 2: 0.5, 3: 5.0}))
     made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False))
     (part,) = [p for p in made if p.run is not None]
     assert part.run.name == "drawer-panda-primitive-ours-s1-f1"
     assert part.rejected == (("drawer-panda-primitive-ours-s0-f1", "predicted to break under the design load: "
-                              "strength_joint_part safety factor 0.09 (< 1)"),)
+                              "strength_joint_part safety factor 0.09 (< 3)"),)
     assert sorted(p.name for p in (tmp_path / "printouts").iterdir()) == ["README.md", "drawer-panda"]
     readme = (tmp_path / "printouts" / "README.md").read_text()
-    assert "| 1.00 | 2.00 (layers) | not sliced |" in readme
+    assert "| 1.00 | 4.00 (layers) | not sliced |" in readme
     assert "- drawer-panda: `drawer-panda-primitive-ours-s0-f1`: predicted to break" in readme
 
 
-def test_when_no_tried_part_holds_the_strongest_is_printed_with_a_warning(tmp_path, monkeypatch):
+def test_a_part_below_the_strength_floor_is_not_printed(tmp_path, monkeypatch):
+    _four_drawer_runs(tmp_path / "results")
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 0.6, 2: 2.9, 3: 5.0}))
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False, tries=3))
+    assert not [p for p in made if p.run is not None]  # seed 3 holds, but lies beyond the 3 tries
+    assert not (tmp_path / "printouts" / "drawer-panda").exists()
+
+
+def test_with_allow_weak_the_strongest_tried_is_printed_with_a_warning(tmp_path, monkeypatch):
     _four_drawer_runs(tmp_path / "results")
     monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 0.6, 2: 0.5, 3: 5.0}))
-    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False, tries=3))
+    options = PrintoutOptions(slice=False, tries=3, min_strength=1.0, allow_weak=True)
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", options)
     (part,) = [p for p in made if p.run is not None]
     assert part.run.name == "drawer-panda-primitive-ours-s1-f1"  # seed 3 (holds) lies beyond the 3 tries
     assert [name for name, _ in part.rejected] == ["drawer-panda-primitive-ours-s0-f1",
@@ -149,7 +158,8 @@ def test_a_carried_part_that_holds_is_not_replaced_by_a_weaker_one(tmp_path, mon
     kept = tmp_path / "results" / "runs" / "drawer-panda-primitive-ours-s4-f1"
     shutil.copytree(kept, tmp_path / "printouts" / "drawer-panda" / kept.name)
     monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 0.6, 2: 0.5, 3: 5.0, 4: 2.0}))
-    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False, tries=3))
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts",
+                          PrintoutOptions(slice=False, tries=3, min_strength=1.0, allow_weak=True))
     (part,) = [p for p in made if p.run is not None]
     assert part.run.name == "drawer-panda-primitive-ours-s4-f1"  # seed 3 holds too, but is neither tried nor carried
     assert [name for name, _ in part.rejected] == [f"drawer-panda-primitive-ours-s{seed}-f1" for seed in (0, 1, 2)]

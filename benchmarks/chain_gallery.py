@@ -1,6 +1,7 @@
 """Side views of chain designs (issue 12): the start, the space's centre, random samples, learned ones.
 
-    python benchmarks/chain_gallery.py [--runs RUN ...] [--random 8] [--seed 0] [--out docs/issue12_chain_designs.png]
+    python benchmarks/chain_gallery.py [--runs RUN ...] [--random 8] [--seed 0]
+                                       [--out docs/notes/figures/chain-designs.png]
 
 A chain lies in its attachment frame's plane y = 0, so its cut by that plane shows the whole shape:
 each panel fills the section of the simulated body (`learn.geometry.build_mesh`, the printed body
@@ -60,7 +61,7 @@ def main() -> None:
     parser.add_argument("--runs", nargs="*", type=Path, default=[])
     parser.add_argument("--random", type=int, default=8)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=Path("docs/issue12_chain_designs.png"))
+    parser.add_argument("--out", type=Path, default=Path("docs/notes/figures/chain-designs.png"))
     args = parser.parse_args()
     import matplotlib
 

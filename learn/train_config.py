@@ -124,7 +124,7 @@ class DemoStartConfig:
     The demonstrations (`learn.demos`) execute their arm actions with Gaussian noise and record the
     script's clean action at every state they reach, so the clone has seen how the script recovers
     from the errors its own actions will make (DART, Laskey et al. 2017). `benchmarks/demo_clone.py`
-    measures a clone before PPO (README, "Training")."""
+    measures a clone before PPO (docs/notes/demonstration-clones.md)."""
 
     episodes: int = 0
     """scripted demonstrations to clone from (0: PPO starts from a random control actor)"""

@@ -6,7 +6,8 @@ from learn.envs import AdaptationEnv, EnvConfig
 from learn.hands import HANDS
 
 SEEDS = range(4)
-# Seeds 0-7 (README): Panda drawer 8/8, box 6/8, bucket 8/8; Barrett 8/8 each. Room for one slip.
+# Seeds 0-7 (docs/notes/scripted-demonstrations.md): Panda drawer 8/8, box 6/8, bucket 8/8; Barrett 8/8 each.
+# Room for one slip.
 MIN_WINS = {("drawer", "panda"): 4, ("box", "panda"): 3, ("bucket", "panda"): 3,
             ("drawer", "barrett"): 3, ("box", "barrett"): 3, ("bucket", "barrett"): 3}
 

@@ -88,8 +88,8 @@ def check_piece_strength(name: str, mesh_print_mm: trimesh.Trimesh, part_to_prin
     where = f"peak tension {joint_stress:.2f} MPa on the glued bed face"
     mount = glue
     if len(screw_holes_mm):
-        holes = trimesh.transform_points(np.column_stack([np.asarray(screw_holes_mm, float), np.zeros(len(screw_holes_mm))]),
-                                         transform)[:, :2]
+        on_face = np.column_stack([np.asarray(screw_holes_mm, float), np.zeros(len(screw_holes_mm))])
+        holes = trimesh.transform_points(on_face, transform)[:, :2]
         pull = screw_tension_n(holes, force, point)
         screws = _factor(M3_PULLOUT_N, pull)
         where += f" (glue {_shown(glue)}); the most loaded M3 screw pulls {pull:.0f} N (screws {_shown(screws)})"

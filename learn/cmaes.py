@@ -32,8 +32,8 @@ from learn import runs
 from learn.agent import CONTROL_DIM, Agent
 from learn.design_file import write_design
 from learn.design_spaces import get_design_space
-from learn.machine_seal import is_sealed, seal
 from learn.envs import AdaptationEnv
+from learn.machine_seal import is_sealed, seal
 from learn.metrics import design_columns, plot_curve
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar

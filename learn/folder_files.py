@@ -50,6 +50,7 @@ def check_urdf_meshes(urdf_path: Path, error: type[Exception]) -> list[Path]:
     for mesh in root.iter("mesh"):
         name = mesh.get("filename", "")
         if "://" in name:
-            raise error(f"{urdf_path}: mesh {name!r} is a URL; a shared URDF names its meshes by paths inside its folder")
+            raise error(f"{urdf_path}: mesh {name!r} is a URL; a shared URDF names its meshes by paths inside "
+                        "its folder")
         meshes.append(path_inside(urdf_path.parent, name, error, "mesh"))
     return meshes

@@ -37,7 +37,8 @@ def load_torch(path: Path, keys: tuple[str, ...], error: type[Exception]) -> dic
         if "Weights only load failed" in str(exc) or "Unsupported global" in str(exc):
             raise error(f"{path} holds more than tensors and plain data (it could run code), so it is not "
                         "opened: it is not a policy or checkpoint written by this project") from None
-        raise error(f"{path} cannot be loaded: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise error(f"{path} cannot be loaded: {reason}") from None
     if not isinstance(payload, dict) or not set(keys) <= set(payload):
         raise error(f"{path} is not a file of this project (it lacks {list(keys)})")
     return payload

@@ -97,7 +97,8 @@ def _finite(ctx, param, value):
 @click.option("--preset", type=click.Choice(["default", "paper"]),
               help="PPO hyper-parameters  [default: default]")
 @click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
-@click.option("--friction", callback=_finite, type=click.FloatRange(0.0, 5.0), help="adaptation friction  [default: 1.0]")
+@click.option("--friction", callback=_finite, type=click.FloatRange(0.0, 5.0),
+              help="adaptation friction  [default: 1.0]")
 @click.option("--gripper-deadband", type=click.FloatRange(0.0, 1.0, max_open=True),
               help="gripper hysteresis: close above +B, open below -B, keep the state between  [default: 0]")
 @click.option("--demo-episodes", type=click.IntRange(min=0),
@@ -133,14 +134,14 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
         else:
             if out is None:
                 raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
+            demo_given = {field: value for field, value in (("noise", demo_noise), ("control_std", demo_control_std),
+                                                            ("design_std", demo_design_std)) if value is not None}
             cfg = make_config(task or "box", hand or "panda", design or "primitive", method=method or "ours",
                               seed=0 if seed is None else seed, steps=steps or 200_000,
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
                               gripper_deadband=gripper_deadband or 0.0,
-                              demo=dataclasses.replace(DemoStartConfig(episodes=demo_episodes or 0), **{
-                                  field: value for field, value in (("noise", demo_noise), ("control_std", demo_control_std),
-                                                                    ("design_std", demo_design_std)) if value is not None}),
+                              demo=dataclasses.replace(DemoStartConfig(episodes=demo_episodes or 0), **demo_given),
                               cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
                               cost=dataclasses.replace(PAPER if no_print_budget or preset == "paper" else PRACTICAL,
                                                        **{COST_OPTIONS[k]: v for k, v in given.items()

@@ -204,7 +204,8 @@ def test_the_gripper_deadband_keeps_the_gripper_between_its_thresholds(hand):
     """With hysteresis a gripper action inside +-band leaves the gripper as it is; without it (the
     paper's command) the sign decides at every step."""
     def closed_after(gripper_actions, band):
-        env = AdaptationEnv(EnvConfig(cost=PAPER, task="bucket", hand=hand, design_space="primitive", gripper_deadband=band))
+        env = AdaptationEnv(EnvConfig(cost=PAPER, task="bucket", hand=hand, design_space="primitive",
+                                      gripper_deadband=band))
         env.reset(seed=0)
         env.step({"design": np.zeros(3)})
         states = []

@@ -13,14 +13,14 @@ from _ppo_support import tiny_config
 
 from learn import print_cost
 from learn.adapted_urdf import PrintedMass
-from learn.geometry import build_mesh
-from learn.objects import load_object
-from learn.part_strength import estimate_safety_factor
 from learn.agent import NetSpec
 from learn.design_file import load_design
 from learn.design_params import DesignError
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv, EnvConfig
+from learn.geometry import build_mesh
+from learn.objects import load_object
+from learn.part_strength import estimate_safety_factor
 from learn.ppo import train
 from learn.print_cost import PrintCostConfig
 from learn.rollouts import EpisodeJob, episode_return, run_episode

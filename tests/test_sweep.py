@@ -15,9 +15,11 @@ from _ppo_support import TINY_SWEEP_SPEC, deterministic_metrics
 
 from learn import runs
 from learn.metrics import read_metrics
+from learn.print_cost import PRACTICAL
 from learn.sweep import SweepError, grid_progress, load_spec
 
 SPEC = TINY_SWEEP_SPEC
+PAPER_SPEC = 'objective = "paper"\n'  # the specs below test the paper's free design step
 
 
 def sweep(*args, cwd):
@@ -75,7 +77,8 @@ def test_grid_order_per_task_designs_and_waves(tmp_path):
     from learn.sweep import load_spec
 
     (tmp_path / "grid.toml").write_text(
-        'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\nseeds = [0, 1]\n'
+        PAPER_SPEC + 'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\n'
+        'seeds = [0, 1]\n'
         'designs = { box = ["handle", "none"], drawer = ["primitive"] }\n')
     spec = load_spec(tmp_path / "grid.toml")
     names = [c.name.rsplit("-f", 1)[0] for c in spec.cells()]
@@ -85,7 +88,8 @@ def test_grid_order_per_task_designs_and_waves(tmp_path):
     assert names == seed0 + [n.replace("-s0", "-s1") for n in seed0]
     waves = [[c.name.rsplit("-f", 1)[0] for c in w] for w in spec.waves()]
     assert waves[0] == seed0[:5] and waves[1] == seed0[5:] and len(waves) == 4
-    (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["box"]\ndesigns = { drawer = ["primitive"] }\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["box"]\n'
+                                       'designs = { drawer = ["primitive"] }\n')
     with pytest.raises(SweepError, match="designs table"):
         load_spec(tmp_path / "bad.toml")
 
@@ -112,27 +116,31 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
 def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
     from learn.sweep import load_spec
 
-    (tmp_path / "cost.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
+    (tmp_path / "cost.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
     spec = load_spec(tmp_path / "cost.toml")
     assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
     assert spec.cost_config.max_print_min == 90
-    (tmp_path / "soft.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
+    (tmp_path / "soft.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
                                         'refusal_at_budget = 0\n')
     assert [c.name for c in load_spec(tmp_path / "soft.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0"]
-    (tmp_path / "anneal.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
+    (tmp_path / "anneal.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
                                           'refusal_at_budget = 0\nbudget_anneal_steps = 80000\n')
     assert [c.name for c in load_spec(tmp_path / "anneal.toml").cells()] == [
         "box-panda-primitive-ours-s0-f1-w0-b90-r0-a80000"]
-    (tmp_path / "bad.toml").write_text('name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
+    (tmp_path / "default.toml").write_text('name = "c"\ntasks = ["box"]\n')  # no objective: practical
+    practical = load_spec(tmp_path / "default.toml")
+    assert [c.name for c in practical.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0-m20-sf3"]
+    assert practical.cost_config == PRACTICAL
     with pytest.raises(SweepError, match="cost"):
         load_spec(tmp_path / "bad.toml")
 
 
 def test_bad_spec_is_a_clear_error(tmp_path):
-    (tmp_path / "bad.toml").write_text('name = "x"\ntasks = ["boxx"]\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "x"\ntasks = ["boxx"]\n')
     done = sweep("bad.toml", cwd=tmp_path)
     assert done.returncode != 0 and "unknown task" in done.stderr and "Traceback" not in done.stderr
-    (tmp_path / "typo.toml").write_text('name = "x"\ntasks = ["box"]\nseed = [0]\n')
+    (tmp_path / "typo.toml").write_text(PAPER_SPEC + 'name = "x"\ntasks = ["box"]\nseed = [0]\n')
     done = sweep("typo.toml", cwd=tmp_path)
     assert done.returncode != 0 and "seed" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "results").exists()
@@ -238,11 +246,12 @@ def test_stopping_a_sweep_stops_its_runs(tmp_path):
 def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
     from learn.sweep import load_spec
 
-    (tmp_path / "g.toml").write_text('name = "g"\ntasks = ["bucket"]\nhands = ["barrett"]\ngripper_deadband = 0.5\n'
+    (tmp_path / "g.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
+                                     'gripper_deadband = 0.5\n'
                                      '[cost]\nmax_print_min = 90\n')
     (cell,) = load_spec(tmp_path / "g.toml").cells()
     assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-w0-b90" and cell.variant == "g0.5-w0-b90"
-    (tmp_path / "bad.toml").write_text('name = "g"\ntasks = ["bucket"]\ngripper_deadband = 1.5\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["bucket"]\ngripper_deadband = 1.5\n')
     with pytest.raises(SweepError, match="gripper_deadband"):
         load_spec(tmp_path / "bad.toml")
 
@@ -250,14 +259,14 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
 def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
     from learn.sweep import load_spec
 
-    (tmp_path / "d.toml").write_text('name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
+    (tmp_path / "d.toml").write_text(PAPER_SPEC + 'name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
                                      'demo = { episodes = 48, noise = 0.2, hold_design_steps = 40000 }\n'
                                      'gripper_deadband = 0.5\n'
                                      '[cost]\nmax_print_min = 90\n')
     (cell,) = load_spec(tmp_path / "d.toml").cells()
     assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2h40000-w0-b90"
     assert cell.variant == "g0.5-d48n0.2h40000-w0-b90"
-    (tmp_path / "bad.toml").write_text('name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')
     with pytest.raises(SweepError, match="demo table"):
         load_spec(tmp_path / "bad.toml")
 
@@ -266,7 +275,7 @@ def test_a_ppo_spec_names_its_runs_apart(tmp_path):
     """Two specs that differ only in their [ppo] table can share one results folder."""
     from learn.sweep import load_spec
 
-    base = 'name = "p"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
+    base = PAPER_SPEC + 'name = "p"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
     (tmp_path / "lr.toml").write_text(base + "[ppo]\npolicy_lr = 1e-4\n")
     (tmp_path / "same.toml").write_text(base + "[ppo]\npolicy_lr = 3e-4\n")  # the default preset's own rate
     (cell,) = load_spec(tmp_path / "lr.toml").cells()
@@ -286,7 +295,7 @@ def test_a_ppo_spec_names_its_runs_apart(tmp_path):
 def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, message):
     from learn.sweep import load_spec
 
-    (tmp_path / "bad.toml").write_text(f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
+    (tmp_path / "bad.toml").write_text(PAPER_SPEC + f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
     with pytest.raises(SweepError, match=message):
         load_spec(tmp_path / "bad.toml")
 

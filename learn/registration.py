@@ -1,14 +1,18 @@
 """Gymnasium ids of the paper's six environments: `RobotAdaptations/<Task>-<Hand>-v0`.
 
     import gymnasium as gym
-    import learn.registration  # registers the ids (or: gym.make("learn.registration:RobotAdaptations/..."))
+    import learn  # registers the ids (or: gym.make("learn:RobotAdaptations/..."))
 
     env = gym.make("RobotAdaptations/Box-Panda-v0", design_space="handle", friction=0.3)
 
 Tasks Bucket, Drawer, Box; hands Panda, Barrett. The id fixes the task and the hand; every other
 `EnvConfig` field (design_space, friction, init_noise_m, control_steps, episode_s, physics) and
 `render_mode` are keyword arguments of `gym.make`. The environment ends its own episodes (one design
-step and 40 control steps), so the ids set no step limit.
+step and 40 control steps), so the ids set no step limit. `learn.wrappers` turns the Dict action
+into one Box for libraries that take no Dict (Stable-Baselines3).
+
+`import learn` imports this module, so it imports gymnasium only: the simulator (pybullet, trimesh)
+is imported by the first `gym.make`.
 """
 
 from __future__ import annotations
@@ -17,20 +21,23 @@ import dataclasses
 
 import gymnasium as gym
 
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.hands import HANDS
-from learn.objects import TASKS
-from learn.train_config import ConfigError, validate_env_config
-
 NAMESPACE = "RobotAdaptations"
 VERSION = 0
+# learn.objects.TASKS and learn.hands.HANDS (tests/test_registration.py holds them equal): spelled out
+# here because importing those modules imports scipy and pybullet, which `import learn` should not.
+TASK_NAMES = ("bucket", "drawer", "box")
+HAND_NAMES = ("panda", "barrett")
 ENV_IDS: dict[str, tuple[str, str]] = {
-    f"{NAMESPACE}/{task.capitalize()}-{hand.capitalize()}-v{VERSION}": (task, hand) for task in TASKS for hand in HANDS
+    f"{NAMESPACE}/{task.capitalize()}-{hand.capitalize()}-v{VERSION}": (task, hand)
+    for task in TASK_NAMES for hand in HAND_NAMES
 }
 
 
-def make_env(task: str, hand: str, render_mode: str | None = None, **config) -> AdaptationEnv:
+def make_env(task: str, hand: str, render_mode: str | None = None, **config):
     """The entry point of the ids: an `AdaptationEnv` of `EnvConfig(task, hand, **config)`."""
+    from learn.envs import AdaptationEnv, EnvConfig
+    from learn.train_config import ConfigError, validate_env_config
+
     fields = {f.name for f in dataclasses.fields(EnvConfig)} - {"task", "hand"}
     unknown = sorted(set(config) - fields)
     if unknown:

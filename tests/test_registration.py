@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from learn.envs import EnvConfig
-from learn.registration import ENV_IDS
+from learn.hands import HANDS
+from learn.objects import TASKS
+from learn.registration import ENV_IDS, HAND_NAMES, TASK_NAMES
 from learn.train_config import ConfigError
 
 IDS = ["RobotAdaptations/Bucket-Panda-v0", "RobotAdaptations/Bucket-Barrett-v0", "RobotAdaptations/Drawer-Panda-v0",
@@ -19,6 +21,7 @@ IDS = ["RobotAdaptations/Bucket-Panda-v0", "RobotAdaptations/Bucket-Barrett-v0",
 
 def test_the_six_ids_are_registered():
     assert sorted(ENV_IDS) == sorted(IDS)
+    assert (TASK_NAMES, HAND_NAMES) == (TASKS, HANDS)  # spelled out there to keep `import learn` light
     assert all(env_id in gym.registry for env_id in IDS)
 
 

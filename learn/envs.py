@@ -545,11 +545,13 @@ class AdaptationEnv(gym.Env):
                                     object_position_m=self._object_xyz, object_orientation_xyzw=(0.0, 0.0, 0.0, 1.0))
 
     # ------------------------------------------------------------------ rendering
-    def render(self, width: int = 480, height: int = 360) -> np.ndarray | None:
-        if self.object_body is None:
-            return None
+    def render(self, width: int = 480, height: int = 360) -> np.ndarray:
+        """(height, width, 3) uint8 RGB of the scene. Before an episode's design step that is the scene as
+        it stands (the robot, and the last episode's object if there was one): Gymnasium's checker and
+        video recorders render right after `reset`, and want a frame, not None."""
         p = self.sim.p
-        target = self._object_xyz + np.array([-0.1, 0.0, 0.2])
+        object_xyz = getattr(self, "_object_xyz", np.asarray(self.layout.object_xyz_m, dtype=float))  # before reset
+        target = object_xyz + np.array([-0.1, 0.0, 0.2])
         view = p.computeViewMatrixFromYawPitchRoll(target.tolist(), 1.0, -150.0, -25.0, 0.0, 2)
         proj = p.computeProjectionMatrixFOV(50.0, width / height, 0.05, 5.0)
         _, _, rgba, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER)

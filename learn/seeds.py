@@ -13,6 +13,7 @@ import numpy as np
 # Training (learn.ppo, learn.agent).
 STREAM_ENV, STREAM_NOISE, STREAM_DESIGN, STREAM_MINIBATCH, STREAM_RANDOM_DESIGN, STREAM_INIT = range(6)
 STREAM_DEMO, STREAM_DEMO_NOISE = 6, 7  # learn.demo_start: the demonstrations' resets and their action noise
+STREAM_FIXED_DESIGN = 8  # learn.wrappers: FixedDesignEnv's uniform designs
 STREAM_EVAL = 1000  # learn eval: episodes disjoint from training's
 STREAM_VERIFY = 1001  # fab verify: disjoint from training's and from learn eval's
 

@@ -23,6 +23,7 @@ import json
 import pickle
 import time
 from collections.abc import Callable
+from contextlib import closing
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +36,7 @@ from learn.design_spaces import get_design_space
 from learn.machine_seal import is_sealed, seal
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve
+from learn.metrics_board import metrics_board
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, episode_return
@@ -116,8 +118,9 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
         es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
     total = runs.end_steps(cfg)
     bar = progress_bar(total, state.env_steps, enabled=progress)
+    board = metrics_board(run_dir, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
-    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board):
         while state.env_steps < total:
             t_gen = time.time()
             candidates = es.ask()
@@ -139,7 +142,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
             state.env_steps += gen_steps
             row = _metrics_row(cfg, es, state, returns, successes, gen_steps / (time.time() - t_gen),
                                time.time() - t_start)
-            state.log(run_dir, row, gen_steps, bar)
+            state.log(run_dir, row, gen_steps, bar, board)
             if state.take_checkpoint(cfg.ppo.checkpoint_every, total):
                 _checkpoint(run_dir, es, state, agent, cfg)
                 if on_checkpoint is not None:

@@ -34,6 +34,7 @@ import json
 import sys
 import time
 from collections.abc import Callable
+from contextlib import closing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -50,6 +51,7 @@ from learn.design_params import Params
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.metrics_board import metrics_board
 from learn.objects import load_object
 from learn.print_cost import annealed_budget_min, estimate, start_within_budget
 from learn.progress import progress_bar
@@ -213,10 +215,12 @@ class TrainState:
     last_checkpoint_steps: int = 0
     metrics: list[dict] = field(default_factory=list)
 
-    def log(self, run_dir: Path, row: dict, steps: int, bar) -> None:
-        """Append an iteration's metrics row, rewrite metrics.csv and move the progress bar on."""
+    def log(self, run_dir: Path, row: dict, steps: int, bar, board) -> None:
+        """Append an iteration's metrics row, rewrite metrics.csv, add the row to the TensorBoard
+        `board` (`learn.metrics_board`) and move the progress bar on."""
         self.metrics.append(row)
         write_metrics(run_dir, self.metrics)
+        board.add(row)
         bar.update(steps, row)
 
     def take_checkpoint(self, every_steps: int, total_steps: int) -> bool:
@@ -310,8 +314,9 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     if resume:
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
     bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    board = metrics_board(run_dir, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
-    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board):
         while state.env_steps < cfg.total_steps:
             t_iter = time.time()
             budget_min = annealed_budget_min(cfg.env.cost, start_min, state.env_steps) if annealing else None
@@ -328,7 +333,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             state.episodes += len(records)
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
                               time.time() - t_start, budget_min)
-            state.log(run_dir, row, steps, bar)
+            state.log(run_dir, row, steps, bar, board)
             if state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps):
                 runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)

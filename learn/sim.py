@@ -6,15 +6,18 @@ PyBullet through `sim.p`, which carries the client id. Units: SI (metres, second
 
 from __future__ import annotations
 
-import contextlib
 import functools
-import os
-import sys
 import time
 from dataclasses import dataclass
 
-import pybullet
-import pybullet_data
+import pybullet_data  # data files only: no C library
+
+from learn.c_output import quiet_stdout, silenced
+
+# pybullet prints its build time to stderr when imported: every command would start with it. This is
+# the project's one import of pybullet (the others use `sim.p`), so the one place to silence it.
+with silenced(2):
+    import pybullet
 
 
 @dataclass(frozen=True)
@@ -24,21 +27,6 @@ class PhysicsConfig:
     dt_s: float = 1.0 / 240.0
     solver_iterations: int = 50
     gravity_m_s2: float = -9.81
-
-
-@contextlib.contextmanager
-def quiet_stdout():
-    """Silence the C library's prints (it writes to file descriptor 1, below Python's sys.stdout)."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(devnull)
-        os.close(saved)
 
 
 class Client:

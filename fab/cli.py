@@ -1,28 +1,29 @@
 """The `fab` command line: export, check, slice. The only place that prints or chooses exit codes.
 
-Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem),
-2 a usage error (click).
+Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem,
+as `Error: ...` on stderr, the form click and `learn` use), 2 a usage error (click).
 """
 
 from __future__ import annotations
 
 import logging
-import sys
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
 from learn.design_params import DesignError
 from learn.objects import ObjectError
+from learn.package_version import package_version
 
 from . import orient, printability
 from .errors import FabError, MeshFileError, PrintabilityError
 from .options import PRINTERS, FabOptions, get_printer
 
 
-def _fail(message: str) -> None:
-    click.echo(f"error: {message}", err=True)
-    sys.exit(1)
+def _fail(message: str) -> NoReturn:
+    """Stop with `Error: message` on stderr and exit code 1: click's form, as `learn` prints its errors."""
+    raise click.ClickException(message) from None
 
 
 def _value(v) -> str:
@@ -55,6 +56,7 @@ def _options(printer: str, clearance_mm: float, nozzle_mm: float) -> FabOptions:
 
 
 @click.group()
+@click.version_option(package_version(), prog_name="fab", message="%(prog)s %(version)s")
 @click.option("-v", "--verbose", is_flag=True, help="Log progress.")
 def main(verbose: bool) -> None:
     """Fabrication: export learned adaptations as printable parts, check STLs, slice them."""
@@ -86,6 +88,8 @@ def main(verbose: bool) -> None:
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio that passes.")
+@click.option("--force", is_flag=True,
+              help="Verify even when the run's eval.json says its policy solves no episode (success 0.00).")
 def export(
     run_dir: Path,
     out_root: Path,
@@ -96,10 +100,15 @@ def export(
     no_verify: bool,
     episodes: int,
     threshold: float,
+    force: bool,
 ) -> None:
     """Build, check and write the printable part of a run's design, then verify it in simulation."""
     from .export import export_run
 
+    if not no_verify and not force and _evaluated_success(run_dir) == 0.0:
+        _fail(f"{run_dir / 'eval.json'} says success 0.00: the policy solves no evaluation episode, so verifying "
+              "its part (minutes) can only find parity undefined. Export without verifying (--no-verify), train "
+              "longer, or verify anyway (--force)\nnothing was written")
     verified = {}
 
     def verify(folder: Path, report: dict) -> None:
@@ -174,6 +183,21 @@ def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, 
     except (FabError, DesignError, ObjectError) as exc:
         _fail(f"{exc}\nnothing was written")
     _print_parity(result)
+
+
+def _evaluated_success(run_dir: Path) -> float | None:
+    """The success rate `learn eval` wrote into the run's eval.json, or None (no evaluation, or none
+    readable: the export's own checks then speak for the run)."""
+    from learn.json_files import read_json
+
+    path = Path(run_dir) / "eval.json"
+    if not path.is_file():
+        return None
+    try:
+        success = read_json(path, ValueError).get("success_rate")
+    except (ValueError, AttributeError):
+        return None
+    return float(success) if isinstance(success, (int, float)) and not isinstance(success, bool) else None
 
 
 def _print_parity(result) -> None:

@@ -18,6 +18,7 @@ from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS, HandError
 from learn.objects import TASKS, ObjectError
+from learn.package_version import package_version
 
 
 def _save_png(image: np.ndarray, out: Path) -> None:
@@ -44,6 +45,7 @@ def _parse_vector(text: str) -> list[float]:
 
 
 @click.group()
+@click.version_option(package_version(), prog_name="learn", message="%(prog)s %(version)s")
 def main() -> None:
     """Learn adaptations and their use in simulation."""
 

@@ -119,7 +119,7 @@ def test_export_of_a_design_that_is_not_text_fails_cleanly(tmp_path):
     run.mkdir(parents=True)
     (run / "design.json").write_bytes(b"\xff\xfe\x00\x81 not a design")
     done = fab("export", "--run", "runs/r", "--out", "printouts", "--no-verify", cwd=tmp_path)
-    assert done.returncode == 1 and "error: runs/r/design.json is not UTF-8 text" in done.stderr, done.stderr
+    assert done.returncode == 1 and "Error: runs/r/design.json is not UTF-8 text" in done.stderr, done.stderr
     assert "Traceback" not in done.stderr and "nothing was written" in done.stderr
     assert not (tmp_path / "printouts").exists()
 
@@ -150,3 +150,25 @@ def test_a_short_chain_training_run_exports(tmp_path):
     assert report["design_space"] == "chain" and report["passed"]
     assert report["simulation"]["collision"] == "exact convex pieces"
     assert report["simulation"]["collision_parts"] == 4 + 1  # the four links and the flange
+
+
+def test_version_is_the_installed_one_and_no_banner(tmp_path):
+    from importlib import metadata
+
+    done = fab("--version", cwd=tmp_path)
+    assert done.returncode == 0 and done.stdout.strip() == f"fab {metadata.version('robot-adaptations')}"
+    assert "pybullet build time" not in done.stdout + done.stderr
+
+
+def test_export_stops_before_verifying_a_run_evaluated_at_success_zero(tmp_path):
+    """Verification of a policy that solves nothing can only say "parity undefined", minutes later."""
+    from results_helpers import RISING, write_run
+
+    run = write_run(tmp_path / "results", "drawer", "panda", "primitive", "ours", 0, 0.0, RISING)
+    done = fab("export", "--run", run, "--out", "printouts", cwd=tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert "Error: " in done.stderr and "eval.json says success 0.00" in done.stderr and "--force" in done.stderr
+    assert not (tmp_path / "printouts").exists()
+    forced = fab("export", "--run", run, "--out", "printouts", "--force", cwd=tmp_path)
+    assert "success 0.00" not in forced.stderr and "learn train --like" in forced.stderr  # on to verifying
+    assert fab("export", "--run", run, "--out", "printouts", "--no-verify", cwd=tmp_path).returncode == 0

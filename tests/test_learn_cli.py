@@ -99,3 +99,14 @@ def test_demo_scripts_a_run_under_the_friction_it_trained_with(tmp_path):
     (run_dir / "config.json").write_text("not json")
     broken = run("demo", "--run", str(run_dir), cwd=tmp_path)
     assert broken.returncode == 1 and "Traceback" not in broken.stderr
+
+
+def test_version_is_the_installed_one_and_no_command_prints_pybullets_banner(tmp_path):
+    from importlib import metadata
+
+    done = run("--version", cwd=tmp_path)
+    assert done.returncode == 0 and done.stdout.strip() == f"learn {metadata.version('robot-adaptations')}"
+    for args in (["--help"], ["train", "--help"], ["render", "--design", "none", "--out", str(tmp_path / "a.png")]):
+        done = run(*args, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        assert "pybullet build time" not in done.stdout + done.stderr, args

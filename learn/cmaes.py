@@ -35,6 +35,7 @@ from learn.design_file import write_design
 from learn.design_spaces import get_design_space
 from learn.machine_seal import is_sealed, seal
 from learn.envs import AdaptationEnv
+from learn.interrupt import TrainingStopped
 from learn.metrics import design_columns, plot_curve
 from learn.metrics_board import metrics_board
 from learn.ppo import TrainState  # its counters: a generation is an iteration
@@ -99,9 +100,10 @@ def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
 
 
 def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-                processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
-    """Run (or continue) the search in `run_dir`; returns the final metrics row. `on_checkpoint` as
-    for learn.ppo.train."""
+                processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None,
+                stop: Callable[[], bool] | None = None) -> dict:
+    """Run (or continue) the search in `run_dir`; returns the final metrics row. `on_checkpoint` and
+    `stop` as for learn.ppo.train."""
     cfg.validate()
     run_dir = Path(run_dir)
     runs.prepare_run_dir(run_dir, cfg, resume)
@@ -117,10 +119,13 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     else:
         es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
     total = runs.end_steps(cfg)
-    bar = progress_bar(total, state.env_steps, enabled=progress)
+    episodes = es.popsize * cfg.cmaes.episodes_per_candidate
+    bar = progress_bar(total, state.env_steps, progress, episodes * steps,
+                       f"generations of {es.popsize} candidates x {cfg.cmaes.episodes_per_candidate} episodes")
     board = metrics_board(run_dir, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
-    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board):
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board), \
+            closing(bar):
         while state.env_steps < total:
             t_gen = time.time()
             candidates = es.ask()
@@ -143,12 +148,15 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
             row = _metrics_row(cfg, es, state, returns, successes, gen_steps / (time.time() - t_gen),
                                time.time() - t_start)
             state.log(run_dir, row, gen_steps, bar, board)
-            if state.take_checkpoint(cfg.ppo.checkpoint_every, total):
-                _checkpoint(run_dir, es, state, agent, cfg)
+            due = state.take_checkpoint(cfg.ppo.checkpoint_every, total)
+            stopping = stop is not None and state.env_steps < total and stop()
+            if due or stopping:
+                path = _checkpoint(run_dir, es, state, agent, cfg)
                 if on_checkpoint is not None:
                     on_checkpoint(run_dir)
+                if stopping:
+                    raise TrainingStopped(run_dir, state.env_steps, path)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
-    bar.close()
     # Written again at the end, so `--resume` of a finished run rewrites its result from its last checkpoint.
     _write_design(run_dir, cfg, es)
     _set_agent(agent, *split(search_estimate(es), dim, steps))
@@ -168,13 +176,14 @@ def _resume(path: Path):
     return es, TrainState(**payload["state"])
 
 
-def _checkpoint(run_dir: Path, es, state: TrainState, agent: Agent, cfg: TrainConfig) -> None:
+def _checkpoint(run_dir: Path, es, state: TrainState, agent: Agent, cfg: TrainConfig) -> Path:
     es_bytes = pickle.dumps(es)
     payload = {"es": es_bytes, "es_seal": seal(es_bytes), "numpy_rng": numpy_rng_state(),
                "state": dataclasses.asdict(state)}
-    save_torch(runs.checkpoint_path(run_dir, state.env_steps), payload)
+    path = save_torch(runs.checkpoint_path(run_dir, state.env_steps), payload)
     _write_design(run_dir, cfg, es)
     plot_curve(run_dir, state.metrics)
+    return path
 
 
 def _write_design(run_dir: Path, cfg: TrainConfig, es) -> None:

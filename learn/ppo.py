@@ -50,6 +50,7 @@ from learn.design_file import write_design
 from learn.design_params import Params
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
+from learn.interrupt import TrainingStopped
 from learn.metrics import design_columns, plot_curve, write_metrics
 from learn.metrics_board import metrics_board
 from learn.objects import load_object
@@ -277,12 +278,16 @@ def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState
 
 
 def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-          processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
+          processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None,
+          stop: Callable[[], bool] | None = None) -> dict:
     """Train (or continue training) the run in `run_dir`; returns its final metrics row.
 
     Without `resume` the folder must be new or empty; with it, the folder's config and its latest
     checkpoint are used and `cfg` must equal the saved config. Raises runs.RunError otherwise.
     `on_checkpoint(run_dir)` is called after each checkpoint; an exception it raises stops the run there.
+    `stop()` is asked after each iteration; when true, a checkpoint is written and TrainingStopped
+    raised (`learn.interrupt`). That checkpoint leaves the schedule of the others as it was, so a run
+    stopped and resumed is the run that was never stopped.
     """
     cfg.validate()
     torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
@@ -313,10 +318,12 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     optimizer = agent.make_optimizer(cfg.ppo)
     if resume:
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
-    bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    bar = progress_bar(cfg.total_steps, state.env_steps, progress, cfg.ppo.episodes_per_iter * horizon,
+                       f"{cfg.ppo.episodes_per_iter} episodes")
     board = metrics_board(run_dir, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
-    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board):
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board), \
+            closing(bar):
         while state.env_steps < cfg.total_steps:
             t_iter = time.time()
             budget_min = annealed_budget_min(cfg.env.cost, start_min, state.env_steps) if annealing else None
@@ -334,15 +341,18 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
                               time.time() - t_start, budget_min)
             state.log(run_dir, row, steps, bar, board)
-            if state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps):
-                runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
+            due = state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps)
+            stopping = stop is not None and state.env_steps < cfg.total_steps and stop()
+            if due or stopping:
+                path = runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)
                 write_design(run_dir, cfg.env.task, cfg.env.hand, params, action)
                 plot_curve(run_dir, state.metrics)
                 if on_checkpoint is not None:
                     on_checkpoint(run_dir)
+                if stopping:
+                    raise TrainingStopped(run_dir, state.env_steps, path)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
-    bar.close()
     runs.save_policy(run_dir, agent, cfg)
     return state.metrics[-1] if state.metrics else {}
 

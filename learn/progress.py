@@ -1,6 +1,23 @@
-"""The training progress bar (tqdm): environment steps, success rate, return and steps per second."""
+"""The training progress bar (tqdm): environment steps, success rate, return and steps per second.
+
+Training runs whole iterations (PPO: `episodes_per_iter` episodes; CMA-ES: one generation) and stops at
+the first iteration end at or past its step budget, so a budget that is no whole number of iterations
+runs further than asked. The bar says so before it starts and counts to where training will stop
+when every episode runs to its step limit (`planned_steps`); episodes that end early (a success, a
+refused design) make iterations shorter and move that point, and the bar's total follows at the end.
+"""
 
 from __future__ import annotations
+
+import sys
+
+
+def planned_steps(target: int, start: int, iteration_steps: int) -> int:
+    """The step count a run from `start` stops at if every iteration has `iteration_steps` steps: the
+    first iteration end at or past `target`."""
+    if start >= target:
+        return start
+    return start + -(-(target - start) // iteration_steps) * iteration_steps
 
 
 class _NoBar:
@@ -12,9 +29,10 @@ class _NoBar:
 
 
 class _Bar(_NoBar):
-    def __init__(self, total: int, initial: int):
+    def __init__(self, total: int, initial: int, target: int):
         from tqdm import tqdm
 
+        self.target = target
         self.bar = tqdm(total=total, initial=initial, unit="step", dynamic_ncols=True)
 
     def update(self, steps: int, row: dict) -> None:
@@ -23,9 +41,23 @@ class _Bar(_NoBar):
         self.bar.update(steps)
 
     def close(self) -> None:
+        if self.bar.n >= self.target and self.bar.n != self.bar.total:  # finished, short of or past the plan
+            self.bar.total = self.bar.n
+            self.bar.refresh()
         self.bar.close()
 
 
-def progress_bar(total: int, initial: int, enabled: bool):
-    """A tqdm bar of environment steps with success rate and steps per second (or nothing)."""
-    return _Bar(total, initial) if enabled else _NoBar()
+def progress_bar(target: int, initial: int, enabled: bool, iteration_steps: int | None = None,
+                 iteration: str = ""):
+    """A tqdm bar of environment steps with success rate and steps per second (or nothing).
+
+    `iteration_steps`: the most steps one iteration takes (`iteration` says what it is, e.g. "16
+    episodes"); the bar then counts to `planned_steps` and says so when that is not `target`."""
+    if not enabled:
+        return _NoBar()
+    total = target if iteration_steps is None else planned_steps(target, initial, iteration_steps)
+    if total != target:
+        print(f"note: training runs whole iterations ({iteration}, up to {iteration_steps} steps each) and "
+              f"stops at the first to end at or past {target} steps: at {total} steps (episodes that end "
+              "early move it)", file=sys.stderr)
+    return _Bar(total, initial, target)

@@ -11,7 +11,10 @@ training calls it at each checkpoint so that a resumed run replays the same hist
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
+import signal
+import threading
 import traceback
 from dataclasses import dataclass
 from typing import NamedTuple, Protocol
@@ -144,13 +147,31 @@ def _worker_main(conn, factory: EnvFactory, spec: NetSpec) -> None:
             elif command == "close":
                 conn.send(("ok", None))
                 return
-    except (EOFError, BrokenPipeError, KeyboardInterrupt):  # the parent is gone or stopping
+    except (EOFError, BrokenPipeError):  # the parent is gone
         return
     except Exception:  # report any failure to the parent, which raises it
         conn.send(("error", traceback.format_exc()))
     finally:
         if env is not None:
             env.close()
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    """SIGINT ignored while a worker starts, so that the worker ignores it for good: an ignored signal
+    stays ignored across exec, and Python then installs no KeyboardInterrupt handler. A terminal's
+    Ctrl-C reaches every process of the group; the parent decides what it means (learn.interrupt), and a
+    worker that died of it would take the iteration the parent wants to finish and checkpoint. A worker
+    still ends when the parent closes the pool or is gone (EOF on its pipe). Outside the main thread
+    signal handlers cannot be set, and the workers start as before."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 class EpisodePool:
@@ -166,7 +187,8 @@ class EpisodePool:
             for _ in range(n):
                 parent, child = context.Pipe()
                 proc = context.Process(target=_worker_main, args=(child, factory, spec), daemon=True)
-                proc.start()
+                with _sigint_ignored():
+                    proc.start()
                 child.close()
                 self._conns.append(parent)
                 self._procs.append(proc)
@@ -222,7 +244,10 @@ class EpisodePool:
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, exc_type, *exc):
+        if exc_type is KeyboardInterrupt:  # "stop now": do not wait for the workers' episodes to end
+            for proc in self._procs:
+                proc.terminate()
         self.close()
 
     @staticmethod

@@ -15,7 +15,9 @@ these commands only, so `learn render` and `learn demo` start without it.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
+import shlex
 import signal
 import sys
 from pathlib import Path
@@ -40,7 +42,7 @@ def library_errors() -> tuple[type[Exception], ...]:
 
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
                "material_weight", "max_print_min", "refusal_at_budget", "budget_anneal_steps",
-               "gripper_deadband", "demo_episodes")
+               "gripper_deadband", "demo_episodes", "checkpoint_every")
 
 
 @click.command("train")
@@ -82,17 +84,22 @@ RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "n
 @click.option("--demo-episodes", type=click.IntRange(min=0),
               help="start the control actor as a clone of this many scripted demonstrations (executed with "
                    "noise, learn.demo_start); they count as training steps  [default: 0, a random actor]")
+@click.option("--checkpoint-every", type=click.IntRange(min=1),
+              help="environment steps between checkpoints; Ctrl-C also writes one, at the end of the iteration "
+                   "it lands in  [default: 20000]")
 def train_command(task, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
                   material_weight, max_print_min, refusal_at_budget, budget_anneal_steps, gripper_deadband,
-                  demo_episodes):
+                  demo_episodes, checkpoint_every):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
+    from learn.interrupt import StopRequest, TrainingStopped
     from learn.methods import train_run
     from learn.print_cost import PrintCostConfig
     from learn.train_config import CmaesConfig, DemoStartConfig, make_config
 
     errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v is not None}
+    run_dir = resume if resume is not None else out  # what a Ctrl-C before training names
     try:
         if resume is not None:
             if out is not None or given or like is not None:
@@ -118,9 +125,16 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
                                                    else refusal_at_budget,
                                                    budget_anneal_steps=budget_anneal_steps or 0))
             run_dir = out
-        final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
+            if checkpoint_every is not None:
+                cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
+        with StopRequest(lambda: click.echo("\nstopping at the end of this iteration to write a checkpoint "
+                                            "(Ctrl-C again: stop now, without it)", err=True)) as stop:
+            final = train_run(cfg, run_dir, resume=resume is not None, progress=True, stop=stop.requested)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
+    except (TrainingStopped, KeyboardInterrupt) as exc:
+        click.echo(_stopped_text(run_dir, exc if isinstance(exc, TrainingStopped) else None), err=True)
+        sys.exit(130)
     design = {k.removeprefix("design/"): v for k, v in final.items()
               if k.startswith("design/") and k not in ("design/action", "design/std", "design/refused")}
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
@@ -128,6 +142,20 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
                f"design {json.dumps(design) if design else 'none'}")
     if like is not None:
         click.echo(_curve_match_text(run_dir, like))
+
+
+def _stopped_text(run_dir: Path, stopped) -> str:
+    """What a stopped `learn train` says: where it stopped and the command that goes on from there."""
+    from learn.runs import list_checkpoints
+
+    if run_dir is None:
+        return "stopped"
+    again = f"learn train --resume {shlex.quote(str(run_dir))}"
+    if stopped is not None:
+        return f"stopped at {stopped.steps} steps with a checkpoint ({stopped.checkpoint}); continue with: {again}"
+    if run_dir.is_dir() and list_checkpoints(run_dir):
+        return f"stopped without a checkpoint of this iteration; continue from the last one with: {again}"
+    return "stopped before the first checkpoint: nothing to continue; the same command starts the run again"
 
 
 def _curve_match_text(run_dir: Path, reference: Path) -> str:

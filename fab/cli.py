@@ -173,16 +173,45 @@ def export(
               help="Least parity ratio (exported / ideal success) that passes.")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Worker processes (0: this process).")
-def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int) -> None:
-    """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop)."""
-    from .handoff import verify_export
-    from .verify import VerifyOptions
+@click.option("--overwrite", is_flag=True,
+              help="Replace FOLDER's verification even when it is from more episodes than --episodes.")
+@click.option("--out", "out_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
+              help="Write a copy of FOLDER with this verification into this new folder; FOLDER stays as it is.")
+def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int, overwrite: bool,
+           out_dir: Path | None) -> None:
+    """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop).
 
+    A verification from fewer episodes than the one FOLDER holds (a quick check of a committed printout)
+    is shown and not written: --overwrite replaces it, --out DIR writes it into a copy of FOLDER."""
+    from .handoff import committed_episodes, copy_export, remove_copy, verify_export
+    from .verify import VerifyOptions, read_report
+
+    if overwrite and out_dir is not None:
+        raise click.UsageError("--overwrite replaces FOLDER's verification, --out writes it elsewhere: pick one")
+    options = VerifyOptions(episodes=episodes, threshold=threshold, workers=workers)
+    target, keep, copied = folder, False, False
     try:
-        result = verify_export(folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold, workers=workers))
+        report = read_report(folder)
+        if out_dir is not None:
+            target, run_dir = copy_export(folder, out_dir, run_dir)
+            copied = True
+        else:
+            committed = committed_episodes(report)
+            keep = not overwrite and committed is not None and committed > episodes
+            if keep:
+                click.echo(f"note: {folder / 'report.json'} holds a verification from {committed} episodes per "
+                           f"condition; this one, from {episodes}, is shown and not written (--overwrite replaces "
+                           "it, --out DIR writes a copy of the folder with it)")
+        result = verify_export(target, run_dir, options, write=not keep)
     except (FabError, DesignError, ObjectError) as exc:
+        if copied:  # the copy without its verification would pass for one
+            remove_copy(out_dir)
         _fail(f"{exc}\nnothing was written")
+    if out_dir is not None:
+        click.echo(f"verified a copy of {folder} in {out_dir}/; {folder} is unchanged")
     _print_parity(result)
+    if keep:
+        click.echo(f"kept {folder / 'report.json'} and its pictures (from {committed} episodes per condition)")
 
 
 def _evaluated_success(run_dir: Path) -> float | None:

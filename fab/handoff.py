@@ -10,6 +10,7 @@ Writes into the export folder, each file atomically and only once everything is 
 
 from __future__ import annotations
 
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -70,11 +71,12 @@ def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) 
 
 
 def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOptions | None = None,
-                  report: dict | None = None, gif: bool = True) -> VerifyResult:
+                  report: dict | None = None, gif: bool = True, write: bool = True) -> VerifyResult:
     """Measure parity, plan the trajectory, write the pictures and the report sections.
 
     `report` (the export's, not yet on disk) is updated in place and not written when given: `fab
-    export` writes it after this returns."""
+    export` writes it after this returns. With `write=False` everything is measured and returned, and
+    nothing in `folder` changes (its committed verification is kept: `committed_episodes`)."""
     folder = Path(folder)
     options = VerifyOptions() if options is None else options
     on_disk = report is None
@@ -84,6 +86,8 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     section = csv_text = None
     if report["hand"] == "panda" and parity.exported > 0:
         section, csv_text = _trajectory(folder, run, parity)
+    if not write:
+        return VerifyResult(folder, parity, section, {**report, "strength": strength_section(folder, report, parity)})
     frames = _rollout_frames(folder, run, _source_seed(parity)) if gif else None
     # Everything is measured: write the files, the report last.
     ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
@@ -106,6 +110,43 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
         report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)
     return VerifyResult(folder, parity, section, report)
+
+
+def committed_episodes(report: dict) -> int | None:
+    """Episodes per condition of the parity verdict a report holds (None: it holds none)."""
+    parity = report.get("parity")
+    episodes = parity.get("episodes") if isinstance(parity, dict) else None
+    return episodes if isinstance(episodes, int) and not isinstance(episodes, bool) else None
+
+
+def copy_export(folder: Path, out: Path, run_dir: Path | None = None) -> tuple[Path, Path]:
+    """A copy of the export folder `folder` (its part, simulation files, report and carried run) at
+    `out`, a new or empty folder outside it, and the run to verify the copy with (`run_dir`, or the
+    export's run as `resolve_run` finds it from `folder`; in the copy if `folder` carries it): a
+    verification written there leaves `folder` as it was."""
+    folder, out = Path(folder), Path(out)
+    run = resolve_run(read_report(folder), run_dir, folder)
+    if is_inside(folder, out):
+        raise VerifyError(f"--out {out} lies inside {folder}: choose a folder outside it")
+    if out.exists() and not (out.is_dir() and not any(out.iterdir())):
+        raise VerifyError(f"{out} exists and is not an empty folder: choose a new one")
+    try:
+        shutil.copytree(folder, out, dirs_exist_ok=True)
+    except OSError as exc:
+        remove_copy(out)
+        raise VerifyError(f"cannot copy {folder} to {out}: {exc}") from None
+    if is_inside(folder, run):
+        run = out / Path(run).resolve().relative_to(folder.resolve())
+    return out, run
+
+
+def remove_copy(out: Path) -> None:
+    """Empty the folder `copy_export` filled (it was new or empty before)."""
+    for path in Path(out).iterdir() if Path(out).is_dir() else ():
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
 
 
 def strength_section(folder: Path, report: dict, parity: Parity) -> dict:

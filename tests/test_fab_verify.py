@@ -298,3 +298,26 @@ def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_p
     assert all(c.passed and c.value is not None for c in default), [c.to_json() for c in default]
     thin = checks(PrimitiveParams("cylinder", 0.016, 0.12), (150.0, 0.0, 150.0))
     assert not next(c for c in thin if c.name == "strength_layers_part").passed
+
+
+def test_a_quick_verify_keeps_a_committed_verification_from_more_episodes(tmp_path):
+    """`fab verify printouts/x --episodes 1` shows its table and leaves the committed 20-episode report and
+    pictures as they are; --out DIR verifies a copy there instead."""
+    folder = tmp_path / "drawer-panda"
+    shutil.copytree(REPO / "printouts" / "drawer-panda", folder)
+    committed = {name: (folder / name).read_bytes() for name in ("report.json", "parity.png", "rollout.gif",
+                                                                  "trajectory_panda.csv")}
+    assert json.loads(committed["report.json"])["parity"]["episodes"] > 1
+
+    done = fab("verify", folder, "--episodes", 1, "--workers", 0, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "1 episodes per condition" in done.stdout and "kept" in done.stdout and "--overwrite" in done.stdout
+    assert {name: (folder / name).read_bytes() for name in committed} == committed
+
+    done = fab("verify", folder, "--episodes", 1, "--workers", 0, "--out", tmp_path / "quick", cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert json.loads((tmp_path / "quick" / "report.json").read_text())["parity"]["episodes"] == 1
+    assert {name: (folder / name).read_bytes() for name in committed} == committed
+
+    done = fab("verify", folder, "--overwrite", "--out", tmp_path / "other", cwd=tmp_path)
+    assert done.returncode == 2 and "pick one" in done.stderr and not (tmp_path / "other").exists()

@@ -6,7 +6,9 @@ as `Error: ...` on stderr, the form click and `learn` use), 2 a usage error (cli
 
 from __future__ import annotations
 
+import json
 import logging
+import sys
 from pathlib import Path
 from typing import NoReturn
 
@@ -269,9 +271,13 @@ def _print_parity(result) -> None:
 @click.argument("stl", type=click.Path(path_type=Path))
 @click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
 @click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
-def check(stl: Path, printer: str, nozzle_mm: float) -> None:
+@click.option("--json", "as_json", is_flag=True,
+              help="Print the report as JSON (file, triangles, size_mm, orientation, checks, passed); errors stay "
+                   "'Error: ...' on stderr.")
+def check(stl: Path, printer: str, nozzle_mm: float, as_json: bool) -> None:
     """Check any STL (mm) for printability in its best orientation; writes nothing."""
     from .export import read_stl
+    from .stl_file import looks_like_metres
 
     try:
         options = _options(printer, 0.3, nozzle_mm)
@@ -280,12 +286,22 @@ def check(stl: Path, printer: str, nozzle_mm: float) -> None:
         mesh = read_stl(stl, MeshFileError)
         if len(mesh.faces) == 0:
             raise MeshFileError(f"{stl} has no triangles")
+        if looks_like_metres(mesh.extents):
+            raise MeshFileError(f"{stl} looks like metres ({_value(list(mesh.extents))} units across, printed as "
+                                "mm): export in millimetres, or scale by 1000")
         valid = all(c.passed for c in printability.check_validity(mesh))
         orientation = orient.choose_orientation(mesh, printability.MAX_OVERHANG_DEG) if valid else None
         printed = orient.apply_orientation(mesh, orientation) if valid else mesh
         report = printability.check_piece(stl.name, printed, options)
     except (FabError, DesignError) as exc:
         _fail(str(exc))
+    if as_json:
+        click.echo(json.dumps({"file": str(stl), "triangles": len(mesh.faces),
+                               "orientation": orientation.to_json() if orientation else None,
+                               **report.to_json()}, indent=2))
+        if not report.passed:
+            sys.exit(1)  # the JSON says which checks failed
+        return
     where = (
         f"down = {_value(list(orientation.down))} ({orientation.reason})"
         if orientation

@@ -44,6 +44,7 @@ from .cad import Part, build_part
 from .errors import CadError, ExportError, FabError, PrintabilityError
 from .options import FabOptions
 from .printability import Check, PrintReport
+from .stl_file import stl_problem
 from .units import mm_to_m, site_to_mm
 
 REPORT_FORMAT = "robot-adaptations/fab-report@1"
@@ -332,9 +333,13 @@ def load_stl_bytes(data: bytes) -> trimesh.Trimesh:
 def read_stl(path: Path, error: type[Exception]) -> trimesh.Trimesh:
     """The mesh of an STL file (`load_stl_bytes`), or `error` saying why the file is not one."""
     try:
-        return load_stl_bytes(Path(path).read_bytes())
-    except Exception as exc:  # trimesh raises assorted errors on corrupt files
-        raise error(f"{path} is not a readable STL: {exc}") from None
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise error(f"cannot read {path}: {exc.strerror or exc}") from None
+    try:
+        return load_stl_bytes(data)
+    except Exception as exc:  # trimesh raises assorted errors on corrupt files ('vertices' for any of them)
+        raise error(f"{path} is not a readable STL: {stl_problem(data) or exc}") from None
 
 
 def replace_dir(tmp: Path, final: Path) -> None:

@@ -172,3 +172,33 @@ def test_export_stops_before_verifying_a_run_evaluated_at_success_zero(tmp_path)
     forced = fab("export", "--run", run, "--out", "printouts", "--force", cwd=tmp_path)
     assert "success 0.00" not in forced.stderr and "learn train --like" in forced.stderr  # on to verifying
     assert fab("export", "--run", run, "--out", "printouts", "--no-verify", cwd=tmp_path).returncode == 0
+
+
+def test_check_refuses_a_part_in_metres_and_names_why_a_file_is_not_an_stl(tmp_path):
+    trimesh.creation.box((0.05, 0.03, 0.02)).export(tmp_path / "metres.stl")
+    done = fab("check", "metres.stl", cwd=tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert "Error: metres.stl looks like metres" in done.stderr and "scale by 1000" in done.stderr
+
+    (tmp_path / "notes.stl").write_text("hello, these are notes\n")
+    trimesh.creation.box((50, 30, 20)).export(tmp_path / "box.stl")
+    (tmp_path / "cut.stl").write_bytes((tmp_path / "box.stl").read_bytes()[:300])
+    for name, why in (("notes.stl", "text, but not an ASCII STL: that starts with 'solid'"),
+                      ("cut.stl", "not a binary STL: its header counts 12 triangles, which take 684 bytes, "
+                                  "but the file has 300")):
+        done = fab("check", name, cwd=tmp_path)
+        assert done.returncode == 1 and f"{name} is not a readable STL: {why}" in done.stderr, done.stderr
+
+
+def test_check_json_is_the_report(tmp_path):
+    trimesh.creation.box((50, 30, 20)).export(tmp_path / "box.stl")
+    done = fab("check", "box.stl", "--json", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    report = json.loads(done.stdout)
+    assert report["passed"] and report["triangles"] == 12 and sorted(report["size_mm"]) == [20, 30, 50]
+    assert {c["name"] for c in report["checks"]} >= {"watertight", "min_wall", "build_volume"}
+    trimesh.creation.box((300, 30, 20)).export(tmp_path / "long.stl")  # longer than the Ender 3's bed
+    done = fab("check", "long.stl", "--json", cwd=tmp_path)
+    report = json.loads(done.stdout)
+    assert done.returncode == 1 and not report["passed"]
+    assert [c["name"] for c in report["checks"] if not c["passed"]] == ["build_volume"]

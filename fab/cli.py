@@ -1,28 +1,31 @@
 """The `fab` command line: export, check, slice. The only place that prints or chooses exit codes.
 
-Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem),
-2 a usage error (click).
+Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem,
+as `Error: ...` on stderr, the form click and `learn` use), 2 a usage error (click).
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
 from learn.design_params import DesignError
 from learn.objects import ObjectError
+from learn.package_version import package_version
 
 from . import orient, printability
 from .errors import FabError, MeshFileError, PrintabilityError
 from .options import PRINTERS, FabOptions, get_printer
 
 
-def _fail(message: str) -> None:
-    click.echo(f"error: {message}", err=True)
-    sys.exit(1)
+def _fail(message: str) -> NoReturn:
+    """Stop with `Error: message` on stderr and exit code 1: click's form, as `learn` prints its errors."""
+    raise click.ClickException(message) from None
 
 
 def _value(v) -> str:
@@ -55,6 +58,7 @@ def _options(printer: str, clearance_mm: float, nozzle_mm: float) -> FabOptions:
 
 
 @click.group()
+@click.version_option(package_version(), prog_name="fab", message="%(prog)s %(version)s")
 @click.option("-v", "--verbose", is_flag=True, help="Log progress.")
 def main(verbose: bool) -> None:
     """Fabrication: export learned adaptations as printable parts, check STLs, slice them."""
@@ -86,6 +90,8 @@ def main(verbose: bool) -> None:
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio that passes.")
+@click.option("--force", is_flag=True,
+              help="Verify even when the run's eval.json says its policy solves no episode (success 0.00).")
 def export(
     run_dir: Path,
     out_root: Path,
@@ -96,10 +102,15 @@ def export(
     no_verify: bool,
     episodes: int,
     threshold: float,
+    force: bool,
 ) -> None:
     """Build, check and write the printable part of a run's design, then verify it in simulation."""
     from .export import export_run
 
+    if not no_verify and not force and _evaluated_success(run_dir) == 0.0:
+        _fail(f"{run_dir / 'eval.json'} says success 0.00: the policy solves no evaluation episode, so verifying "
+              "its part (minutes) can only find parity undefined. Export without verifying (--no-verify), train "
+              "longer, or verify anyway (--force)\nnothing was written")
     verified = {}
 
     def verify(folder: Path, report: dict) -> None:
@@ -164,16 +175,60 @@ def export(
               help="Least parity ratio (exported / ideal success) that passes.")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Worker processes (0: this process).")
-def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int) -> None:
-    """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop)."""
-    from .handoff import verify_export
-    from .verify import VerifyOptions
+@click.option("--overwrite", is_flag=True,
+              help="Replace FOLDER's verification even when it is from more episodes than --episodes.")
+@click.option("--out", "out_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
+              help="Write a copy of FOLDER with this verification into this new folder; FOLDER stays as it is.")
+def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int, overwrite: bool,
+           out_dir: Path | None) -> None:
+    """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop).
 
+    A verification from fewer episodes than the one FOLDER holds (a quick check of a committed printout)
+    is shown and not written: --overwrite replaces it, --out DIR writes it into a copy of FOLDER."""
+    from .handoff import committed_episodes, copy_export, remove_copy, verify_export
+    from .verify import VerifyOptions, read_report
+
+    if overwrite and out_dir is not None:
+        raise click.UsageError("--overwrite replaces FOLDER's verification, --out writes it elsewhere: pick one")
+    options = VerifyOptions(episodes=episodes, threshold=threshold, workers=workers)
+    target, keep, copied = folder, False, False
     try:
-        result = verify_export(folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold, workers=workers))
+        report = read_report(folder)
+        if out_dir is not None:
+            target, run_dir = copy_export(folder, out_dir, run_dir)
+            copied = True
+        else:
+            committed = committed_episodes(report)
+            keep = not overwrite and committed is not None and committed > episodes
+            if keep:
+                click.echo(f"note: {folder / 'report.json'} holds a verification from {committed} episodes per "
+                           f"condition; this one, from {episodes}, is shown and not written (--overwrite replaces "
+                           "it, --out DIR writes a copy of the folder with it)")
+        result = verify_export(target, run_dir, options, write=not keep)
     except (FabError, DesignError, ObjectError) as exc:
+        if copied:  # the copy without its verification would pass for one
+            remove_copy(out_dir)
         _fail(f"{exc}\nnothing was written")
+    if out_dir is not None:
+        click.echo(f"verified a copy of {folder} in {out_dir}/; {folder} is unchanged")
     _print_parity(result)
+    if keep:
+        click.echo(f"kept {folder / 'report.json'} and its pictures (from {committed} episodes per condition)")
+
+
+def _evaluated_success(run_dir: Path) -> float | None:
+    """The success rate `learn eval` wrote into the run's eval.json, or None (no evaluation, or none
+    readable: the export's own checks then speak for the run)."""
+    from learn.json_files import read_json
+
+    path = Path(run_dir) / "eval.json"
+    if not path.is_file():
+        return None
+    try:
+        success = read_json(path, ValueError).get("success_rate")
+    except (ValueError, AttributeError):
+        return None
+    return float(success) if isinstance(success, (int, float)) and not isinstance(success, bool) else None
 
 
 def _print_parity(result) -> None:
@@ -216,9 +271,13 @@ def _print_parity(result) -> None:
 @click.argument("stl", type=click.Path(path_type=Path))
 @click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
 @click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
-def check(stl: Path, printer: str, nozzle_mm: float) -> None:
+@click.option("--json", "as_json", is_flag=True,
+              help="Print the report as JSON (file, triangles, size_mm, orientation, checks, passed); errors stay "
+                   "'Error: ...' on stderr.")
+def check(stl: Path, printer: str, nozzle_mm: float, as_json: bool) -> None:
     """Check any STL (mm) for printability in its best orientation; writes nothing."""
     from .export import read_stl
+    from .stl_file import looks_like_metres
 
     try:
         options = _options(printer, 0.3, nozzle_mm)
@@ -227,12 +286,22 @@ def check(stl: Path, printer: str, nozzle_mm: float) -> None:
         mesh = read_stl(stl, MeshFileError)
         if len(mesh.faces) == 0:
             raise MeshFileError(f"{stl} has no triangles")
+        if looks_like_metres(mesh.extents):
+            raise MeshFileError(f"{stl} looks like metres ({_value(list(mesh.extents))} units across, printed as "
+                                "mm): export in millimetres, or scale by 1000")
         valid = all(c.passed for c in printability.check_validity(mesh))
         orientation = orient.choose_orientation(mesh, printability.MAX_OVERHANG_DEG) if valid else None
         printed = orient.apply_orientation(mesh, orientation) if valid else mesh
         report = printability.check_piece(stl.name, printed, options)
     except (FabError, DesignError) as exc:
         _fail(str(exc))
+    if as_json:
+        click.echo(json.dumps({"file": str(stl), "triangles": len(mesh.faces),
+                               "orientation": orientation.to_json() if orientation else None,
+                               **report.to_json()}, indent=2))
+        if not report.passed:
+            sys.exit(1)  # the JSON says which checks failed
+        return
     where = (
         f"down = {_value(list(orientation.down))} ({orientation.reason})"
         if orientation

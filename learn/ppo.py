@@ -34,6 +34,7 @@ import json
 import sys
 import time
 from collections.abc import Callable
+from contextlib import closing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -49,7 +50,9 @@ from learn.design_file import write_design
 from learn.design_params import Params
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
+from learn.interrupt import TrainingStopped
 from learn.metrics import design_columns, plot_curve, write_metrics
+from learn.metrics_board import metrics_board
 from learn.objects import load_object
 from learn.print_cost import annealed_budget_min, estimate, start_within_objective
 from learn.progress import progress_bar
@@ -213,10 +216,12 @@ class TrainState:
     last_checkpoint_steps: int = 0
     metrics: list[dict] = field(default_factory=list)
 
-    def log(self, run_dir: Path, row: dict, steps: int, bar) -> None:
-        """Append an iteration's metrics row, rewrite metrics.csv and move the progress bar on."""
+    def log(self, run_dir: Path, row: dict, steps: int, bar, board) -> None:
+        """Append an iteration's metrics row, rewrite metrics.csv, add the row to the TensorBoard
+        `board` (`learn.metrics_board`) and move the progress bar on."""
         self.metrics.append(row)
         write_metrics(run_dir, self.metrics)
+        board.add(row)
         bar.update(steps, row)
 
     def take_checkpoint(self, every_steps: int, total_steps: int) -> bool:
@@ -280,12 +285,16 @@ def collect(agent: Agent, pool: EpisodePool, cfg: TrainConfig, state: TrainState
 
 
 def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool = False,
-          processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None) -> dict:
+          processes: bool = True, on_checkpoint: Callable[[Path], None] | None = None,
+          stop: Callable[[], bool] | None = None) -> dict:
     """Train (or continue training) the run in `run_dir`; returns its final metrics row.
 
     Without `resume` the folder must be new or empty; with it, the folder's config and its latest
     checkpoint are used and `cfg` must equal the saved config. Raises runs.RunError otherwise.
     `on_checkpoint(run_dir)` is called after each checkpoint; an exception it raises stops the run there.
+    `stop()` is asked after each iteration; when true, a checkpoint is written and TrainingStopped
+    raised (`learn.interrupt`). That checkpoint leaves the schedule of the others as it was, so a run
+    stopped and resumed is the run that was never stopped.
     """
     cfg.validate()
     torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
@@ -315,9 +324,12 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     optimizer = agent.make_optimizer(cfg.ppo)
     if resume:
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
-    bar = progress_bar(cfg.total_steps, state.env_steps, enabled=progress)
+    bar = progress_bar(cfg.total_steps, state.env_steps, progress, cfg.ppo.episodes_per_iter * horizon,
+                       f"{cfg.ppo.episodes_per_iter} episodes")
+    board = metrics_board(run_dir, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
-    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool:
+    with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board), \
+            closing(bar):
         while state.env_steps < cfg.total_steps:
             t_iter = time.time()
             budget_min = annealed_budget_min(cfg.env.cost, start_min, state.env_steps) if annealing else None
@@ -334,16 +346,19 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
             state.episodes += len(records)
             row = metrics_row(agent, cfg, state, records, losses, steps / (time.time() - t_iter),
                               time.time() - t_start, budget_min)
-            state.log(run_dir, row, steps, bar)
-            if state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps):
-                runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
+            state.log(run_dir, row, steps, bar, board)
+            due = state.take_checkpoint(cfg.ppo.checkpoint_every, cfg.total_steps)
+            stopping = stop is not None and state.env_steps < cfg.total_steps and stop()
+            if due or stopping:
+                path = runs.save_checkpoint(run_dir, state.env_steps, agent, optimizer, dataclasses.asdict(state))
                 action, params = design_summary(agent, cfg)
                 write_design(run_dir, cfg.env.task, cfg.env.hand, params, action)
                 plot_curve(run_dir, state.metrics)
                 if on_checkpoint is not None:
                     on_checkpoint(run_dir)
+                if stopping:
+                    raise TrainingStopped(run_dir, state.env_steps, path)
                 pool.rebuild()  # the next segment starts from fresh envs, as after a resume
-    bar.close()
     runs.save_policy(run_dir, agent, cfg)
     return state.metrics[-1] if state.metrics else {}
 

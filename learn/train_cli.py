@@ -17,6 +17,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import shlex
 import signal
 import sys
 from pathlib import Path
@@ -42,7 +43,7 @@ def library_errors() -> tuple[type[Exception], ...]:
 RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
                "material_weight", "max_print_min", "max_grams", "min_safety_factor", "refusal_at_budget",
                "budget_anneal_steps", "no_print_budget", "gripper_deadband", "demo_episodes", "demo_noise",
-               "demo_control_std", "demo_design_std")
+               "demo_control_std", "demo_design_std", "checkpoint_every")
 COST_OPTIONS = {"material_weight": "material_weight_per_g", "max_print_min": "max_print_min", "max_grams": "max_grams",
                 "min_safety_factor": "min_safety_factor", "refusal_at_budget": "refusal_at_budget",
                 "budget_anneal_steps": "budget_anneal_steps"}
@@ -110,11 +111,16 @@ def _finite(ctx, param, value):
               help="the cloned actor's exploration std (0: the preset's)  [default: 0]")
 @click.option("--demo-design-std", callback=_finite, type=click.FloatRange(min=0.0),
               help="the design Gaussian's std at the demonstrations' design (0: the preset's)  [default: 0]")
+@click.option("--checkpoint-every", type=click.IntRange(min=1),
+              help="environment steps between checkpoints; Ctrl-C also writes one, at the end of the iteration "
+                   "it lands in  [default: 20000]")
 def train_command(task, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
                   no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor, refusal_at_budget,
-                  budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std, demo_design_std):
+                  budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std, demo_design_std,
+                  checkpoint_every):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
+    from learn.interrupt import StopRequest, TrainingStopped
     from learn.methods import train_run
     from learn.ppo import budget_start, starts_in_budget
     from learn.print_cost import PAPER, PRACTICAL
@@ -122,6 +128,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
 
     errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v not in (None, False)}
+    run_dir = resume if resume is not None else out  # what a Ctrl-C before training names
     try:
         if resume is not None:
             if out is not None or given or like is not None:
@@ -147,11 +154,18 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
                                                        **{COST_OPTIONS[k]: v for k, v in given.items()
                                                           if k in COST_OPTIONS}))
             run_dir = out
+            if checkpoint_every is not None:
+                cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
             if starts_in_budget(cfg) and cfg.method == "ours":  # a budget no design meets: say so before any folder
                 budget_start(cfg, get_design_space(cfg.env.design_space).initial_action())
-        final = train_run(cfg, run_dir, resume=resume is not None, progress=True)
+        with StopRequest(lambda: click.echo("\nstopping at the end of this iteration to write a checkpoint "
+                                            "(Ctrl-C again: stop now, without it)", err=True)) as stop:
+            final = train_run(cfg, run_dir, resume=resume is not None, progress=True, stop=stop.requested)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
+    except (TrainingStopped, KeyboardInterrupt) as exc:
+        click.echo(_stopped_text(run_dir, exc if isinstance(exc, TrainingStopped) else None), err=True)
+        sys.exit(130)
     design = {k.removeprefix("design/"): v for k, v in final.items()
               if k.startswith("design/") and k not in ("design/action", "design/std", "design/refused")}
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
@@ -159,6 +173,20 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
                f"design {json.dumps(design) if design else 'none'}")
     if like is not None:
         click.echo(_curve_match_text(run_dir, like))
+
+
+def _stopped_text(run_dir: Path, stopped) -> str:
+    """What a stopped `learn train` says: where it stopped and the command that goes on from there."""
+    from learn.runs import list_checkpoints
+
+    if run_dir is None:
+        return "stopped"
+    again = f"learn train --resume {shlex.quote(str(run_dir))}"
+    if stopped is not None:
+        return f"stopped at {stopped.steps} steps with a checkpoint ({stopped.checkpoint}); continue with: {again}"
+    if run_dir.is_dir() and list_checkpoints(run_dir):
+        return f"stopped without a checkpoint of this iteration; continue from the last one with: {again}"
+    return "stopped before the first checkpoint: nothing to continue; the same command starts the run again"
 
 
 def _curve_match_text(run_dir: Path, reference: Path) -> str:

@@ -1,11 +1,11 @@
 """Train Stable-Baselines3's PPO to control the robot with one fixed design (`learn.wrappers`).
 
     pip install -c constraints.txt -e ".[sb3]"
-    python examples/sb3_ppo.py --steps 20000 --env RobotAdaptations/Box-Panda-v0 --design-space handle \
-        --design '[0.0, 0.0]' --out runs/sb3_box_handle.zip
+    python examples/sb3_ppo.py --steps 20000 --env RobotAdaptations/Box-Panda-v0 --design-space primitive \
+        --out runs/sb3_box_knob.zip
 
-The design is a normalised action of the design space ([-1, 1]^d; default: the space's initial
-design, where our own training starts); `--design uniform` draws one per episode instead (a universal
+The design is a normalised action of the design space ([-1, 1]^d; default: where our own training
+starts under the env's objective, a part inside the print budgets); `--design uniform` draws one per episode instead (a universal
 controller over the space). The design is not learned here: SB3 has no dual MDP, which `learn train`
 is for. After training the script runs a few deterministic episodes and prints their success rate.
 """
@@ -21,12 +21,19 @@ import numpy as np
 EVAL_EPISODES = 3
 
 
-def _design(text: str | None, space_name: str) -> np.ndarray | None:
+def _design(text: str | None, space_name: str, config) -> np.ndarray | None:
+    """The design action `text` gives; by default the one our training starts from under the env's
+    objective (`config`: its EnvConfig), a part inside the print budgets."""
     from learn.design_spaces import get_design_space
+    from learn.objects import load_object
+    from learn.print_cost import start_within_objective
 
     space = get_design_space(space_name)
     if text is None:
-        return space.initial_action() if space.dim else np.zeros(1)
+        if not space.dim:
+            return np.zeros(1)
+        return start_within_objective(space, load_object(config.task).site, config.hand, config.cost,
+                                      config.cost.max_print_min, config.mass, space.initial_action())
     if text == "uniform":
         return None
     try:
@@ -41,9 +48,9 @@ def _design(text: str | None, space_name: str) -> np.ndarray | None:
 @click.command()
 @click.option("--steps", type=click.IntRange(min=1), default=20_000, show_default=True, help="environment steps")
 @click.option("--env", "env_id", default="RobotAdaptations/Box-Panda-v0", show_default=True)
-@click.option("--design-space", default="handle", show_default=True)
+@click.option("--design-space", default="primitive", show_default=True)
 @click.option("--design", "design_text", default=None,
-              help="the design action as JSON, or 'uniform'  [default: the space's initial design]")
+              help="the design action as JSON, or 'uniform'  [default: where training starts, inside the budgets]")
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--out", type=click.Path(path_type=Path, dir_okay=False), default=None, help="save the model here")
 def main(steps, env_id, design_space, design_text, seed, out):
@@ -64,8 +71,8 @@ def main(steps, env_id, design_space, design_text, seed, out):
     if env_id not in gym.registry or not env_id.startswith("RobotAdaptations/"):
         raise click.BadParameter(f"not one of {sorted(learn.registration.ENV_IDS)}", param_hint="--env")
     try:
-        design = _design(design_text, design_space)
-        env = FixedDesignEnv(gym.make(env_id, design_space=design_space), design=design)
+        raw = gym.make(env_id, design_space=design_space)
+        env = FixedDesignEnv(raw, design=_design(design_text, design_space, raw.unwrapped.config))
     except (ConfigError, DesignError, ValueError) as exc:
         raise click.ClickException(str(exc)) from None
     # Rollouts of whole 64-step minibatches, at most SB3's default 2048: a short run is one rollout, one update.

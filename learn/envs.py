@@ -112,8 +112,9 @@ class EnvConfig:
     """bucket | drawer | box"""
     hand: str = "panda"
     """panda | barrett"""
-    design_space: str = "handle"
-    """none | primitive | handle | mesh"""
+    design_space: str = "primitive"
+    """none | primitive | handle | mesh | mesh_axes | chain (the default: the one space whose parts meet
+    the practical objective on every task)"""
     friction: float = 1.0
     """Coulomb friction between adaptation and fingers (the paper's low-friction setting: 0.3)."""
     init_noise_m: float = 0.02

@@ -146,7 +146,8 @@ def load_config(run_dir: Path):
         # Written before budgeted designs started inside their budget; without a budget the setting
         # changes nothing, so those folders load as today's configs.
         ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
-    data.setdefault("random_draw", "shared")  # written before the per-environment draw: one action for all
+    if "random_draw" not in data:  # written before the per-environment draw: a random run drew one action
+        data["random_draw"] = "shared" if data.get("method") == "random" else "environment"  # (others: unused)
     demo = data.get("demo")
     if isinstance(demo, dict) and "control_std" not in demo:
         demo["control_std"] = 0.0  # written before the setting: the clone explored with the preset's std

@@ -97,7 +97,7 @@ class FixedDesignEnv(gym.Wrapper, gym.utils.RecordConstructorArgs):
         if self._refusal is not None:
             obs, reward, message = self._refusal
             self._refusal = None
-            return obs, reward, True, False, {"design_error": message}
+            return obs.copy(), reward, True, False, {"design_error": message}  # a new array, as Gymnasium asks
         obs, reward, terminated, truncated, info = self.env.step({"control": action})
         reward, self._design_reward = float(reward) + self._design_reward, 0.0
         return obs, reward, terminated, truncated, info
@@ -135,5 +135,5 @@ class FlatActionEnv(gym.Wrapper, gym.utils.RecordConstructorArgs):
         except DesignError as exc:
             if self.raise_invalid_design:
                 raise
-            return (self._design_obs, refused_return(exc, self.invalid_design_return), True, False,
+            return (self._design_obs.copy(), refused_return(exc, self.invalid_design_return), True, False,
                     {"design_error": str(exc)})

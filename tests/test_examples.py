@@ -19,8 +19,8 @@ def test_sb3_ppo_trains_on_a_fixed_design_and_saves_its_model(tmp_path):
     done = subprocess.run([sys.executable, "examples/sb3_ppo.py", "--steps", "200", "--out", str(model)], cwd=REPO,
                           env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
-    assert "RobotAdaptations/Box-Panda-v0 (handle): 256 steps, deterministic success" in done.stdout
+    assert "RobotAdaptations/Box-Panda-v0 (primitive): 256 steps, deterministic success" in done.stdout
     assert model.is_file() and model.stat().st_size > 0
-    bad = subprocess.run([sys.executable, "examples/sb3_ppo.py", "--design", "[1, 2, 3]"], cwd=REPO, env=env,
+    bad = subprocess.run([sys.executable, "examples/sb3_ppo.py", "--design", "[1, 2]"], cwd=REPO, env=env,
                          capture_output=True, text=True, timeout=120)
-    assert bad.returncode == 1 and "Error: design must have 2 values" in bad.stderr and "Traceback" not in bad.stderr
+    assert bad.returncode == 1 and "Error: design must have 3 values" in bad.stderr and "Traceback" not in bad.stderr

@@ -9,9 +9,12 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+from learn.adapted_urdf import PrintedMass
+from learn.design_spaces import get_design_space
 from learn.envs import EnvConfig
 from learn.hands import HANDS
-from learn.objects import TASKS
+from learn.objects import TASKS, load_object
+from learn.print_cost import PRACTICAL, start_within_objective
 from learn.registration import ENV_IDS, HAND_NAMES, TASK_NAMES
 from learn.train_config import ConfigError
 
@@ -31,10 +34,14 @@ def test_make_reset_step_and_the_config_round_trips(env_id):
     task, hand = ENV_IDS[env_id]
     config = env.unwrapped.config
     assert config == EnvConfig(task=task, hand=hand, design_space="primitive", friction=0.3)
+    assert config.cost == PRACTICAL  # gym.make asks for a practical part by default
+    space = get_design_space("primitive")
+    design = start_within_objective(space, load_object(task).site, hand, PRACTICAL, 90.0, PrintedMass(),
+                                    space.initial_action())  # a design the objective accepts
     obs, _ = env.reset(seed=0)
-    obs, reward, terminated, truncated, info = env.step({"design": np.zeros(3), "control": np.zeros(7)})
+    obs, reward, terminated, truncated, info = env.step({"design": design, "control": np.zeros(7)})
     assert obs.shape == env.observation_space.shape and info["design"]["space"] == "primitive"
-    obs, reward, terminated, truncated, info = env.step({"design": np.zeros(3), "control": np.zeros(7)})
+    obs, reward, terminated, truncated, info = env.step({"design": design, "control": np.zeros(7)})
     assert np.isfinite(reward) and not terminated and not truncated
     env.close()
     assert pickle.loads(pickle.dumps(config)) == config and copy.deepcopy(config) == config

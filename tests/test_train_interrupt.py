@@ -17,7 +17,7 @@ REPO = Path(__file__).resolve().parent.parent
 # Default preset: 16 episodes of up to 40 steps per iteration (640 steps). 1500 steps are three
 # iterations (1920 steps, none of a random box policy's episodes ends early); no scheduled checkpoint
 # but the last, so the one Ctrl-C writes is the only other.
-TRAIN = ("train", "--task", "box", "--design", "handle", "--steps", "1500", "--num-envs", "1",
+TRAIN = ("train", "--task", "box", "--design", "handle", "--no-print-budget", "--steps", "1500", "--num-envs", "1",
          "--checkpoint-every", "100000")
 
 

@@ -14,7 +14,7 @@ from gymnasium.utils.env_checker import check_env
 
 import learn  # noqa: F401  registers the ids
 from learn.mountability import MountabilityError
-from learn.print_cost import PrintCostConfig
+from learn.print_cost import PAPER, PrintCostConfig
 from learn.train_config import PPOConfig
 from learn.wrappers import FixedDesignEnv, FlatActionEnv
 
@@ -24,7 +24,8 @@ UNMOUNTABLE = np.ones(37)  # a mesh hull wider than the box lid (tests/test_envs
 
 
 def make(design_space="handle", **kwargs):
-    return gym.make(BOX, design_space=design_space, **kwargs)
+    """The box with the paper's free design step (the practical objective refuses every handle)."""
+    return gym.make(BOX, design_space=design_space, **{"cost": PAPER, **kwargs})
 
 
 @pytest.mark.parametrize("wrap", [partial(FixedDesignEnv, design=[0.0, 0.0]), FixedDesignEnv, FlatActionEnv],
@@ -145,3 +146,19 @@ def test_import_learn_registers_the_ids_without_the_simulator():
               "assert 'pybullet' not in sys.modules and 'learn.envs' not in sys.modules")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_under_the_default_objective_refused_designs_end_their_episode_and_the_checker_passes():
+    """gym.make's default (the practical objective, the primitive space) refuses most uniform designs:
+    each such episode ends at once with the refusal's return and reason, and Gymnasium's checker passes."""
+    env = FixedDesignEnv(gym.make(BOX))
+    check_env(env)
+    refused = 0
+    for seed in range(6):
+        obs, info = env.reset(seed=seed)
+        if "design_error" in info:
+            refused += 1
+            _, reward, terminated, _, step_info = env.step(np.zeros(7, np.float32))
+            assert terminated and reward <= 0.0 and step_info["design_error"] == info["design_error"]
+    assert refused > 0
+    env.close()

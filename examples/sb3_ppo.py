@@ -6,8 +6,9 @@
 
 The design is a normalised action of the design space ([-1, 1]^d; default: where our own training
 starts under the env's objective, a part inside the print budgets); `--design uniform` draws one per
-episode instead (a universal controller over the space). The design is not learned here: SB3 has
-no dual MDP, which `learn train` is for. After training the script runs a few deterministic episodes and prints their success rate.
+episode instead (a universal controller over the space). The design is not learned here: SB3 has no
+dual MDP, which `learn train` is for. After training the script runs a few deterministic episodes
+and prints their success rate.
 """
 
 from __future__ import annotations

@@ -298,7 +298,7 @@ def _report(
 def file_hashes(folder: Path) -> dict:
     """sha256 of every file in the folder but the report itself, by relative path."""
     return {
-        str(path.relative_to(folder)): _sha256(path.read_bytes())
+        str(path.relative_to(folder)): sha256_of(path)
         for path in sorted(folder.rglob("*"))
         if path.is_file() and path.name != REPORT_FILE
     }
@@ -366,6 +366,11 @@ def _umask() -> int:
 
 def _sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
+
+
+def sha256_of(path: Path) -> str:
+    """The hex sha256 of a file's bytes, as report.json records it."""
+    return _sha256(Path(path).read_bytes())
 
 
 def _versions() -> dict:

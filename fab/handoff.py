@@ -22,7 +22,7 @@ from learn.folder_files import is_inside, path_inside
 from learn.machine_seal import is_sealed
 
 from . import pictures, strength, trajectory
-from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir
+from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir, sha256_of
 from .verify import (
     PARITY_PICTURE_FILE,
     Condition,
@@ -82,6 +82,7 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     options = VerifyOptions() if options is None else options
     on_disk = report is None
     report = read_report(folder) if on_disk else report
+    check_unchanged(folder, report)
     run = load_run(resolve_run(report, run_dir, folder), report)
     parity = measure_parity(folder, report, run, options)
     section = csv_text = None
@@ -148,6 +149,25 @@ def remove_copy(out: Path) -> None:
             shutil.rmtree(path)
         else:
             path.unlink()
+
+
+def check_unchanged(folder: Path, report: dict) -> None:
+    """VerifyError if a file the part is printed or simulated from (a piece's STL, anything under sim/)
+    differs from what the export wrote (its sha256 in report.json): verification re-simulates the files
+    as exported, so an edited STL or URDF would pass unseen. Reports without hashes are not checked."""
+    recorded = report.get("files_sha256")
+    if not isinstance(recorded, dict):
+        return
+    pieces = {piece.get("file") for piece in report.get("pieces", []) if isinstance(piece, dict)}
+    for name, digest in sorted(recorded.items()):
+        if name not in pieces and not str(name).startswith("sim/"):
+            continue
+        path = path_inside(folder, name, VerifyError, "file")
+        if not path.is_file():
+            raise VerifyError(f"{path} is missing: the export folder is incomplete, re-export the run")
+        if sha256_of(path) != digest:
+            raise VerifyError(f"{path} was changed after export (its sha256 is not the one report.json "
+                              "records): verification re-simulates the files as exported; re-export the run")
 
 
 def strength_section(folder: Path, report: dict, parity: Parity) -> dict:

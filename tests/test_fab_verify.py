@@ -321,3 +321,26 @@ def test_a_quick_verify_keeps_a_committed_verification_from_more_episodes(tmp_pa
 
     done = fab("verify", folder, "--overwrite", "--out", tmp_path / "other", cwd=tmp_path)
     assert done.returncode == 2 and "pick one" in done.stderr and not (tmp_path / "other").exists()
+
+
+@pytest.mark.parametrize("edit", ["stl", "urdf"])
+def test_verify_refuses_an_export_whose_print_stl_or_urdf_was_edited_after_export(tmp_path, edit):
+    """Verification re-simulates the files as exported: a print STL scaled after export, or an edited
+    URDF, would otherwise pass; their sha256 no longer matches report.json."""
+    folder = tmp_path / "drawer-panda"
+    shutil.copytree(REPO / "printouts" / "drawer-panda", folder)
+    report = json.loads((folder / "report.json").read_text())
+    if edit == "stl":
+        import trimesh
+
+        stl = folder / report["pieces"][0]["file"]
+        mesh = trimesh.load(stl)
+        mesh.apply_scale(0.6)
+        mesh.export(stl)
+    else:
+        urdf = folder / "sim" / "object_adapted.urdf"
+        urdf.write_text(urdf.read_text().replace("<robot", "<!-- the part moved by hand -->\n<robot", 1))
+    before = (folder / "report.json").read_bytes()
+    done = fab("verify", folder, "--episodes", 1, cwd=tmp_path)
+    assert done.returncode == 1 and "changed after export" in done.stderr and "Traceback" not in done.stderr
+    assert (folder / "report.json").read_bytes() == before

@@ -1,6 +1,8 @@
 """`fab slice`: G-code for an exported folder with the real PrusaSlicer command line.
 
 The printer profiles (Ender-3, Ender-5; PLA, 0.4 mm nozzle, 0.2 mm layers) live in `fab/profiles/`.
+Every G-code's own settings block is read back and checked against its profile (bed, nozzle,
+material, temperatures, layer height): a slicer that fell back to another printer is an error.
 Each piece listed in `report.json` is sliced as exported (print orientation, mm); PrusaSlicer centres
 it on the bed. Support is switched on for a piece whose report says it needs it. The slicer's
 estimated print time and filament use are added to `report.json` (atomically). G-code is written
@@ -34,6 +36,35 @@ FILAMENT_RE = {
     key: re.compile(rf"^; filament used \[{unit}\] = ([0-9.]+)", re.M)
     for key, unit in (("filament_mm", "mm"), ("filament_cm3", "cm3"), ("filament_g", "g"))
 }
+
+
+# The settings a G-code must have been sliced with for the printer it was asked for: the bed, the
+# nozzle, the material and its temperatures, the layer height. PrusaSlicer falls back to its defaults
+# for a profile it cannot read, so these are read back from the G-code's own settings block.
+CHECKED_SETTINGS = ("bed_shape", "max_print_height", "nozzle_diameter", "filament_type", "temperature",
+                    "first_layer_temperature", "bed_temperature", "first_layer_bed_temperature", "layer_height")
+SETTING_RE = re.compile(r"^; ([a-z_]+) = (.*)$", re.M)
+
+
+def profile_settings(printer_name: str) -> dict[str, str]:
+    """The CHECKED_SETTINGS of the printer's profile, as its .ini gives them."""
+    values = {}
+    for line in profile_path(printer_name).read_text().splitlines():
+        key, sep, value = line.partition("=")
+        if sep and key.strip() in CHECKED_SETTINGS:
+            values[key.strip()] = value.strip()
+    return values
+
+
+def check_gcode_settings(gcode_text: str, printer_name: str) -> None:
+    """SlicerError unless the G-code was sliced with the printer profile's bed, nozzle, material,
+    temperatures and layer height (its settings block against `fab/profiles/<printer>.ini`)."""
+    found = dict(SETTING_RE.findall(gcode_text))
+    wanted = profile_settings(printer_name)
+    wrong = [f"{key} {found.get(key, 'missing')!r} (the {printer_name} profile: {value!r})"
+             for key, value in wanted.items() if found.get(key, "").strip() != value]
+    if wrong:
+        raise SlicerError(f"the G-code was not sliced with the {printer_name} profile: " + "; ".join(wrong))
 
 
 @dataclass(frozen=True)
@@ -102,7 +133,9 @@ def slice_stl(stl_path: Path, gcode_path: Path, printer_name: str, support: bool
         raise SlicerError(
             f"PrusaSlicer failed on {stl_path.name} (exit {done.returncode}): " + " | ".join(lines)
         )
-    return read_estimates(gcode_path.read_text(errors="replace"))
+    text = gcode_path.read_text(errors="replace")
+    check_gcode_settings(text, printer_name)
+    return read_estimates(text)
 
 
 def slice_export(folder: Path, printer_name: str) -> list[SliceResult]:

@@ -9,7 +9,7 @@ import numpy as np
 from learn import runs
 from learn.design_file import write_design
 from learn.design_spaces import get_design_space
-from learn.print_cost import PrintCostConfig
+from learn.print_cost import PAPER, PrintCostConfig
 from learn.sweep import Cell
 from learn.train_config import make_config
 
@@ -19,8 +19,8 @@ RISING, FLAT = [0.1, 0.5, 0.9, 1.0, 1.0], [0.0, 0.1, 0.2, 0.2, 0.3]  # training 
 def write_run(root, task, hand, design, method, seed, eval_success, success_curve, friction=1.0, price=None,
               finished=True, action=0.3):
     """A run folder as a sweep leaves it: config, design (every entry of its action `action`), metrics,
-    evaluation (unless not `finished`)."""
-    cost = PrintCostConfig(material_weight_per_g=price) if price else None
+    evaluation (unless not `finished`). The paper's free design step unless `price` (reward per gram)."""
+    cost = PrintCostConfig(material_weight_per_g=price) if price else PAPER
     cell = Cell(task, hand, design, method, seed, friction, 1000, f"w{price:g}-b0" if price else "")
     run = root / "runs" / cell.name
     run.mkdir(parents=True)

@@ -156,6 +156,7 @@ def _success_grid(chosen: list[RunRecord], hands, panel_suffix: str, title: str,
 def plot_gallery(curves: list[RunRecord], space: str, path: Path) -> Path | None:
     """The learned design of the first seed of "ours" per environment, rendered (TinyRenderer)."""
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.print_cost import PAPER
 
     chosen = {}
     for c in sorted(curves, key=lambda c: c.cell.seed):
@@ -174,7 +175,8 @@ def plot_gallery(curves: list[RunRecord], space: str, path: Path) -> Path | None
                 ax.set_title(f"{hand} / {task}: no run", fontsize=9)
                 continue
             action = json.loads((run.run_dir / "design.json").read_text())["action"]
-            env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space, init_noise_m=0.0))
+            # The paper's free design step, as these runs trained: the default budget would refuse their designs.
+            env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=space, init_noise_m=0.0, cost=PAPER))
             try:
                 env.reset(seed=0)
                 env.step({"design": np.asarray(action, float) if action else np.zeros(1)})

@@ -19,12 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
+from learn.curve_measures import final_mean, steps_to_mark, steps_to_sustained_mark
 from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
 from learn.runs import CONFIG_FILE, POLICY_FILE
-from learn.sweep import SUCCESS_MARK, Cell, demo_tag, ppo_tag, price_tag
+from learn.sweep import Cell, demo_tag, ppo_tag, price_tag
 from learn.train_config import DemoStartConfig
 
 EVAL_FILE = "eval.json"
@@ -76,8 +77,23 @@ class RunRecord:
     @property
     def steps_to_80(self) -> int | None:
         """The first iteration's step count at >= 80 % training success, None if never."""
-        reached = np.flatnonzero(self.success >= SUCCESS_MARK)
-        return int(self.steps[reached[0]]) if reached.size else None
+        return steps_to_mark(self.steps, self.success)
+
+    @property
+    def steps_to_80_sustained(self) -> int | None:
+        """The step count at the end of the first 5 consecutive iterations averaging >= 80 % training
+        success, None if never (`learn.curve_measures`)."""
+        return steps_to_sustained_mark(self.steps, self.success)
+
+    @property
+    def final10_success(self) -> float:
+        """Mean training success over the last 10 iterations."""
+        return final_mean(self.success)
+
+    @property
+    def eval_successes(self) -> int:
+        """Successful evaluation episodes (of `eval_episodes`)."""
+        return round(self.eval_success * self.eval_episodes)
 
     @property
     def has_policy(self) -> bool:

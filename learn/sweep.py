@@ -64,6 +64,7 @@ import tomllib
 
 from learn import runs
 from learn.atomic_files import write_text_atomic
+from learn.curve_measures import final_mean, steps_to_mark, steps_to_sustained_mark
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import compare_metrics, read_metrics
@@ -74,11 +75,11 @@ from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, p
 
 SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo", "objective"}
-SUCCESS_MARK = 0.8
 SUMMARY_FILE = "summary.csv"
 REBUILT_DIR = ".rebuilt"  # runs/.rebuilt/<run>: a Control UP run trained again for its policy
 SUMMARY_COLUMNS = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success",
-                   "best_success", "steps_to_80", "eval_success", "eval_return", "wall_s")
+                   "best_success", "steps_to_80", "eval_success", "eval_return", "wall_s",
+                   "steps_to_80_sustained", "final10_success")  # new columns go last: old readers keep working
 
 
 class SweepError(ValueError):
@@ -353,12 +354,15 @@ def restore_up_policy(up_dir: Path) -> None:
 def summary_row(cell: Cell, run_dir: Path, result: dict) -> dict:
     metrics = read_metrics(run_dir)
     success = [float(r["charts/success_rate"]) for r in metrics]
-    reached = next((int(r["env_steps"]) for r in metrics if float(r["charts/success_rate"]) >= SUCCESS_MARK), None)
+    steps = [int(r["env_steps"]) for r in metrics]
     return {"run": cell.name, "task": cell.task, "hand": cell.hand, "design": cell.design, "method": cell.method,
-            "seed": cell.seed, "friction": cell.friction, "steps": int(metrics[-1]["env_steps"]),
-            "final_success": success[-1], "best_success": max(success), "steps_to_80": reached,
+            "seed": cell.seed, "friction": cell.friction, "steps": steps[-1],
+            "final_success": success[-1], "best_success": max(success), "steps_to_80": steps_to_mark(steps, success),
             "eval_success": result["success_rate"], "eval_return": round(result["mean_return"], 3),
-            "wall_s": float(metrics[-1]["time/wall_s"])}
+            "wall_s": float(metrics[-1]["time/wall_s"]),
+            "steps_to_80_sustained": steps_to_sustained_mark(steps, success),
+            # a mean of sixteenths over 10 iterations needs 5 decimals; rounding drops float noise only
+            "final10_success": round(final_mean(success), 6)}
 
 
 def write_summary(path: Path, rows: list[dict]) -> Path:

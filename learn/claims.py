@@ -1,77 +1,192 @@
 """The claims of the paper's section IV-B, checked against the finished runs of a results folder.
 
-A claim is a fixed list of comparisons between two groups of seeds (same environment, friction and
-free design step; priced runs never enter). A comparison's two sides are the group the paper says is
-better and the other one, on one measure:
+A claim is a fixed list of comparisons between groups of seeds (same environment, friction and free
+design step; priced runs never enter). Seeds are the unit: a group is one value per seed. A
+comparison's side A is the group the claim says is better (for the exception, the one it says is
+not), side B the other, on one measure:
 - converged performance: evaluation success (deterministic policy, the run's `eval.json`);
-- sample efficiency: steps to 80 % training success, lower is better (a seed that never reached it
-  counts as its budget; two sides that both never reached it are a tie).
+- sample efficiency: steps to 80 % training success (the first iteration at 0.8), lower is better;
+  both sides are seen up to the same horizon, the fewest steps any of their runs trained, and a seed
+  that had not reached 80 % by then counts as the horizon (a lower bound, so such a side can only look
+  better than it is; two sides that never reached it have no difference);
+- the low-friction gap: ours minus random at friction 0.3 against the same difference at friction 1;
+- "occasionally": one group's evaluation success above 0.
 
-Outcome: the difference of the means against twice its standard error (sqrt(se_a^2 + se_b^2)):
-beyond it in the paper's direction "agrees", in the other "opposes", within it "tie". A group of one
-seed has no seed-to-seed error: for evaluation success its binomial error over the episodes is used,
-for steps to 80 % none, and then the sign of the difference decides ("provisional").
+Test: Welch's t-test over seeds (`learn.seed_stats.welch_test`, two-sided; the gap as a difference of
+differences of four groups), giving the effect (A ahead of B: higher success, fewer steps, a larger
+gap) with its 95 % interval and a p-value. A claim's comparisons are one family: its p-values are
+Holm-corrected over the comparisons run (a comparison with a side of one seed has no test and counts
+as p = 1). A comparison is "for" when its corrected p is below ALPHA in the claim's direction,
+"against" when below it in the other, and otherwise "inconclusive": a tie is never agreement, and the
+exception ("A is not better than B") needs B significantly ahead. An "occasionally" comparison is for
+when at least one seed's evaluation success is above 0 by its 95 % Wilson interval (any success in its
+episodes), else inconclusive.
 
-Verdict, over the comparisons whose both sides have run: all agree -> reproduced; none agrees ->
-not reproduced; some do -> differs; none run -> not yet run. An "occasionally" claim (`any`) is
-reproduced as soon as one comparison agrees. A verdict is partial ("so far") while some of its
-comparisons have not run or a side has fewer than SEEDS_PER_CELL seeds.
+Verdict, over the n comparisons run, k for and m against: k = n "agrees"; none against and k > n / 2
+"mostly agrees"; both "mixed"; m > 0 and none for "against" (a claim about every task and space
+fails on one counterexample); otherwise "inconclusive". An "occasionally" claim agrees as soon as one
+comparison is for. A verdict is partial ("so far") while some of its comparisons have not run or a group
+has fewer than SEEDS_PER_CELL seeds.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+
+import numpy as np
 
 from learn.hands import HANDS
 from learn.objects import TASKS
-from learn.results_data import ENVS, Estimate, GroupKey, RunRecord, eval_estimate, steps_estimate
+from learn.results_data import ENVS, GroupKey, RunRecord
+from learn.seed_stats import ALPHA, WelchTest, holm_adjust, welch_test, wilson_interval
 
 PAPER_SPACES = ("primitive", "handle", "mesh")
 NOMINAL_FRICTION, LOW_FRICTION = 1.0, 0.3
 EVAL, STEPS80, GAP = "eval success", "steps to 80 %", "ours - random, eval success"
-AGREES, OPPOSES, TIE = "agrees", "opposes", "tie"
-REPRODUCED, NOT_REPRODUCED, DIFFERS, NOT_YET_RUN = "reproduced", "not reproduced", "differs", "not yet run"
-ZERO = Estimate(0.0, 0.0, 0, "zero")
-SEEDS_PER_CELL = 3  # the campaign's seeds per cell (issue 8: mean +- s.e. over >= 3 seeds)
+ABOVE_ZERO = "eval success above 0"
+FOR, AGAINST, INCONCLUSIVE = "for", "against", "inconclusive"  # a comparison's outcome
+NOT_YET_RUN = "not yet run"
+SEEDS_PER_CELL = 3  # the campaign's seeds per cell: a verdict on fewer is "so far"
+
+
+@dataclass(frozen=True)
+class Group:
+    """One group of seeds on one measure: a value per seed (seed order)."""
+
+    values: tuple[float, ...]
+    reached: tuple[bool, ...] = ()  # steps to 80 %: whether each seed reached it (else its value is its budget)
+    budgets: tuple[float, ...] = ()  # steps to 80 %: each seed's trained steps
+    successes: tuple[int, ...] = ()  # evaluation success: each seed's successful episodes ...
+    episodes: tuple[int, ...] = ()  # ... of its evaluation episodes
+
+    @property
+    def n(self) -> int:
+        return len(self.values)
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.values))
+
+    @property
+    def se(self) -> float | None:
+        """Standard error of the mean over seeds; None for one seed."""
+        return float(np.std(self.values, ddof=1) / np.sqrt(self.n)) if self.n > 1 else None
+
+    def intervals(self) -> list[tuple[float, float]]:
+        """Each seed's 95 % Wilson interval of its evaluation success."""
+        return [wilson_interval(k, e) for k, e in zip(self.successes, self.episodes, strict=True)]
+
+    def capped(self, horizon: float) -> Group:
+        """Steps to 80 % seen up to `horizon` steps: a seed that reached it later, or never (its value its
+        budget, at least the horizon), counts as the horizon and as not reached."""
+        return Group(tuple(min(v, horizon) for v in self.values),
+                     tuple(r and v <= horizon for r, v in zip(self.reached, self.values, strict=True)),
+                     tuple(min(b, horizon) for b in self.budgets))
+
+
+def eval_group(members: list[RunRecord]) -> Group:
+    return Group(tuple(m.eval_success for m in members), successes=tuple(m.eval_successes for m in members),
+                 episodes=tuple(m.eval_episodes for m in members))
+
+
+def steps_group(members: list[RunRecord]) -> Group:
+    """Steps to 80 % per seed, a seed that never reached it at its budget (its trained steps)."""
+    return Group(tuple(float(m.steps_to_80 if m.steps_to_80 is not None else m.trained_steps) for m in members),
+                 tuple(m.steps_to_80 is not None for m in members), tuple(float(m.trained_steps) for m in members))
+
+
+@dataclass(frozen=True)
+class Side:
+    """One side of a comparison: a group of seeds, or for a gap a group's mean minus another's."""
+
+    group: Group
+    minus: Group | None = None
+
+    @property
+    def groups(self) -> tuple[Group, ...]:
+        return (self.group,) if self.minus is None else (self.group, self.minus)
+
+    @property
+    def weights(self) -> tuple[float, ...]:
+        return (1.0,) if self.minus is None else (1.0, -1.0)
+
+    @property
+    def mean(self) -> float:
+        return sum(w * g.mean for w, g in zip(self.weights, self.groups, strict=True))
+
+    @property
+    def se(self) -> float | None:
+        errors = [g.se for g in self.groups]
+        return None if None in errors else float(np.sqrt(sum(e * e for e in errors)))
+
+    @property
+    def min_seeds(self) -> int:
+        return min(g.n for g in self.groups)
 
 
 @dataclass(frozen=True)
 class Comparison:
     label: str
-    measure: str  # EVAL, STEPS80 or GAP
-    claimed: Estimate | None  # the side the paper says is better (None: not run)
-    other: Estimate | None
-    expect_better: bool = True  # False for the paper's exception: the claimed side is *not* better
+    measure: str  # EVAL, STEPS80, GAP or ABOVE_ZERO
+    claimed: Side | None  # side A: the side the claim is about (None: not run)
+    other: Side | None = None  # side B (none for ABOVE_ZERO)
+    expect_better: bool = True  # False for the paper's exception: A is *not* better than B
 
     @property
     def is_run(self) -> bool:
-        return self.claimed is not None and self.other is not None
+        return self.claimed is not None and (self.other is not None or self.measure == ABOVE_ZERO)
 
     @property
-    def _both_never(self) -> bool:
-        return self.measure == STEPS80 and self.claimed.censored and self.other.censored
+    def sides(self) -> tuple[Side, ...]:
+        return tuple(s for s in (self.claimed, self.other) if s is not None)
 
     @property
-    def is_provisional(self) -> bool:
-        """A side of one seed without an error: decided on the other side's error alone (or, if neither
-        has one, on the sign of the difference)."""
-        return self.is_run and not self._both_never and (self.claimed.se is None or self.other.se is None)
-
-    @property
-    def outcome(self) -> str | None:
-        if not self.is_run:
+    def horizon(self) -> float | None:
+        """Steps to 80 %: the steps both sides were watched for, the smaller of their shortest runs' budgets.
+        Runs end at slightly different steps (and Control UP + CMA-ES's include Control UP's), so a seed
+        that never reached 80 % would otherwise count as its own budget and two sides that never reached
+        it would differ by their budgets."""
+        if self.measure != STEPS80 or not self.is_run:
             return None
-        a, b = self.claimed, self.other
-        if self._both_never:
-            return TIE
-        diff = (b.mean - a.mean) if self.measure == STEPS80 else (a.mean - b.mean)  # > 0: claimed is better
-        # A side without an error (one seed's steps to 80 %) adds none: the margin is a lower bound then.
-        margin = 2.0 * math.sqrt(sum(e.se ** 2 for e in (a, b) if e.se is not None))
-        better = AGREES if diff > margin else OPPOSES if diff < -margin else TIE
-        if self.expect_better:
-            return better
-        return OPPOSES if better == AGREES else AGREES
+        return min(b for s in self.sides for g in s.groups for b in g.budgets)
+
+    @property
+    def tested_sides(self) -> tuple[Side, ...]:
+        """The sides as tested: for steps to 80 %, seen up to the horizon (`Group.capped`)."""
+        horizon = self.horizon
+        if horizon is None:
+            return self.sides
+        return tuple(Side(s.group.capped(horizon), s.minus.capped(horizon) if s.minus else None)
+                     for s in self.sides)
+
+    @property
+    def test(self) -> WelchTest | None:
+        """Welch's test of A ahead of B (positive: A has the higher success, the fewer steps, the larger
+        gap); None if not run, an "occasionally" comparison, or a group of one seed."""
+        if not self.is_run or self.measure == ABOVE_ZERO:
+            return None
+        sign = -1.0 if self.measure == STEPS80 else 1.0  # fewer steps is better
+        a, b = self.tested_sides
+        return welch_test([g.values for g in a.groups + b.groups],
+                          [sign * w for w in a.weights] + [-sign * w for w in b.weights])
+
+    @property
+    def p(self) -> float:
+        """Two-sided p-value; 1 without a test (it still counts in its claim's family)."""
+        test = self.test
+        return 1.0 if test is None else test.p
+
+    def outcome(self, p_adjusted: float | None = None) -> str:
+        """FOR, AGAINST or INCONCLUSIVE; `p_adjusted` is the p-value corrected within the claim (default
+        the raw one)."""
+        if self.measure == ABOVE_ZERO:
+            return FOR if any(low > 0.0 for low, _ in self.claimed.group.intervals()) else INCONCLUSIVE
+        test = self.test
+        p = self.p if p_adjusted is None else p_adjusted
+        if test is None or p >= ALPHA:
+            return INCONCLUSIVE
+        a_ahead = test.effect > 0.0
+        return FOR if a_ahead == self.expect_better else AGAINST
 
 
 @dataclass(frozen=True)
@@ -87,21 +202,50 @@ class Claim:
         return [c for c in self.comparisons if c.is_run]
 
     @property
+    def adjusted_p(self) -> list[float | None]:
+        """Holm-corrected p-values of the comparisons run (None for "occasionally" ones, which have none)."""
+        run = self.run
+        tested = [i for i, c in enumerate(run) if c.measure != ABOVE_ZERO]
+        adjusted = holm_adjust([run[i].p for i in tested]) if tested else []
+        out: list[float | None] = [None] * len(run)
+        for i, p in zip(tested, adjusted, strict=True):
+            out[i] = p
+        return out
+
+    @property
+    def outcomes(self) -> list[str]:
+        """Each run comparison's outcome, on its Holm-corrected p-value."""
+        return [c.outcome(p) for c, p in zip(self.run, self.adjusted_p, strict=True)]
+
+    @property
+    def family(self) -> int:
+        """The number of tests corrected together: the comparisons run with a p-value's place."""
+        return sum(c.measure != ABOVE_ZERO for c in self.run)
+
+    @property
     def verdict(self) -> str:
-        outcomes = [c.outcome for c in self.run]
-        if not outcomes:
+        outcomes = self.outcomes
+        n, k, m = len(outcomes), outcomes.count(FOR), outcomes.count(AGAINST)
+        if not n:
             return NOT_YET_RUN
-        agree = outcomes.count(AGREES)
-        if agree == len(outcomes) or (self.any_suffices and agree):
-            return REPRODUCED
-        return NOT_REPRODUCED if agree == 0 else DIFFERS
+        if self.any_suffices:
+            return f"agrees ({k} of {n}, one suffices)" if k else f"inconclusive (0 of {n})"
+        if k == n:
+            return f"agrees ({k} of {n}, none against)"
+        if m == 0 and 2 * k > n:
+            return f"mostly agrees ({k} of {n}, none against)"
+        if k and m:
+            return f"mixed ({k} for, {m} against of {n})"
+        if m:
+            return f"against ({m} of {n}, none for)"
+        return f"inconclusive ({k} of {n} for, none against)"
 
     @property
     def is_partial(self) -> bool:
         """Some comparisons not run yet, or run on fewer seeds than a cell gets: the verdict may still
         change as the grid fills."""
         run = self.run
-        few_seeds = any(0 < side.n < SEEDS_PER_CELL for c in run for side in (c.claimed, c.other))
+        few_seeds = any(s.min_seeds < SEEDS_PER_CELL for c in run for s in c.sides)
         return bool(run) and (len(run) < len(self.comparisons) or few_seeds)
 
     @property
@@ -109,15 +253,18 @@ class Claim:
         run = self.run
         if not run:
             return f"none of its {len(self.comparisons)} comparisons has both sides run yet"
-        seeds = sorted({s.n for c in run for s in (c.claimed, c.other) if s.n})
+        seeds = sorted({g.n for c in run for s in c.sides for g in s.groups})
         seed_text = f"{seeds[0]}" if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
-        outcomes = [c.outcome for c in run]
-        text = (f"{len(run)} of {len(self.comparisons)} comparisons run, {seed_text} seed(s) per side: "
-                f"{outcomes.count(AGREES)} agree, {outcomes.count(TIE)} within 2 s.e., "
-                f"{outcomes.count(OPPOSES)} opposite")
-        provisional = sum(c.is_provisional for c in run)
-        if provisional:
-            text += f"; {provisional} provisional (a side of one seed without an error)"
+        outcomes = self.outcomes
+        counts = (f"{outcomes.count(FOR)} for, {outcomes.count(INCONCLUSIVE)} inconclusive, "
+                  f"{outcomes.count(AGAINST)} against")
+        text = f"{len(run)} of {len(self.comparisons)} comparisons run, {seed_text} seed(s) a group"
+        if self.any_suffices:
+            return f"{text}; a seed above 0 by its Wilson interval: {counts}"
+        text += f"; Welch's t-test, Holm over a family of {self.family}: {counts}"
+        untested = sum(c.test is None for c in run)
+        if untested:
+            text += f"; {untested} without a test (a group of one seed), counted as p = 1"
         return text
 
 
@@ -131,13 +278,13 @@ class _Groups:
         return self.groups.get(GroupKey(task, hand, design, "ours" if design == "none" else method,
                                         float(friction), ""))
 
-    def eval(self, *args, **kwargs) -> Estimate | None:
+    def eval(self, *args, **kwargs) -> Side | None:
         members = self.get(*args, **kwargs)
-        return eval_estimate(members) if members else None
+        return Side(eval_group(members)) if members else None
 
-    def steps(self, *args, **kwargs) -> Estimate | None:
+    def steps(self, *args, **kwargs) -> Side | None:
         members = self.get(*args, **kwargs)
-        return steps_estimate(members) if members else None
+        return Side(steps_group(members)) if members else None
 
     def cells_of(self, method: str, task: str, hand: str) -> list[tuple[str, float]]:
         """(design, friction) of every free group of `method` in an environment."""
@@ -145,11 +292,11 @@ class _Groups:
                        if k.method == method and k.task == task and k.hand == hand})
 
 
-def _gap(ours: Estimate | None, random: Estimate | None) -> Estimate | None:
+def _gap(ours: Side | None, random: Side | None) -> Side | None:
+    """Ours minus random, two independent groups of seeds (seed numbers pair nothing across methods)."""
     if ours is None or random is None:
         return None
-    se = None if ours.se is None or random.se is None else math.sqrt(ours.se ** 2 + random.se ** 2)
-    return Estimate(ours.mean - random.mean, se, min(ours.n, random.n), "difference")
+    return Side(ours.group, random.group)
 
 
 def _against_baseline(g: _Groups, method: str, measure: str) -> tuple:
@@ -223,7 +370,7 @@ def paper_claims(groups: dict[GroupKey, list[RunRecord]]) -> list[Claim]:
         Claim("The Barrett hand occasionally succeeds without an adaptation",
               "It is also worth noting that the Barrett hand can occasionally learn to complete the tasks without "
               "adaptation.",
-              tuple(Comparison(f"{t}-barrett: no adaptation vs zero", EVAL, g.eval(t, "barrett", "none"), ZERO)
+              tuple(Comparison(f"{t}-barrett: no adaptation above 0", ABOVE_ZERO, g.eval(t, "barrett", "none"))
                     for t in TASKS), any_suffices=True),
         Claim("The Barrett hand learns faster with an adaptation",
               "However, the Barrett hand can still use adaptation in order to learn faster.",

@@ -6,11 +6,14 @@ Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig4_low_fr
 so the folder matches the document) and `RESULTS.md`:
 - how complete the grid is: per sweep spec (`sweeps/*.toml` unless given), its runs finished, in
   progress and not started, and the finished runs outside every spec;
-- every claim of the paper's section IV-B with its verdict and the comparisons behind it
-  (`learn.claims`: computed from the numbers, nothing is written by hand);
+- every claim of the paper's section IV-B with its verdict and the comparisons behind it, each with
+  its effect, 95 % interval and p-values (`learn.claims`: computed from the numbers, nothing is
+  written by hand);
 - the figures;
-- per environment (task x hand), the free runs grouped over seeds: evaluation success, final
-  training success (mean +- standard error over seeds), steps to 80 % training success;
+- per environment (task x hand), the free runs grouped over seeds: evaluation success (mean +-
+  standard error over seeds, and each seed's 95 % Wilson interval over its episodes), final and
+  last-10-iteration training success, steps to 80 % training success (first iteration and
+  sustained over 5, `learn.curve_measures`);
 - the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
   a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's,
   -ppo.<key>=<value>) in their own table, beside their counterparts in the paper's setting:
@@ -25,11 +28,11 @@ import math
 from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
-from learn.claims import SEEDS_PER_CELL, STEPS80, Claim, Comparison, paper_claims
+from learn.claims import GAP, SEEDS_PER_CELL, STEPS80, Claim, Comparison, Group, Side, eval_group, paper_claims
+from learn.curve_measures import FINAL_ITERATIONS, SUSTAINED_ITERATIONS
 from learn.plots import GALLERY_SPACES, write_figures
 from learn.results_data import (
     ENVS,
-    Estimate,
     GroupKey,
     ResultsFolder,
     RunRecord,
@@ -37,8 +40,8 @@ from learn.results_data import (
     group_runs,
     load_all,
     seed_estimate,
-    steps_estimate,
 )
+from learn.seed_stats import ALPHA
 from learn.sweep import SweepError, load_spec
 
 REPORT_FILE = "RESULTS.md"
@@ -134,17 +137,25 @@ def _steps_text(steps: int) -> str:
 
 def _claims_section(claims: list[Claim]) -> str:
     lines = ["## The paper's claims (section IV-B) against our runs\n",
-             "Each claim is a fixed list of comparisons between two groups of seeds (same environment and "
-             "friction, free design step). A comparison agrees when the difference of the means, in the paper's "
-             "direction, exceeds twice its standard error (over seeds; for one seed's evaluation success the "
-             "binomial error over its episodes; one seed's steps to 80 % have no error, so only the other side's "
-             "counts, or the sign if neither has one, and the comparison is marked provisional); opposite beyond "
-             "it, a tie within it. Converged performance is "
-             "evaluation success (deterministic policy); sample efficiency is steps to 80 % training success "
-             "(a seed that never reached it counts as its whole budget). Verdict over the comparisons run: all "
-             "agree: **reproduced**; none: **not reproduced**; some: **differs**; none run: **not yet run**; "
-             f"*so far* while part of the claim's comparisons have not run or a side has fewer than "
-             f"{SEEDS_PER_CELL} seeds.\n",
+             "Each claim is a fixed list of comparisons between groups of seeds (same environment and friction, free "
+             "design step); seeds are the unit, one value each. Side A is the group the claim is about, side B the "
+             "other. Converged performance is evaluation success (deterministic policy); sample efficiency is steps "
+             "to 80 % training success (the first iteration at 0.8), where both sides are seen up to the same "
+             "horizon, the shorter of their shortest runs, and a seed that had not reached 80 % by then counts as "
+             "the horizon. Each comparison is Welch's t-test over seeds (two-sided; the low-friction gap as a "
+             "difference of two differences of four groups): *A ahead by* is the difference of the means (higher "
+             "success, fewer steps, a larger gap) with its 95 % t interval, *p* its p-value. A claim's comparisons "
+             "are one family: *p (Holm)* is Holm-corrected over the comparisons run, and a comparison is **for** "
+             f"when that is below {ALPHA:g} in the claim's direction, **against** when below it in the other, "
+             "**inconclusive** otherwise. A tie is never agreement, and the exception (A *not* better than B) needs "
+             "B significantly ahead. The \"occasionally\" claim counts a task for when a seed's evaluation success "
+             "is above 0 by its 95 % Wilson interval (a success in any of its episodes). Verdict over the n "
+             "comparisons run, k for and m against: **agrees** (k = n), **mostly agrees** (none against, k > n / 2), "
+             "**mixed** (both), **against** (m > 0, none for: a claim about every task fails on one counterexample), "
+             "**inconclusive** (the rest), **not yet run**; an \"occasionally\" claim agrees on one task. *So far* "
+             f"while part of the claim's comparisons have not run or a group has fewer than {SEEDS_PER_CELL} seeds. "
+             "With 3 seeds a side and families of up to 18, only large, consistent differences come out as for or "
+             "against.\n",
              "| claim | verdict | on what it rests |", "| --- | --- | --- |"]
     lines += [f"| {c.title} | {_verdict_text(c)} | {c.reason} |" for c in claims]
     for claim in claims:
@@ -152,10 +163,16 @@ def _claims_section(claims: list[Claim]) -> str:
         lines += ["", heading, "", f"> {claim.paper}", "", claim.reason + "."]
         if claim.note:
             lines.append(f"Note: {claim.note}.")
-        if claim.run:
-            lines += ["", "| comparison | measure | paper's better side | other side | outcome |",
-                      "| --- | --- | --- | --- | --- |"]
-            lines += [_comparison_row(c) for c in claim.run]
+        if claim.run and claim.any_suffices:
+            lines += ["", "| comparison | each seed's eval success [95 % Wilson interval] | outcome |",
+                      "| --- | --- | --- |"]
+            lines += [f"| {c.label} | {_seeds_text(c.claimed.group)} | {outcome} |"
+                      for c, outcome in zip(claim.run, claim.outcomes, strict=True)]
+        elif claim.run:
+            lines += ["", "| comparison | measure | side A | side B | A ahead by [95 % interval] | p | p (Holm) | "
+                          "outcome |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+            lines += [_comparison_row(c, p, outcome)
+                      for c, p, outcome in zip(claim.run, claim.adjusted_p, claim.outcomes, strict=True)]
         missing = [c.label for c in claim.comparisons if not c.is_run]
         if missing:
             lines += ["", f"Not yet run ({len(missing)}): " + "; ".join(missing) + "."]
@@ -167,21 +184,49 @@ def _verdict_text(claim: Claim) -> str:
     return f"**{claim.verdict}**" + (" *so far*" if claim.is_partial else "")
 
 
-def _comparison_row(c: Comparison) -> str:
-    outcome = c.outcome + (" (provisional)" if c.is_provisional else "")
-    return (f"| {c.label} | {c.measure} | {_estimate_text(c.claimed, c.measure)} | "
-            f"{_estimate_text(c.other, c.measure)} | {outcome} |")
-
-
-def _estimate_text(e: Estimate, measure: str) -> str:
-    if e.n == 0:
-        return f"{e.mean:g}"
-    if measure == STEPS80:
-        value = f"{'> ' if e.censored else ''}{e.mean / 1000:.0f}k"
-        value += f" +- {e.se / 1000:.0f}k" if e.se is not None else ""
+def _comparison_row(c: Comparison, p_holm: float, outcome: str) -> str:
+    a, b = (_side_text(s, c) for s in c.tested_sides)
+    test = c.test
+    if test is None:
+        effect, p = "no test (a group of one seed)", "-"
     else:
-        value = e.text()
-    return f"{value} ({e.basis})"
+        effect = f"{_value_text(test.effect, c.measure, sign=True)} [{_value_text(test.low, c.measure, sign=True)}, " \
+                 f"{_value_text(test.high, c.measure, sign=True)}]"
+        p = _p_text(test.p)
+    return f"| {c.label} | {c.measure} | {a} | {b} | {effect} | {p} | {_p_text(p_holm)} | {outcome} |"
+
+
+def _value_text(value: float, measure: str, sign: bool = False) -> str:
+    if measure == STEPS80:
+        k = round(value / 1000)
+        return f"{k:+d}k" if sign else f"{k}k"
+    return f"{value:+.2f}" if sign else f"{value:.2f}"
+
+
+def _p_text(p: float) -> str:
+    return "< 0.001" if p < 0.001 else f"{p:.3f}"
+
+
+def _side_text(side: Side, c: Comparison) -> str:
+    """Mean +- s.e. over seeds, with the seeds behind it."""
+    value = _value_text(side.mean, c.measure)
+    if side.se is not None:
+        value += f" +- {_value_text(side.se, c.measure)}"
+    if c.measure == GAP:
+        return f"{value} ({' and '.join(str(g.n) for g in side.groups)} seeds)"
+    seeds = f"{side.group.n} seed{'s' if side.group.n > 1 else ''}"
+    if c.measure == STEPS80:
+        reached, horizon = sum(side.group.reached), _value_text(c.horizon, STEPS80)
+        if reached == 0:
+            return f"none by {horizon} ({seeds})"
+        return f"{value} ({seeds}, {reached} reached by {horizon})"
+    return f"{value} ({seeds})"
+
+
+def _seeds_text(group: Group) -> str:
+    """Each seed's evaluation success with its 95 % Wilson interval over its episodes."""
+    return "; ".join(f"{v:.2f} [{low:.2f}, {high:.2f}]"
+                     for v, (low, high) in zip(group.values, group.intervals(), strict=True))
 
 
 def _figures_section(figures: dict[str, bool]) -> str:
@@ -196,11 +241,14 @@ def _figures_section(figures: dict[str, bool]) -> str:
     return "\n".join(lines)
 
 
-def _steps_cell(members: list[RunRecord]) -> str:
-    e = steps_estimate(members)
-    reached = sum(m.steps_to_80 is not None for m in members)
+def _to80_cell(members: list[RunRecord], sustained: bool = False) -> str:
+    """Steps to 80 % training success (first iteration, or `sustained` over SUSTAINED_ITERATIONS), mean +-
+    s.e. over seeds with a seed that never reached it counted as its budget; (reached/seeds)."""
+    at = [m.steps_to_80_sustained if sustained else m.steps_to_80 for m in members]
+    reached = sum(s is not None for s in at)
     if reached == 0:
-        return f"never ({reached}/{len(members)})"
+        return f"never (0/{len(members)})"
+    e = seed_estimate([s if s is not None else m.trained_steps for s, m in zip(at, members, strict=True)])
     text = f"{e.mean / 1000:.0f}k" + (f" +- {e.se / 1000:.0f}k" if e.se is not None else "")
     return f"{text} ({reached}/{len(members)})"
 
@@ -209,30 +257,46 @@ def _eval_cell(members: list[RunRecord]) -> str:
     return eval_estimate(members).text() if len(members) > 1 else f"{members[0].eval_success:.2f}"
 
 
-def _row(key: GroupKey, members: list[RunRecord]) -> list[str]:
+def _row(key: GroupKey, members: list[RunRecord]) -> dict[str, str]:
     wall = [m.wall_s for m in members if not math.isnan(m.wall_s)]
-    return [key.design, key.method, f"{key.friction:g}", ", ".join(str(m.cell.seed) for m in members),
-            _eval_cell(members),
-            seed_estimate([m.final_success for m in members]).text(), _steps_cell(members),
-            f"{max(m.trained_steps for m in members) / 1000:.0f}k",
-            f"{sum(wall) / len(wall) / 60:.0f}" if wall else "-"]
+    return {"design": key.design, "method": key.method, "friction": f"{key.friction:g}",
+            "seeds": ", ".join(str(m.cell.seed) for m in members),
+            "eval": _eval_cell(members), "wilson": _seeds_text(eval_group(members)),
+            "final": seed_estimate([m.final_success for m in members]).text(),
+            "final10": seed_estimate([m.final10_success for m in members]).text(),
+            "first80": _to80_cell(members), "sustained80": _to80_cell(members, sustained=True),
+            "steps": f"{max(m.trained_steps for m in members) / 1000:.0f}k",
+            "wall": f"{sum(wall) / len(wall) / 60:.0f}" if wall else "-"}
 
 
-ENV_HEADER = ("| design | method | friction | seeds | eval success | final train success | steps to 80 % (reached) "
-              "| steps | wall min |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+MEASURE_COLUMNS = {  # the measures of a group of seeds, the same in both tables
+    "eval": "eval success", "wilson": "eval success per seed [95 % Wilson]", "final": "final train success",
+    "final10": f"last-{FINAL_ITERATIONS} train success", "first80": "steps to 80 %, first (reached)",
+    "sustained80": f"steps to 80 %, {SUSTAINED_ITERATIONS} sustained (reached)"}
+ENV_COLUMNS = {"design": "design", "method": "method", "friction": "friction", "seeds": "seeds", **MEASURE_COLUMNS,
+               "steps": "steps", "wall": "wall min"}
+
+
+def _table(columns: dict[str, str], rows: list[dict[str, str]]) -> str:
+    lines = ["| " + " | ".join(columns.values()) + " |", "| " + " | ".join("---" for _ in columns) + " |"]
+    lines += ["| " + " | ".join(row[c] for c in columns) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
 
 
 def _environments_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
     lines = ["## Per environment (free design step)\n",
              "Mean +- standard error over seeds (a single seed shows its value). Eval success: deterministic "
-             "policy over the run's evaluation episodes (50 in the campaign). Steps to 80 %: training success of an "
-             "iteration >= 0.8, mean over seeds with a seed that never reached it counted as its budget; "
-             "(reached) counts the seeds that did.\n"]
+             "policy over the run's evaluation episodes (50 in the campaign); per seed with its 95 % Wilson interval "
+             f"over those episodes. Last {FINAL_ITERATIONS}: training success averaged over the last "
+             f"{FINAL_ITERATIONS} iterations (16 episodes each), where the final one is a single iteration. Steps to "
+             "80 %: first, the first iteration with training success >= 0.8; sustained, the end of the first "
+             f"{SUSTAINED_ITERATIONS} consecutive iterations averaging >= 0.8 (a curve that touches 0.8 once and "
+             "falls back has the first, not the second); mean over seeds with a seed that never reached it counted "
+             "as its budget; (reached) counts the seeds that did.\n"]
     for task, hand in ENVS:
         rows = [_row(k, m) for k, m in groups.items() if (k.task, k.hand) == (task, hand) and not k.variant]
         lines.append(f"### {task}-{hand}\n")
-        lines.append("\n".join([ENV_HEADER] + ["| " + " | ".join(r) + " |" for r in rows]) + "\n" if rows
-                     else "No finished run yet.\n")
+        lines.append(_table(ENV_COLUMNS, rows) if rows else "No finished run yet.\n")
     return "\n".join(lines)
 
 
@@ -240,19 +304,18 @@ def _variants_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
     variants = {k: m for k, m in groups.items() if k.variant}
     lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis, demonstrations, PPO)\n",
              "The design step paid for the print (`[cost]` of the spec: w<reward per gram>-b<print-minute budget>, "
-             "-r<refusal at the budget>, -a<steps the budget anneals over>; issue 10), or the gripper action had "
-             "hysteresis (g<deadband>; issue 8), or the control actor started as a clone of n scripted "
-             "demonstrations (d<n>, `learn.demo_start`; issue 8), or PPO ran with settings other than its preset's "
-             "(ppo.<key>=<value>, a spec's [ppo] table). Not part of the "
-             "paper's comparison above.\n"]
+             "-r<refusal at the budget>, -a<steps the budget anneals over>, -m<gram budget>, -sf<strength floor>), "
+             "or the gripper action had hysteresis (g<deadband>), or the control actor started as a clone of n "
+             "scripted demonstrations (d<n>, `learn.demo_start`), or PPO ran with settings other than its preset's "
+             "(ppo.<key>=<value>, a spec's [ppo] table). Not part of the paper's comparison above; columns as in "
+             "the tables per environment.\n"]
     if not variants:
         return "\n".join(lines + ["None finished yet.\n"])
-    lines += ["| environment | design | method | setting | seeds | eval success | final train success | steps to 80 % "
-              "(reached) | paper-setting counterpart's eval success |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    columns = {"env": "environment", "design": "design", "method": "method", "setting": "setting", "seeds": "seeds",
+               **MEASURE_COLUMNS, "twin": "paper-setting counterpart's eval success"}
+    rows = []
     for key, members in variants.items():
         twin = groups.get(GroupKey(key.task, key.hand, key.design, key.method, key.friction, ""))
-        row = _row(key, members)
-        lines.append(f"| {key.env} | {key.design} | {key.method} | {key.variant} | {row[3]} | {row[4]} | {row[5]} | "
-                     f"{row[6]} | {_eval_cell(twin) if twin else 'not run'} |")
-    return "\n".join(lines) + "\n"
+        rows.append(_row(key, members) | {"env": key.env, "setting": key.variant,
+                                          "twin": _eval_cell(twin) if twin else "not run"})
+    return "\n".join(lines + [_table(columns, rows)])

@@ -9,8 +9,8 @@ import sys
 import pytest
 from results_helpers import FLAT, RISING, write_run
 
-from learn.claims import AGREES, EVAL, OPPOSES, SEEDS_PER_CELL, STEPS80, TIE, ZERO, Claim, Comparison
-from learn.results_data import Estimate, load_results
+from learn.claims import EVAL, FOR, INCONCLUSIVE, STEPS80
+from learn.results_data import load_results
 from learn.sweep import load_spec
 
 
@@ -28,8 +28,8 @@ def results(tmp_path):
     write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 0.4, FLAT, price=1.0)
     write_run(tmp_path, "drawer", "panda", "primitive", "ours", 3, 0.0, FLAT, finished=False)
     spec = tmp_path / "tiny.toml"
-    spec.write_text('name = "tiny"\ntasks = ["drawer"]\nhands = ["panda"]\ndesigns = ["primitive"]\n'
-                    'methods = ["ours", "random"]\nseeds = [0, 1, 2, 3]\n')
+    spec.write_text('name = "tiny"\nobjective = "paper"\ntasks = ["drawer"]\nhands = ["panda"]\n'
+                    'designs = ["primitive"]\nmethods = ["ours", "random"]\nseeds = [0, 1, 2, 3]\n')
     return tmp_path
 
 
@@ -44,22 +44,33 @@ def test_report_verdicts_follow_the_numbers(results):
     assert done.returncode == 0, done.stderr
     text = (results / "docs" / "RESULTS.md").read_text()
     verdicts = _verdicts(text)
-    assert verdicts["Optimised beats random, every task and design space"] == "reproduced"
+    assert verdicts["Optimised beats random, every task and design space"] == "agrees (1 of 1, none against)"
     # ours reaches 80 % at 600 steps on every seed, random never (its 1000-step budget)
-    assert verdicts["Optimised beats random in sample efficiency, every task and design space"] == "reproduced"
-    assert verdicts["Ours beats CMA-ES in converged performance"] == "not reproduced"
-    assert verdicts["Ours beats CMA-ES in sample efficiency"] == "not reproduced"
-    assert verdicts["Adaptations beat no adaptation"] == "differs"  # drawer agrees, box opposes
+    assert verdicts["Optimised beats random in sample efficiency, every task and design space"] == (
+        "agrees (1 of 1, none against)")
+    assert verdicts["Ours beats CMA-ES in converged performance"] == "against (1 of 1, none for)"
+    assert verdicts["Ours beats CMA-ES in sample efficiency"] == "against (1 of 1, none for)"
+    assert verdicts["Adaptations beat no adaptation"] == "mixed (1 for, 1 against of 2)"  # drawer for, box against
     assert verdicts["At low friction the gap between ours and random is larger"] == "not yet run"
     assert verdicts["Meshes are worst"] == "not yet run"
-    assert "1 of 17 comparisons run, 3 seed(s) per side: 1 agree" in text
-    assert "| Optimised beats random, every task and design space | **reproduced** *so far* |" in text
+    assert ("1 of 17 comparisons run, 3 seed(s) a group; Welch's t-test, Holm over a family of 1: 1 for, "
+            "0 inconclusive, 0 against") in text
+    assert ("| Optimised beats random, every task and design space | **agrees (1 of 1, none against)** *so far* |"
+            in text)
+    row = next(line for line in text.splitlines() if line.startswith("| drawer-panda primitive: ours vs random | eval"))
+    assert "| 0.95 +- 0.03 (3 seeds) | 0.15 +- 0.03 (3 seeds) | +0.80 [+0.69, +0.91] | < 0.001 | < 0.001 | for |" in row
     # seeds 0-2 finished, seed 3's ours training, its random not: two runs of the spec's steps left
     steps = load_spec(results / "tiny.toml").steps
     assert f"| `tiny.toml` | 8 | 6 | 1 | 1 | {2 * steps / 1e6:.2f}M |" in text
     assert f"{2 * steps / 1e6:.2f}M environment steps left in all, 2 runs" in text
     priced = text.split("## Variants of the paper's setting")[1]
-    assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 |" in priced and "0.95 +- 0.03 |" in priced
+    assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 | 0.40 [0.28, 0.54] |" in priced
+    assert priced.rstrip().endswith("| 0.95 +- 0.03 |")  # its counterpart in the paper's setting
+    # ours' RISING curve touches 0.9 at 600 steps but its 5 iterations average 0.7: first yes, sustained never
+    drawer = text.split("### drawer-panda")[1].splitlines()
+    ours = next(line for line in drawer if line.startswith("| primitive | ours"))
+    assert "| 0.95 +- 0.03 | 0.90 [0.79, 0.96]; " in ours and "; 1.00 [0.93, 1.00] |" in ours  # 45 and 50 of 50
+    assert "| 1k +- 0k (3/3) | never (0/3) |" in ours
     assert (results / "docs" / "fig3_success.png").is_file() and "![fig3_success](fig3_success.png)" in text
     assert "skipped fig4_low_friction.png" in done.stdout and "not drawn, none of its runs" in text
 
@@ -103,31 +114,7 @@ def test_priced_runs_stay_out_of_the_claims(results):
 
     claims = {c.title: c for c in paper_claims(group_runs(load_results(results).runs))}
     (row,) = [c for c in claims["Optimised beats random, every task and design space"].run]
-    assert row.claimed.n == 3 and row.claimed.mean == pytest.approx(0.95)
-
-
-@pytest.mark.parametrize("other, expected", [(Estimate(0.80, 0.03, 3, ""), AGREES), (Estimate(0.85, 0.03, 3, ""), TIE),
-                                             (Estimate(1.00, 0.03, 3, ""), OPPOSES)])
-def test_a_comparison_needs_twice_its_standard_error(other, expected):
-    # 0.90 +- 0.02 against 0.80/0.85/1.00 +- 0.03: the margin is 2 sqrt(0.02^2 + 0.03^2) = 0.072
-    assert Comparison("x", EVAL, Estimate(0.90, 0.02, 3, ""), other).outcome == expected
-
-
-def test_a_single_seed_without_an_error_is_judged_on_the_other_sides_error():
-    # 40k +- 9k over two seeds against one seed at 40.4k: within the two seeds' spread, a tie
-    near = Comparison("x", STEPS80, Estimate(39.7e3, 8.7e3, 2, ""), Estimate(40.4e3, None, 1, ""))
-    assert near.outcome == TIE and near.is_provisional
-    assert Comparison("x", STEPS80, Estimate(39.7e3, 8.7e3, 2, ""), Estimate(97e3, None, 1, "")).outcome == AGREES
-    assert Comparison("x", STEPS80, Estimate(32e3, None, 1, ""), Estimate(33e3, None, 1, "")).outcome == AGREES
-
-
-def test_steps_to_80_lower_is_better_and_two_that_never_reached_it_tie():
-    fast, slow = Estimate(40e3, 5e3, 3, ""), Estimate(90e3, 5e3, 3, "")
-    assert Comparison("x", STEPS80, fast, slow).outcome == AGREES
-    never = Estimate(160e3, None, 1, "", censored=True)
-    assert Comparison("x", STEPS80, never, never).outcome == TIE
-    assert not Comparison("x", STEPS80, never, never).is_provisional
-    assert Comparison("x", STEPS80, Estimate(40e3, None, 1, ""), never).is_provisional
+    assert row.claimed.group.n == 3 and row.claimed.mean == pytest.approx(0.95)
 
 
 def test_report_without_runs_is_a_clear_error(tmp_path):
@@ -149,23 +136,7 @@ def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(res
     claims = {c.title: c for c in paper_claims(group_runs(load_results(results).runs))}
     by_eval, by_steps = (claims["Primitives are best for the drawer"],
                          claims["Primitives are best for the drawer, in sample efficiency"])
-    assert [c.measure for c in by_eval.run] == [EVAL] and by_eval.run[0].outcome == TIE
-    assert [c.measure for c in by_steps.run] == [STEPS80] and by_steps.run[0].outcome == AGREES
-    assert claims["Meshes are worst, in sample efficiency"].verdict == "reproduced"
+    assert [c.measure for c in by_eval.run] == [EVAL] and by_eval.outcomes == [INCONCLUSIVE]
+    assert [c.measure for c in by_steps.run] == [STEPS80] and by_steps.outcomes == [FOR]
+    assert claims["Meshes are worst, in sample efficiency"].verdict == "agrees (1 of 1, none against)"
 
-
-def test_a_verdict_is_final_only_when_every_comparison_has_all_its_seeds():
-    """The fewest seeds a side may have for a verdict without "so far" is the campaign's 3; the constant
-    side of an "occasionally" claim (zero, no seeds) does not count."""
-    def side(n):
-        return Estimate(0.9, 0.02, n, f"{n} seeds")
-
-    def claim(*comparisons):
-        return Claim("t", "paper", tuple(comparisons))
-
-    full = Comparison("a", EVAL, side(SEEDS_PER_CELL), side(SEEDS_PER_CELL))
-    assert not claim(full).is_partial
-    assert claim(full, Comparison("b", EVAL, side(SEEDS_PER_CELL), side(SEEDS_PER_CELL - 1))).is_partial
-    assert claim(full, Comparison("c", EVAL, None, side(SEEDS_PER_CELL))).is_partial  # not run yet
-    assert not claim(Comparison("d", EVAL, side(SEEDS_PER_CELL), ZERO)).is_partial
-    assert not claim(Comparison("e", EVAL, None, None)).is_partial  # "not yet run" says it already

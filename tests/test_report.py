@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from results_helpers import FLAT, RISING, write_run
@@ -140,3 +141,15 @@ def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(res
     assert [c.measure for c in by_steps.run] == [STEPS80] and by_steps.outcomes == [FOR]
     assert claims["Meshes are worst, in sample efficiency"].verdict == "agrees (1 of 1, none against)"
 
+def test_the_committed_results_md_is_what_learn_report_makes_of_results(monkeypatch):
+    """docs/RESULTS.md is generated: regenerate it (`learn report results/campaign --out docs`) whenever a run,
+    a spec or the report changes. The figures are not redrawn here; the document only names them."""
+    from learn.report import FIGURES, SPECS_DIR, render_report
+    from learn.results_data import load_all
+
+    repo = Path(__file__).resolve().parent.parent
+    monkeypatch.chdir(repo)  # the document names the results folder as given
+    folder = load_all([Path("results/campaign")])
+    drawn = {name: (repo / "docs" / name).is_file() for name in FIGURES}
+    text = render_report(folder, "learn report results/campaign --out docs", sorted(SPECS_DIR.glob("*.toml")), drawn)
+    assert text == (repo / "docs" / "RESULTS.md").read_text()

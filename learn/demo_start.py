@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from learn.agent import Agent
-from learn.demos import DEMO_DESIGNS, run_demo
+from learn.demos import DEMO_DESIGNS, PRACTICAL_DEMO_DESIGNS, run_demo
 from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.objects import load_object
@@ -52,12 +52,14 @@ class Demonstrations:
 def start_at_demo_design(cfg: TrainConfig, agent: Agent) -> np.ndarray:
     """Move `agent`'s design Gaussian to the script's own adaptation (with `cfg.demo.design_std` as its
     spread, if set) when the run learns in the script's design space and its objective accepts that
-    design, and return the design the demonstrations hold (that one, else the run's start design)."""
-    space_name, params = DEMO_DESIGNS[cfg.env.task]
-    if agent.learns_design and cfg.env.design_space == space_name and _within_objective(cfg, params):
-        action = get_design_space(space_name).encode(params)
-        agent.start_design_at(action, cfg.demo.design_std or None)
-        return action
+    design (else to the script's design inside the practical budgets, `PRACTICAL_DEMO_DESIGNS`), and
+    return the design the demonstrations hold (that one, else the run's start design)."""
+    candidates = [DEMO_DESIGNS[cfg.env.task], PRACTICAL_DEMO_DESIGNS.get((cfg.env.task, cfg.env.hand))]
+    for space_name, params in (c for c in candidates if c is not None):
+        if agent.learns_design and cfg.env.design_space == space_name and _within_objective(cfg, params):
+            action = get_design_space(space_name).encode(params)
+            agent.start_design_at(action, cfg.demo.design_std or None)
+            return action
     return agent.design_mean()
 
 

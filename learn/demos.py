@@ -19,10 +19,17 @@ from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv, EnvConfig
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
 DEMO_DESIGNS: dict[str, tuple[str, Params]] = {
-    # a knob within the practical objective's budgets (the script opens the drawer with it 8 of 8 times)
-    "drawer": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.018, length_m=0.045)),
+    "drawer": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.03, length_m=0.07)),
     "box": ("handle", HandleParams(r_major_m=0.05, r_minor_m=0.008)),
     "bucket": ("primitive", PrimitiveParams(shape="cylinder", width_m=0.04, length_m=0.08)),
+}
+# Where the practical objective (learn.print_cost.PRACTICAL) refuses the design above, the design the
+# script still succeeds with inside its budgets, per (task, hand): the drawer knob of 18 x 45 mm opens
+# the drawer 8 of 8 times for the Panda (the Barrett fingers need 16 x 50 mm). Elsewhere a demonstration
+# start under the objective records the script with the run's own start design.
+PRACTICAL_DEMO_DESIGNS: dict[tuple[str, str], tuple[str, Params]] = {
+    ("drawer", "panda"): ("primitive", PrimitiveParams(shape="cylinder", width_m=0.018, length_m=0.045)),
+    ("drawer", "barrett"): ("primitive", PrimitiveParams(shape="cylinder", width_m=0.016, length_m=0.05)),
 }
 
 

@@ -155,10 +155,12 @@ def check_unchanged(folder: Path, report: dict) -> None:
     """VerifyError if a file the part is printed or simulated from (a piece's STL, anything under sim/)
     differs from what the export wrote (its sha256 in report.json): verification re-simulates the files
     as exported, so an edited STL or URDF would pass unseen. Reports without hashes are not checked."""
+    pieces = {piece.get("file") for piece in report.get("pieces", []) if isinstance(piece, dict)}
+    for name in pieces:  # a shared report may name any file: only ones inside the folder are read
+        path_inside(folder, str(name), VerifyError, "piece")
     recorded = report.get("files_sha256")
     if not isinstance(recorded, dict):
         return
-    pieces = {piece.get("file") for piece in report.get("pieces", []) if isinstance(piece, dict)}
     for name, digest in sorted(recorded.items()):
         if name not in pieces and not str(name).startswith("sim/"):
             continue

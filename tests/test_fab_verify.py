@@ -7,6 +7,7 @@ design and final policy only), so these tests need no training.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import subprocess
@@ -119,7 +120,8 @@ def test_a_too_fast_trajectory_is_slowed_until_it_fits():
 
 def test_tampered_export_drops_success_and_fails(verified, run_copy, tmp_path):
     """Verification loads the exported URDF: a knob glued 25 cm to the side, off the drawer front,
-    is not where the policy reaches (a 5 cm move still leaves this 5 cm wide knob in its grasp)."""
+    is not where the policy reaches (a 5 cm move still leaves this 5 cm wide knob in its grasp). An
+    edited URDF is refused by its hash; one whose hash is recorded too is simulated as it is."""
     folder = _copy(verified.folder, tmp_path)
     urdf = folder / "sim" / "object_adapted.urdf"
     tree = ET.parse(urdf)
@@ -128,6 +130,11 @@ def test_tampered_export_drops_success_and_fails(verified, run_copy, tmp_path):
     xyz = np.asarray(origin.get("xyz").split(), float) + np.array([0.0, 0.25, 0.0])
     origin.set("xyz", " ".join(map(str, xyz)))
     tree.write(urdf)
+    done = fab("verify", folder, "--run", run_copy, "--episodes", 3, cwd=tmp_path)
+    assert done.returncode == 1 and "changed after export" in done.stderr  # its sha256 gives it away
+    report = json.loads((folder / "report.json").read_text())  # as if the export had written this URDF:
+    report["files_sha256"]["sim/object_adapted.urdf"] = hashlib.sha256(urdf.read_bytes()).hexdigest()
+    (folder / "report.json").write_text(json.dumps(report))
     done = fab("verify", folder, "--run", run_copy, "--episodes", 3, cwd=tmp_path)
     assert done.returncode == 1, done.stdout + done.stderr
     assert "parity fails" in done.stderr and "exported" in done.stderr
@@ -215,7 +222,7 @@ def test_bad_inputs_get_a_clear_error_and_write_nothing(export, run_copy, tmp_pa
     original = urdf.read_text()
     urdf.write_text(original.replace("<robot", "<robot><broken", 1))
     done = fab("verify", folder, "--run", run_copy, cwd=tmp_path)
-    assert done.returncode == 1 and "does not load" in done.stderr and "Traceback" not in done.stderr
+    assert done.returncode == 1 and "changed after export" in done.stderr and "Traceback" not in done.stderr
 
     assert sorted(p.relative_to(folder) for p in folder.rglob("*")) == before
     assert (folder / "report.json").read_text() == report_text

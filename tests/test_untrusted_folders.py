@@ -7,6 +7,7 @@ unpickled: every command must refuse it without unpickling it, so the marker nev
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -197,6 +198,11 @@ def test_an_exported_urdf_naming_meshes_outside_its_folder_is_refused(tmp_path, 
     urdf.write_text(text[:first] + name + text[text.index('"', first):])
     with pytest.raises(VerifyError, match="outside the folder|a URL|not an absolute one"):
         exported_adaptation(folder)
+    done = cli("fab.cli", "verify", folder, "--episodes", 1, cwd=tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr and "changed after export" in done.stderr
+    report = json.loads((folder / "report.json").read_text())  # a crafted folder records its own hashes
+    report["files_sha256"]["sim/object_adapted.urdf"] = hashlib.sha256(urdf.read_bytes()).hexdigest()
+    (folder / "report.json").write_text(json.dumps(report))
     done = cli("fab.cli", "verify", folder, "--episodes", 1, cwd=tmp_path)
     assert done.returncode == 1 and "Traceback" not in done.stderr and "mesh" in done.stderr
 

@@ -61,9 +61,12 @@ def main() -> None:
 def render(task, hand, design_space, params_text, out):
     """Render the scene with an adaptation to a PNG (headless TinyRenderer)."""
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.print_cost import PAPER
 
     try:
-        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design_space, init_noise_m=0.0))
+        # any design is drawn as given: the objective's budgets are training's, not the picture's
+        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design_space, init_noise_m=0.0,
+                                      cost=PAPER))
         dim = env.space.dim
         action = _parse_vector(params_text) if params_text is not None else [0.0] * dim
         env.reset(seed=0)
@@ -95,9 +98,10 @@ def demo(task, hand, no_adaptation, run_dir, episodes, out):
     success."""
     from learn.demos import run_demo
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.print_cost import PAPER
 
     space_name, action, task, hand = _demo_design(task, hand, no_adaptation, run_dir)
-    config = EnvConfig(task=task, hand=hand, design_space=space_name)
+    config = EnvConfig(task=task, hand=hand, design_space=space_name, cost=PAPER)  # the script's part as given
     if run_dir is not None:
         from learn.demos import trained_conditions
         from learn.runs import RunError

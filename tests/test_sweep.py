@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -349,23 +350,23 @@ def test_a_control_up_run_kept_without_its_policy_is_trained_again_for_its_up_cm
     for _, checkpoint in runs.list_checkpoints(up):
         checkpoint.unlink()
     (up / "policy.pt").unlink()
-    kept = {f.name: f.read_bytes() for f in up.iterdir()}
+    kept = {f.name: f.read_bytes() for f in up.iterdir() if f.is_file()}  # tb/: TensorBoard's, not compared
     for f in cmaes.iterdir():
-        f.unlink()
+        shutil.rmtree(f) if f.is_dir() else f.unlink()
     assert up_cmaes_state().rebuild_steps == 240 and up_cmaes_state().steps_left == 240 + 240
 
     done = sweep("up.toml", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert "its policy is not kept; training it again" in done.stdout
     assert (up / "policy.pt").read_bytes() == policy
-    assert {f.name: f.read_bytes() for f in up.iterdir() if f.name != "policy.pt"} == kept
+    assert {f.name: f.read_bytes() for f in up.iterdir() if f.is_file() and f.name != "policy.pt"} == kept
     assert deterministic_metrics(cmaes) == cmaes_curve
     assert not (runs_dir / ".rebuilt" / up.name).exists()
 
     # A kept curve the retraining does not reproduce: the policy is not taken, the sweep says why.
     (up / "policy.pt").unlink()
     for f in cmaes.iterdir():
-        f.unlink()
+        shutil.rmtree(f) if f.is_dir() else f.unlink()
     rows = (up / "metrics.csv").read_text().splitlines()
     header, first = rows[0].split(","), rows[1].split(",")
     first[header.index("charts/episode_return")] = "12345.0"

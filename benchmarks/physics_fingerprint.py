@@ -24,6 +24,7 @@ def fingerprint() -> dict[str, np.ndarray]:
     from learn.demos import DEMO_DESIGNS, run_demo
     from learn.design_spaces import get_design_space
     from learn.envs import AdaptationEnv
+    from learn.print_cost import PrintCostConfig
     from learn.train_config import make_config
 
     out = {}
@@ -31,7 +32,8 @@ def fingerprint() -> dict[str, np.ndarray]:
         space, params = DEMO_DESIGNS[task]
         for hand in HANDS:
             for design in (space, "none"):
-                env = AdaptationEnv(make_config(task, hand, design).env)
+                # the free design step in every tree: the default objective refuses the script's parts
+                env = AdaptationEnv(make_config(task, hand, design, cost=PrintCostConfig()).env)
                 action = get_design_space(space).encode(params) if design != "none" else np.zeros(0)
                 for seed in SEEDS:
                     result = run_demo(env, action, seed=seed, noise_std=0.3, noise_seed=seed)

@@ -36,10 +36,13 @@ def rollouts(task: str, hand: str, design: str, episodes: int) -> list[tuple[flo
     a design the design step refuses (e.g. unmountable) gives (-inf, False) on both sides."""
     from learn.design_params import DesignError
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.print_cost import PrintCostConfig
 
     results = []
     for i in range(episodes):
-        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design))
+        # PrintCostConfig(): the free design step in every tree (today's default objective refuses most
+        # random designs, which would compare refusals, not episodes)
+        env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design, cost=PrintCostConfig()))
         rng = np.random.default_rng(1000 + i)
         env.reset(seed=i)
         design_action = rng.uniform(-1, 1, max(env.space.dim, 1))

@@ -261,7 +261,7 @@ def start_within_objective(space, site, hand: str, cost: PrintCostConfig, budget
     candidates = np.random.default_rng(0).uniform(-1.0, 1.0, (START_CANDIDATES, space.dim))
     candidates = np.vstack([start, candidates])
     order = np.argsort(np.linalg.norm(candidates - start, axis=1), kind="stable")
-    best, best_room = None, 1.0
+    best, best_room = None, 0.0
     least = {"min": np.inf, "g": np.inf, "safety factor": 0.0}
     for index in order:
         params = space.decode(candidates[index]).params
@@ -282,7 +282,7 @@ def start_within_objective(space, site, hand: str, cost: PrintCostConfig, budget
             (cost.min_safety_factor <= 0.0 or room * START_BUDGET_FRACTION >= 1.0)
         if roomy:
             return candidates[index]
-        if room >= best_room and (best is None or room > best_room):
+        if room >= 1.0 and (best is None or room > best_room):
             best, best_room = candidates[index], room
     if best is not None:
         return best

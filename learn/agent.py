@@ -26,7 +26,7 @@ from torch import nn
 from torch.distributions import Normal
 
 from learn.design_spaces import get_design_space
-from learn.objects import load_object
+from learn.objects import load_object, task_label
 from learn.observations import TIME_INDEX
 from learn.print_cost import random_design_within
 from learn.seeds import STREAM_RANDOM_DESIGN, derive_seed
@@ -155,7 +155,7 @@ def random_fixed_design(cfg: TrainConfig) -> np.ndarray:
     if cfg.random_draw == "shared":
         return np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN)).uniform(-1.0, 1.0, space.dim)
     env = cfg.env
-    key = zlib.crc32(f"{env.task}/{env.hand}/{env.design_space}/{env.friction:g}".encode())
+    key = zlib.crc32(f"{task_label(env.task)}/{env.hand}/{env.design_space}/{env.friction:g}".encode())
     rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_RANDOM_DESIGN, key))
     try:
         return random_design_within(space, load_object(env.task).site, env.hand, env.cost, env.mass, rng)

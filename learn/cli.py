@@ -17,8 +17,9 @@ from learn.atomic_files import replace_into
 from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS, HandError
-from learn.objects import TASKS, ObjectError
+from learn.objects import ObjectError, task_label
 from learn.package_version import package_version
+from learn.task_options import object_option, task_option, task_or_object
 
 
 def _save_png(image: np.ndarray, out: Path) -> None:
@@ -51,15 +52,17 @@ def main() -> None:
 
 
 @main.command()
-@click.option("--task", type=click.Choice(TASKS), default="box", show_default=True)
+@task_option(default="box")
+@object_option()
 @click.option("--hand", type=click.Choice(HANDS), default="panda", show_default=True)
 @click.option("--design", "design_space", type=click.Choice(sorted(DESIGN_SPACES)), default="handle",
               show_default=True)
 @click.option("--params", "params_text", default=None,
               help="Normalised design vector in [-1, 1]^d as JSON (default: the space's centre).")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), required=True)
-def render(task, hand, design_space, params_text, out):
+def render(task, object_dir, hand, design_space, params_text, out):
     """Render the scene with an adaptation to a PNG (headless TinyRenderer)."""
+    task = task_or_object(task, object_dir) or "box"
     from learn.envs import AdaptationEnv, EnvConfig
     from learn.print_cost import PAPER
 
@@ -83,7 +86,8 @@ def render(task, hand, design_space, params_text, out):
 
 
 @main.command()
-@click.option("--task", type=click.Choice(TASKS), default=None, help="[default: drawer, or the run's task]")
+@task_option(default="drawer, or the run's task")
+@object_option()
 @click.option("--hand", type=click.Choice(HANDS), default=None, help="[default: panda, or the run's hand]")
 @click.option("--no-adaptation", is_flag=True, help="Run the same script on the bare object.")
 @click.option("--run", "run_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
@@ -93,10 +97,11 @@ def render(task, hand, design_space, params_text, out):
 @click.option("--episodes", type=click.IntRange(1, 100), default=3, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Also write a PNG of the last episode's final state.")
-def demo(task, hand, no_adaptation, run_dir, episodes, out):
+def demo(task, object_dir, hand, no_adaptation, run_dir, episodes, out):
     """Run the scripted demonstration with its hand-picked adaptation (or a run's design) and report
     success."""
-    from learn.demos import run_demo
+    task = task_or_object(task, object_dir)
+    from learn.demos import DemoError, run_demo
     from learn.envs import AdaptationEnv, EnvConfig
     from learn.print_cost import PAPER
 
@@ -110,13 +115,16 @@ def demo(task, hand, no_adaptation, run_dir, episodes, out):
             config = trained_conditions(run_dir, config)
         except RunError as exc:
             raise click.ClickException(str(exc)) from None
-    env = AdaptationEnv(config)
     wins = 0
-    for seed in range(episodes):
-        result = run_demo(env, action, seed=seed)
-        wins += result.success
-        click.echo(f"episode {seed}: success={result.success} steps={result.steps} "
-                   f"return={result.episode_return:.1f} state={result.final_state:.3f}")
+    try:
+        env = AdaptationEnv(config)
+        for seed in range(episodes):
+            result = run_demo(env, action, seed=seed)
+            wins += result.success
+            click.echo(f"episode {seed}: success={result.success} steps={result.steps} "
+                       f"return={result.episode_return:.1f} state={result.final_state:.3f}")
+    except (DemoError, ObjectError, DesignError, HandError) as exc:
+        raise click.ClickException(str(exc)) from None
     if out is not None:
         _save_png(env.render(width=640, height=480), out)
         click.echo(f"wrote {out}")
@@ -133,6 +141,12 @@ def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
 
     if run_dir is None:
         task, hand = task or "drawer", hand or "panda"
+        try:
+            label = task_label(task)  # a broken object folder says so first
+        except ObjectError as exc:
+            raise click.ClickException(str(exc)) from None
+        if task not in DEMO_DESIGNS:
+            raise click.ClickException(f"{label} has no scripted demonstration; only {', '.join(DEMO_DESIGNS)} have one")
         space_name, params = ("none", None) if no_adaptation else DEMO_DESIGNS[task]
         return space_name, (get_design_space(space_name).encode(params) if params else []), task, hand
     if no_adaptation:

@@ -33,6 +33,10 @@ PRACTICAL_DEMO_DESIGNS: dict[tuple[str, str], tuple[str, Params]] = {
 }
 
 
+class DemoError(ValueError):
+    """An object without a scripted demonstration."""
+
+
 @dataclass
 class DemoResult:
     success: bool
@@ -116,6 +120,8 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0, noise_std: float 
              noise_seed: int = 0) -> DemoResult:
     """Run one scripted episode with the given design action; `noise_std` > 0 executes the script's
     arm actions with that much Gaussian noise (`learn.demo_start` clones such episodes)."""
+    if env.config.task not in TASK_MOTIONS:
+        raise DemoError(f"{env.config.task} has no scripted demonstration; only {', '.join(TASK_MOTIONS)} have one")
     env.reset(seed=seed)
     obs, _, _, _, _ = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
                                 else np.zeros(1)})

@@ -60,7 +60,7 @@ from learn.design_spaces import get_design_space
 from learn.geometry import build_mesh, collision_parts
 from learn.hands import HANDS, HandCommand, HandError, HandState, make_hand
 from learn.mountability import check_mountable
-from learn.objects import ObjectSpec, load_object
+from learn.objects import DOWN_FINGERS_X, DOWN_FINGERS_Y, PITCHED_45, ObjectSpec, load_object  # noqa: F401 (re-exported)
 from learn.observations import ObservationLayout
 from learn.print_cost import PRACTICAL, PrintCostConfig, check_design
 from learn.sim import PhysicsConfig, Sim
@@ -74,31 +74,6 @@ WORKSPACE_M = np.array([[0.10, -0.45, 0.03], [0.90, 0.45, 0.85]])
 LINK_POINTS = 250
 ADAPTATION_POINTS = 150
 
-# Robot start poses (the Panda's IK is exact for these hand orientations over the workspace):
-# from above with the fingers closing along x (box lid) or along y (drawer knob), and pitched 45 deg
-# down toward the bucket so that one finger can reach behind the dropped bail.
-def _frame(x_axis, y_axis, z_axis) -> tuple[float, ...]:
-    return tuple(Rotation.from_matrix(np.column_stack([x_axis, y_axis, z_axis])).as_quat())
-
-
-_S = np.sqrt(0.5)
-DOWN_FINGERS_X = _frame((0, 1, 0), (1, 0, 0), (0, 0, -1))
-DOWN_FINGERS_Y = _frame((-1, 0, 0), (0, 1, 0), (0, 0, -1))
-PITCHED_45 = _frame((0, -1, 0), (-_S, 0, -_S), (_S, 0, -_S))
-
-
-@dataclass(frozen=True)
-class TaskLayout:
-    object_xyz_m: tuple[float, float, float]
-    ee_start_m: tuple[float, float, float]
-    ee_start_xyzw: tuple[float, float, float, float]
-
-
-LAYOUTS = {
-    "bucket": TaskLayout((0.68, 0.0, 0.0), (0.42, 0.0, 0.36), PITCHED_45),
-    "drawer": TaskLayout((0.82, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_Y),
-    "box": TaskLayout((0.62, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_X),
-}
 # The Barrett fingers stand 0.09 m further out than the Panda's when open: start further back.
 START_BACKOFF_M = {"panda": 0.0, "barrett": 0.09}
 START_RETREAT_STEP_M = 0.02  # a start pose touching the adaptation backs off by this, up to 20 times
@@ -109,7 +84,8 @@ class EnvConfig:
     """Everything that defines an environment; serialisable to JSON for run folders."""
 
     task: str = "box"
-    """bucket | drawer | box"""
+    """a built-in object (bucket | drawer | box, or another folder under objects/) or an object folder's
+    absolute path (`learn.objects`)"""
     hand: str = "panda"
     """panda | barrett"""
     design_space: str = "primitive"
@@ -202,7 +178,7 @@ class AdaptationEnv(gym.Env):
         self.config = config
         self.render_mode = render_mode
         self.spec_obj = load_object(config.task)
-        self.layout = LAYOUTS[config.task]
+        self.layout = self.spec_obj.layout
         self.space = get_design_space(config.design_space)
         self.sim = Sim(config.physics)
         self.hand = make_hand(config.hand, self.sim)
@@ -210,7 +186,7 @@ class AdaptationEnv(gym.Env):
         self._object_cache: dict[str, tuple[Path, np.ndarray]] = {}
         self._link_points = link_surface_points(self.spec_obj, self.spec_obj.attach_link, LINK_POINTS)
         self.object_body: int | None = None
-        self.n_object_joints = 1  # every object of TASKS has one moving joint
+        self.n_object_joints = len(self.spec_obj.moving_joints)
         design_dim = self.space.dim
         self.obs_layout = ObservationLayout(self.hand.n_fingers, self.n_object_joints, design_dim)
         self.obs_dim = self.obs_layout.dim
@@ -381,7 +357,7 @@ class AdaptationEnv(gym.Env):
         flags = p.URDF_USE_INERTIA_FROM_FILE
         if self.spec_obj.self_collision:
             flags |= p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_INCLUDE_PARENT
-        self.object_body = p.loadURDF(str(urdf_path), self._object_xyz.tolist(), [0, 0, 0, 1],
+        self.object_body = p.loadURDF(str(urdf_path), self._object_xyz.tolist(), list(self.layout.object_xyzw),
                                       useFixedBase=self.spec_obj.fixed_base, flags=flags)
         self._links = bullet.link_names(p, self.object_body)
         self._joints = bullet.joint_names(p, self.object_body)
@@ -524,7 +500,7 @@ class AdaptationEnv(gym.Env):
         """What the design step sees: the start poses, nothing measured yet."""
         return self.obs_layout.pack(phase=1.0, ee_position_m=self._ee_start,
                                     ee_orientation_xyzw=self.layout.ee_start_xyzw,
-                                    object_position_m=self._object_xyz, object_orientation_xyzw=(0.0, 0.0, 0.0, 1.0))
+                                    object_position_m=self._object_xyz, object_orientation_xyzw=self.layout.object_xyzw)
 
     # ------------------------------------------------------------------ rendering
     def render(self, width: int = 480, height: int = 360) -> np.ndarray:

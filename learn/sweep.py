@@ -1,9 +1,11 @@
 """`learn sweep SPEC.toml`: a grid of training runs, resumable, with one summary row per run.
 
-Spec (TOML; every key but `name` and `tasks` has a default):
+Spec (TOML; every key but `name` and `tasks` or `objects` has a default):
 
     name = "fig3"                  # results/<name>/ (or --out)
     tasks = ["box", "drawer", "bucket"]
+    objects = ["my_objects/cabinet"]   # optional: object folders (`learn object init`), beside or instead of
+                                   # tasks; runs, design tables and [steps_per_env] name them by their name
     hands = ["panda", "barrett"]
     designs = ["primitive", "handle", "mesh", "none"]   # or a table per task:
                                    # designs = { box = ["handle", "none"], drawer = ["primitive"] }
@@ -68,12 +70,12 @@ from learn.curve_measures import final_mean, steps_to_mark, steps_to_sustained_m
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
 from learn.metrics import compare_metrics, read_metrics
-from learn.objects import TASKS
+from learn.objects import ObjectError, load_object, object_names, task_label, task_name
 from learn.print_cost import OBJECTIVES, PrintCostConfig
 from learn.run_lock import RunBusyError, hold_run
 from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
 
-SPEC_KEYS = {"name", "tasks", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
+SPEC_KEYS = {"name", "tasks", "objects", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo", "objective"}
 SUMMARY_FILE = "summary.csv"
 REBUILT_DIR = ".rebuilt"  # runs/.rebuilt/<run>: a Control UP run trained again for its policy
@@ -143,6 +145,7 @@ class Cell:
     """One run of the grid."""
 
     task: str
+    """EnvConfig.task: a built-in object's name or an object folder's absolute path"""
     hand: str
     design: str
     method: str
@@ -155,8 +158,12 @@ class Cell:
     ppo_tag: str = ""
 
     @property
+    def label(self) -> str:
+        return task_label(self.task)
+
+    @property
     def name(self) -> str:
-        name = f"{self.task}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
+        name = f"{self.label}-{self.hand}-{self.design}-{self.method}-s{self.seed}-f{self.friction:g}"
         return f"{name}-{self.variant}" if self.variant else name
 
     @property
@@ -171,7 +178,9 @@ class Cell:
 @dataclass(frozen=True)
 class SweepSpec:
     name: str
-    tasks: tuple[str, ...]
+    tasks: tuple[str, ...] = ()
+    objects: tuple[str, ...] = ()
+    """object folders; `load_spec` makes each path absolute"""
     hands: tuple[str, ...] = ("panda",)
     designs: tuple[str, ...] | dict = ("primitive",)  # a dict: task -> its design spaces
     methods: tuple[str, ...] = ("ours",)
@@ -211,9 +220,10 @@ class SweepSpec:
         runs once, with method "ours"."""
         out = []
         for seed, friction, method, task, hand in itertools.product(self.seeds, self.frictions, self.methods,
-                                                                    self.tasks, self.hands):
-            steps = int(self.steps_per_env.get(f"{task}-{hand}", self.steps))
-            for design in self.designs_of(task):
+                                                                    self.tasks + self.objects, self.hands):
+            label = task_label(task)
+            steps = int(self.steps_per_env.get(f"{label}-{hand}", self.steps))
+            for design in self.designs_of(label):
                 if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
                     out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
                                     float(friction), steps, self.cost_tag, float(self.gripper_deadband),
@@ -236,16 +246,26 @@ def load_spec(path: Path) -> SweepSpec:
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
         raise SweepError(f"cannot read the sweep spec {path}: {exc}") from None
     unknown = set(data) - SPEC_KEYS
-    if unknown or "name" not in data or "tasks" not in data:
-        raise SweepError(f"{path}: needs 'name' and 'tasks'; unknown keys {sorted(unknown)}")
+    if unknown or "name" not in data or not ("tasks" in data or "objects" in data):
+        raise SweepError(f"{path}: needs 'name' and 'tasks' or 'objects'; unknown keys {sorted(unknown)}")
     listed = {k: tuple(v) for k, v in data.items() if isinstance(v, list)}
     spec = SweepSpec(**{**data, **listed})
+    try:
+        spec = dataclasses.replace(spec, objects=tuple(task_name(folder) for folder in spec.objects))
+        labels = [task_label(t) for t in spec.objects]
+        for folder in spec.objects:
+            load_object(folder)
+    except (ObjectError, TypeError) as exc:
+        raise SweepError(f"{path}: objects: {exc}") from None
+    clashes = sorted(set(labels) & set(spec.tasks)) + sorted({x for x in labels if labels.count(x) > 1})
+    if clashes:
+        raise SweepError(f"{path}: objects: two objects are named {clashes[0]!r}; run names need one name per object")
     if isinstance(spec.designs, dict):
-        extra = set(spec.designs) - set(spec.tasks)
+        extra = set(spec.designs) - set(spec.tasks) - set(labels)
         if extra or not all(isinstance(v, list) for v in spec.designs.values()):
             raise SweepError(f"{path}: the designs table maps tasks of `tasks` to lists; check {sorted(extra)}")
-    all_designs = tuple(d for t in spec.tasks for d in spec.designs_of(t))
-    for values, allowed, what in ((spec.tasks, TASKS, "task"), (spec.hands, HANDS, "hand"),
+    all_designs = tuple(d for t in (*spec.tasks, *labels) for d in spec.designs_of(t))
+    for values, allowed, what in ((spec.tasks, object_names(), "task"), (spec.hands, HANDS, "hand"),
                                   (all_designs, tuple(DESIGN_SPACES), "design"),
                                   (spec.methods, METHODS, "method")):
         bad = [v for v in values if v not in allowed]
@@ -355,7 +375,7 @@ def summary_row(cell: Cell, run_dir: Path, result: dict) -> dict:
     metrics = read_metrics(run_dir)
     success = [float(r["charts/success_rate"]) for r in metrics]
     steps = [int(r["env_steps"]) for r in metrics]
-    return {"run": cell.name, "task": cell.task, "hand": cell.hand, "design": cell.design, "method": cell.method,
+    return {"run": cell.name, "task": cell.label, "hand": cell.hand, "design": cell.design, "method": cell.method,
             "seed": cell.seed, "friction": cell.friction, "steps": steps[-1],
             "final_success": success[-1], "best_success": max(success), "steps_to_80": steps_to_mark(steps, success),
             "eval_success": result["success_rate"], "eval_return": round(result["mean_return"], 3),

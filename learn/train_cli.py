@@ -27,7 +27,8 @@ import click
 from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES, get_design_space
 from learn.hands import HANDS, HandError
-from learn.objects import TASKS, ObjectError
+from learn.objects import ObjectError
+from learn.task_options import object_option, task_option, task_or_object
 from learn.train_config import ConfigError
 
 
@@ -40,7 +41,7 @@ def library_errors() -> tuple[type[Exception], ...]:
     return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 
 
-RUN_OPTIONS = ("task", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
+RUN_OPTIONS = ("task", "object_dir", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
                "material_weight", "max_print_min", "max_grams", "min_safety_factor", "refusal_at_budget",
                "budget_anneal_steps", "no_print_budget", "gripper_deadband", "demo_episodes", "demo_noise",
                "demo_control_std", "demo_design_std", "checkpoint_every")
@@ -57,7 +58,8 @@ def _finite(ctx, param, value):
 
 
 @click.command("train")
-@click.option("--task", type=click.Choice(TASKS), help="object/task  [default: box]")
+@task_option(default="box")
+@object_option()
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
 @click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: primitive]")
 @click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes", "up-cmaes"]),
@@ -114,7 +116,7 @@ def _finite(ctx, param, value):
 @click.option("--checkpoint-every", type=click.IntRange(min=1),
               help="environment steps between checkpoints; Ctrl-C also writes one, at the end of the iteration "
                    "it lands in  [default: 20000]")
-def train_command(task, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
+def train_command(task, object_dir, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
                   no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor, refusal_at_budget,
                   budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std, demo_design_std,
                   checkpoint_every):
@@ -128,6 +130,7 @@ def train_command(task, hand, design, method, seed, steps, out, resume, like, pr
 
     errors = library_errors()
     given = {k: v for k, v in locals().items() if k in RUN_OPTIONS and v not in (None, False)}
+    task = task_or_object(task, object_dir)
     run_dir = resume if resume is not None else out  # what a Ctrl-C before training names
     try:
         if resume is not None:

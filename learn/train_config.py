@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 
+from learn.demos import TASK_MOTIONS
 from learn.design_params import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
@@ -219,6 +220,9 @@ class TrainConfig:
         if self.demo.active and (self.method not in ("ours", "random") or self.env.design_space == "none"):
             raise ConfigError("a demonstration-seeded start needs an adaptation and method ours or random "
                               "(the script holds the adaptation; other methods draw or search their designs)")
+        if self.demo.active and self.env.task not in TASK_MOTIONS:
+            raise ConfigError(f"a demonstration-seeded start needs a scripted demonstration, which only "
+                              f"{', '.join(TASK_MOTIONS)} have; {self.env.task} can use every other start")
 
 
 def validate_env_config(config: EnvConfig) -> None:

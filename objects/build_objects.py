@@ -23,6 +23,7 @@ import yourdfpy
 from scipy.spatial.transform import Rotation
 
 from learn.adapted_urdf import write_robot_urdf
+from learn.objects import DOWN_FINGERS_X, DOWN_FINGERS_Y, PITCHED_45
 
 OBJECTS_DIR = Path(__file__).resolve().parent
 
@@ -373,9 +374,29 @@ def build_box(d: BoxDims) -> tuple[list[Link], list[Joint], dict]:
 BUILDERS = {"bucket": (build_bucket, BucketDims), "drawer": (build_drawer, DrawerDims), "box": (build_box, BoxDims)}
 
 
+# Where each object stands in front of the robot (its base is the world origin) and where the hand
+# starts: (object position, hand start position, hand start orientation xyzw).
+LAYOUTS = {
+    "bucket": ((0.68, 0.0, 0.0), (0.42, 0.0, 0.36), PITCHED_45),
+    "drawer": ((0.82, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_Y),
+    "box": ((0.62, 0.0, 0.0), (0.50, 0.0, 0.42), DOWN_FINGERS_X),
+}
+
+
+def with_layout(name: str, meta: dict) -> dict:
+    """The object description with its URDF's name and its layout, in the order object.json keeps."""
+    object_xyz, ee_start, ee_xyzw = LAYOUTS[name]
+    head = {key: meta[key] for key in ("name", "fixed_base", "self_collision")}
+    tail = {key: value for key, value in meta.items() if key not in head}
+    layout = {"object_xyz_m": list(object_xyz), "object_yaw_rad": 0.0, "ee_start_m": list(ee_start),
+              "ee_start_xyzw": list(ee_xyzw)}
+    return {**head, "urdf": f"{name}.urdf", **tail, "layout": layout}
+
+
 def write_object(name: str, out_dir: Path = OBJECTS_DIR) -> Path:
     build, dims_cls = BUILDERS[name]
     links, joints, meta = build(dims_cls())
+    meta = with_layout(name, meta)
     folder = out_dir / name
     folder.mkdir(parents=True, exist_ok=True)
     urdf_path = folder / f"{name}.urdf"

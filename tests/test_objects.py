@@ -118,3 +118,97 @@ def test_link_inertia_is_trimesh_mass_properties_of_the_parts():
         np.testing.assert_allclose(closed_com, com, atol=1e-15, err_msg=link.name)
         np.testing.assert_allclose(closed_inertia, inertia, rtol=1e-12, atol=1e-15 * np.abs(inertia).max(),
                                    err_msg=link.name)
+
+
+def _user_copy(tmp_path, name="drawer", edit=None):
+    """A user's object folder: a copy of a built-in one, its object.json edited by `edit`."""
+    import json
+    import shutil
+
+    folder = tmp_path / f"my_{name}"
+    shutil.copytree(REPO / "objects" / name, folder)
+    meta = json.loads((folder / "object.json").read_text())
+    if edit is not None:
+        edit(meta)
+    (folder / "object.json").write_text(json.dumps(meta))
+    return folder
+
+
+def test_an_object_folder_loads_by_its_path_like_the_builtin_one(tmp_path):
+    folder = _user_copy(tmp_path)
+    mine, builtin = load_object(str(folder)), load_object("drawer")
+    assert mine.urdf_path == folder.resolve() / "drawer.urdf"
+    assert (mine.site, mine.state, mine.layout, mine.moving_joints) == (builtin.site, builtin.state, builtin.layout,
+                                                                         builtin.moving_joints)
+    assert mine.moving_joints == ("drawer_slide",)
+
+
+def _set(path, value):
+    def edit(meta):
+        table = meta
+        for key in path[:-1]:
+            table = table[key]
+        if value is None:
+            del table[path[-1]]
+        else:
+            table[path[-1]] = value
+    return edit
+
+
+@pytest.mark.parametrize("path, value, message", [
+    (("attach_link",), "handle", r"attach_link 'handle' is not a link of the URDF; it has \['cabinet', 'drawer'"),
+    (("state", "joint"), "hinge", r"state.joint 'hinge' is not a moving joint of the URDF; it has \['drawer_slide'\]"),
+    (("state", "target"), 0.5, r"state.target 0.5 is outside the joint's limits \[0, 0.3\]"),
+    (("state", "target"), -0.1, r"state.target -0.1 must be > 0"),
+    (("state", "tolerance"), "small", r"state.tolerance must be a finite number"),
+    (("site", "kind"), "knob", r"site.kind must be one of \['face', 'rod'\]"),
+    (("site", "face_size_m"), [0.1], r"site.face_size_m must be a list of 2 finite numbers"),
+    (("layout",), None, r"layout is missing"),
+    (("layout", "ee_start_xyzw"), [0, 0, 0, 2], r"layout.ee_start_xyzw must be a unit quaternion"),
+    (("urdf",), "../drawer/drawer.urdf", r"urdf '../drawer/drawer.urdf' leads outside the folder"),
+    (("urdf",), "missing.urdf", r"missing.urdf does not load"),
+    (("name",), "my-drawer", r"name 'my-drawer' must be letters, digits and underscores"),
+    (("fixed_base",), "yes", r"fixed_base must be true or false"),
+])
+def test_a_hand_edited_object_folder_gets_a_one_line_error_naming_the_field(tmp_path, path, value, message):
+    from learn.objects import ObjectError
+
+    folder = _user_copy(tmp_path, edit=_set(path, value))
+    with pytest.raises(ObjectError, match=message) as caught:
+        load_object(str(folder))
+    assert "\n" not in str(caught.value)
+
+
+def test_a_folder_that_is_not_an_object_says_what_it_lacks(tmp_path):
+    from learn.objects import ObjectError
+
+    with pytest.raises(ObjectError, match="has no object.json"):
+        load_object(str(tmp_path))
+    with pytest.raises(ObjectError, match="does not exist"):
+        load_object(str(tmp_path / "nothing"))
+    (tmp_path / "object.json").write_text("{not json")
+    with pytest.raises(ObjectError, match="not a readable object description"):
+        load_object(str(tmp_path))
+
+
+def test_every_command_that_names_an_object_refuses_a_broken_folder_in_one_line(tmp_path):
+    from click.testing import CliRunner
+
+    from learn.cli import main
+
+    folder = _user_copy(tmp_path, edit=_set(("state", "target"), 0.9))
+    for args in (["train", "--object", str(folder), "--steps", "64", "--out", str(tmp_path / "run")],
+                 ["render", "--object", str(folder), "--out", str(tmp_path / "x.png")],
+                 ["demo", "--object", str(folder)]):
+        result = CliRunner().invoke(main, args)
+        assert result.exit_code == 1, (args, result.output)
+        assert "state.target 0.9 is outside the joint's limits" in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "run").exists() and not (tmp_path / "x.png").exists()
+    both = CliRunner().invoke(main, ["render", "--task", "box", "--object", str(folder), "--out", str(tmp_path / "x.png")])
+    assert both.exit_code == 2 and "name the object once" in both.output
+
+
+def test_a_builtin_folder_named_by_its_path_is_the_builtin_object():
+    from learn.objects import task_name
+
+    assert task_name(REPO / "objects" / "drawer") == "drawer"

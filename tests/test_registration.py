@@ -1,9 +1,11 @@
-"""The six Gymnasium ids: gym.make with EnvConfig options as keyword arguments."""
+"""The six Gymnasium ids and a user's object's: gym.make with EnvConfig options as keyword arguments."""
 
 from __future__ import annotations
 
 import copy
 import pickle
+import shutil
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -18,12 +20,16 @@ from learn.print_cost import PRACTICAL, start_within_objective
 from learn.registration import ENV_IDS, HAND_NAMES, TASK_NAMES
 from learn.train_config import ConfigError
 
+REPO = Path(__file__).resolve().parent.parent
 IDS = ["RobotAdaptations/Bucket-Panda-v0", "RobotAdaptations/Bucket-Barrett-v0", "RobotAdaptations/Drawer-Panda-v0",
        "RobotAdaptations/Drawer-Barrett-v0", "RobotAdaptations/Box-Panda-v0", "RobotAdaptations/Box-Barrett-v0"]
 
 
+OBJECT_IDS = ["RobotAdaptations/Object-Panda-v0", "RobotAdaptations/Object-Barrett-v0"]
+
+
 def test_the_six_ids_are_registered():
-    assert sorted(ENV_IDS) == sorted(IDS)
+    assert sorted(ENV_IDS) == sorted(IDS + OBJECT_IDS)
     assert (TASK_NAMES, HAND_NAMES) == (TASKS, HANDS)  # spelled out there to keep `import learn` light
     assert all(env_id in gym.registry for env_id in IDS)
 
@@ -49,6 +55,18 @@ def test_make_reset_step_and_the_config_round_trips(env_id):
     again = gym.make(spec)
     assert again.unwrapped.config == config
     again.close()
+
+
+def test_an_object_folder_is_made_by_its_id_and_only_by_it(tmp_path):
+    folder = tmp_path / "my_box"
+    shutil.copytree(REPO / "objects" / "box", folder)  # a user's copy of a built-in object
+    env = gym.make(OBJECT_IDS[0], object=folder, design_space="primitive")
+    assert env.unwrapped.config.task == str(folder.resolve()) and env.unwrapped.spec_obj.name == "box"
+    env.close()
+    with pytest.raises(ConfigError, match="give the object folder"):
+        gym.make(OBJECT_IDS[0])
+    with pytest.raises(ConfigError, match="take an object folder"):
+        gym.make(IDS[0], object=folder)
 
 
 def test_unknown_and_out_of_range_options_are_refused():

@@ -137,6 +137,27 @@ def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
         load_spec(tmp_path / "bad.toml")
 
 
+def test_a_spec_names_object_folders_beside_tasks(tmp_path):
+    import shutil
+
+    shutil.copytree(REPO / "objects" / "box", tmp_path / "objs" / "lidbox")
+    meta = (tmp_path / "objs" / "lidbox" / "object.json")
+    meta.write_text(meta.read_text().replace('"name": "box"', '"name": "lidbox"'))
+    (tmp_path / "o.toml").write_text(
+        PAPER_SPEC + f'name = "o"\ntasks = ["drawer"]\nobjects = ["{tmp_path / "objs" / "lidbox"}"]\n'
+        'designs = { drawer = ["primitive"], lidbox = ["handle"] }\n[steps_per_env]\n"lidbox-panda" = 999\n')
+    cells = load_spec(tmp_path / "o.toml").cells()
+    assert [(c.name, c.steps) for c in cells] == [("drawer-panda-primitive-ours-s0-f1", 160000),
+                                                  ("lidbox-panda-handle-ours-s0-f1", 999)]
+    assert cells[1].task == str((tmp_path / "objs" / "lidbox").resolve())
+    (tmp_path / "clash.toml").write_text(PAPER_SPEC + f'name = "c"\ntasks = ["box"]\nobjects = ["{REPO / "objects" / "box"}"]\n')
+    with pytest.raises(SweepError, match="two objects are named 'box'"):
+        load_spec(tmp_path / "clash.toml")
+    (tmp_path / "gone.toml").write_text(PAPER_SPEC + f'name = "g"\nobjects = ["{tmp_path / "nothing"}"]\n')
+    with pytest.raises(SweepError, match="objects: no object folder"):
+        load_spec(tmp_path / "gone.toml")
+
+
 def test_bad_spec_is_a_clear_error(tmp_path):
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "x"\ntasks = ["boxx"]\n')
     done = sweep("bad.toml", cwd=tmp_path)

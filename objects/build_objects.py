@@ -383,26 +383,32 @@ LAYOUTS = {
 }
 
 
-def with_layout(name: str, meta: dict) -> dict:
-    """The object description with its URDF's name and its layout, in the order object.json keeps."""
-    object_xyz, ee_start, ee_xyzw = LAYOUTS[name]
-    head = {key: meta[key] for key in ("name", "fixed_base", "self_collision")}
+def with_layout(name: str, meta: dict, layout: tuple) -> dict:
+    """The object description under `name` with its URDF's name and its layout (object position, hand
+    start position and orientation), in the order object.json keeps."""
+    object_xyz, ee_start, ee_xyzw = layout
+    head = {"name": name, "fixed_base": meta["fixed_base"], "self_collision": meta["self_collision"]}
     tail = {key: value for key, value in meta.items() if key not in head}
-    layout = {"object_xyz_m": list(object_xyz), "object_yaw_rad": 0.0, "ee_start_m": list(ee_start),
+    placed = {"object_xyz_m": list(object_xyz), "object_yaw_rad": 0.0, "ee_start_m": list(ee_start),
               "ee_start_xyzw": list(ee_xyzw)}
-    return {**head, "urdf": f"{name}.urdf", **tail, "layout": layout}
+    return {**head, "urdf": f"{name}.urdf", **tail, "layout": placed}
 
 
-def write_object(name: str, out_dir: Path = OBJECTS_DIR) -> Path:
-    build, dims_cls = BUILDERS[name]
-    links, joints, meta = build(dims_cls())
-    meta = with_layout(name, meta)
+def write_object_folder(name: str, built: tuple[list[Link], list[Joint], dict], layout: tuple,
+                        out_dir: Path = OBJECTS_DIR) -> Path:
+    """`out_dir/name/`: the URDF and object.json of a built object; returns the URDF's path."""
+    links, joints, meta = built
     folder = out_dir / name
     folder.mkdir(parents=True, exist_ok=True)
     urdf_path = folder / f"{name}.urdf"
     write_robot_urdf(urdf_robot(name, links, joints), urdf_path)
-    (folder / "object.json").write_text(json.dumps(meta, indent=2) + "\n")
+    (folder / "object.json").write_text(json.dumps(with_layout(name, meta, layout), indent=2) + "\n")
     return urdf_path
+
+
+def write_object(name: str, out_dir: Path = OBJECTS_DIR) -> Path:
+    build, dims_cls = BUILDERS[name]
+    return write_object_folder(name, build(dims_cls()), LAYOUTS[name], out_dir)
 
 
 def main() -> None:

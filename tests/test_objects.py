@@ -8,6 +8,7 @@ from learn import bullet_records as bullet
 from learn.objects import TASKS, load_object
 from learn.sim import Sim
 from objects.build_barrett import write_barrett
+from objects.build_examples import EXAMPLES, write_example
 from objects.build_objects import BUILDERS, write_object
 
 REPO = Path(__file__).resolve().parent.parent
@@ -33,11 +34,17 @@ def test_committed_assets_match_their_generators(tmp_path):
         assert_same_up_to_rounding(fresh.read_text(), committed.read_text(), hint)
         assert_same_up_to_rounding((tmp_path / name / "object.json").read_text(),
                                    (REPO / "objects" / name / "object.json").read_text(), hint)
+    for name in EXAMPLES:
+        fresh = write_example(name, tmp_path)
+        hint = f"run python -m objects.build_examples ({name})"
+        assert_same_up_to_rounding(fresh.read_text(), (REPO / "objects" / name / f"{name}.urdf").read_text(), hint)
+        assert_same_up_to_rounding((tmp_path / name / "object.json").read_text(),
+                                   (REPO / "objects" / name / "object.json").read_text(), hint)
     barrett = (REPO / "objects/barrett/barrett_hand.urdf").read_text()
     assert_same_up_to_rounding(write_barrett(tmp_path).read_text(), barrett, "run python -m objects.build_barrett")
 
 
-@pytest.mark.parametrize("task", TASKS)
+@pytest.mark.parametrize("task", TASKS + tuple(EXAMPLES))
 def test_objects_load_in_pybullet_and_name_their_site(task):
     spec = load_object(task)
     sim = Sim()

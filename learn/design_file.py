@@ -46,6 +46,7 @@ class Design:
     """A validated design: what the policy chose and where it goes."""
 
     task: str
+    """as `EnvConfig.task`: a built-in object's name or an object folder's path (`spec.name` names it)"""
     hand: str
     design_space: str
     action: tuple[float, ...]
@@ -86,7 +87,7 @@ def design_from_json(data: dict) -> Design:
     spec = load_object(str(data["task"]))
     _check_site_matches(data, spec)
     return Design(
-        task=spec.name,
+        task=str(data["task"]),
         hand=str(data["hand"]),
         design_space=space.name,
         action=tuple(action),

@@ -219,3 +219,14 @@ def test_a_builtin_folder_named_by_its_path_is_the_builtin_object():
     from learn.objects import task_name
 
     assert task_name(REPO / "objects" / "drawer") == "drawer"
+
+
+def test_a_design_of_an_object_folder_names_the_folder_so_its_run_evaluates_and_exports(tmp_path):
+    from learn.design_file import design_from_json, design_to_json
+    from learn.design_spaces import get_design_space
+
+    folder = str(_user_copy(tmp_path))
+    params = get_design_space("primitive").decode([0.0] * get_design_space("primitive").dim).params
+    data = design_to_json(folder, "panda", params)
+    design = design_from_json(data)
+    assert design.task == folder == data["task"]  # as config.json names it, not the object's name 'drawer'

@@ -50,7 +50,6 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import trimesh
-import yourdfpy
 from scipy.spatial.transform import Rotation
 
 from learn import bullet_records as bullet
@@ -64,6 +63,7 @@ from learn.objects import ObjectSpec, load_object
 from learn.observations import ObservationLayout
 from learn.print_cost import PRACTICAL, PrintCostConfig, check_design
 from learn.sim import PhysicsConfig, Sim
+from learn.urdf_geometry import link_collision_mesh
 
 MAX_DP_M = 0.04
 MAX_DROT_RAD = 0.15
@@ -171,19 +171,9 @@ class AdaptedObjectFile:
 
 
 def link_surface_points(spec: ObjectSpec, link_name: str, n: int, seed: int = 0) -> np.ndarray:
-    """(n, 3) points on the collision surface of a URDF link, in the link frame (metres)."""
-    model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
-    link = model.link_map[link_name]
-    pieces = []
-    for collision in link.collisions:
-        g = collision.geometry
-        if g.box is not None:
-            mesh = trimesh.creation.box(extents=g.box.size)
-        else:
-            mesh = trimesh.creation.cylinder(radius=g.cylinder.radius, height=g.cylinder.length, sections=16)
-        mesh.apply_transform(collision.origin if collision.origin is not None else np.eye(4))
-        pieces.append(mesh)
-    merged = trimesh.util.concatenate(pieces)
+    """(n, 3) points on the collision surface of a URDF link (boxes, cylinders, spheres, meshes), in
+    the link frame (metres)."""
+    merged = link_collision_mesh(spec.urdf_path, link_name)
     points, _ = trimesh.sample.sample_surface(merged, n, seed=seed)
     return np.asarray(points)
 

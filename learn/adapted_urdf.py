@@ -2,8 +2,9 @@
 
 One writer for both sides: the environments call it for every new design, the fabrication stage
 for the exported part. Collision geometry is the adaptation's convex parts (exact boxes and
-cylinders, OBJ hulls otherwise); the visual is a mesh file. Mesh paths are written relative to the
-URDF so a folder can be moved. Lengths in metres.
+cylinders, OBJ hulls otherwise); the visual is a mesh file. The object's own mesh files (its links'
+visuals and collisions) are copied next to the adaptation's, so the written folder holds every file its
+URDF names. Mesh paths are written relative to the URDF so a folder can be moved. Lengths in metres.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import yourdfpy
 from learn.atomic_files import write_bytes_atomic, write_text_atomic
 from learn.geometry import ConvexPart
 from learn.objects import ObjectSpec, pose_matrix
+from learn.urdf_geometry import mesh_file, parsed_robot
 
 ADAPTATION_LINK = "adaptation"
 ADAPTATION_JOINT = "adaptation_mount"
@@ -111,14 +113,17 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
                        mesh_dir: Path | None = None) -> Path:
     """Write `spec`'s URDF plus the adaptation link to `out_path` (atomically) and return the path.
 
-    With `adaptation=None` the object's own URDF is copied with absolute-free relative paths.
+    With `adaptation=None` the object's own URDF is copied. Meshes (the adaptation's and the object's
+    own, copied from its folder) go to `mesh_dir` (default: the URDF's folder); a mesh file the
+    object's URDF names but that is missing is an ObjectError.
     """
     out_path = Path(out_path)
     urdf_dir = out_path.parent
     mesh_dir = Path(mesh_dir) if mesh_dir is not None else urdf_dir
     mesh_dir.mkdir(parents=True, exist_ok=True)
-    base = _load_robot(str(spec.urdf_path), spec.urdf_path.stat().st_mtime_ns)
-    robot = dataclasses.replace(base, links=list(base.links), joints=list(base.joints))
+    base = parsed_robot(spec.urdf_path)
+    links = [_with_copied_meshes(link, spec.urdf_path, mesh_dir, urdf_dir) for link in base.links]
+    robot = dataclasses.replace(base, links=links, joints=list(base.joints))
     if adaptation is not None:
         com, inertia = adaptation.inertia()
         visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
@@ -168,15 +173,39 @@ def write_robot_urdf(robot: yourdfpy.Robot, out_path: Path) -> Path:
     return write_bytes_atomic(Path(out_path), _origins_first(text))
 
 
-@functools.lru_cache(maxsize=8)
-def _load_robot(urdf_path: str, mtime_ns: int) -> yourdfpy.Robot:
-    """The object's parsed URDF, parsed once per file version (environments write one per design).
+def _with_copied_meshes(link: yourdfpy.Link, urdf_path: Path, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Link:
+    """`link` (of the object's parsed URDF, shared: not changed) with each mesh file it names copied
+    into `mesh_dir` and named relative to `urdf_dir`, its scale kept. A link without meshes (every
+    built-in object's) is returned as it is, so their URDFs are the bytes they always were."""
+    def moved(element):
+        mesh = element.geometry.mesh if element.geometry is not None else None
+        if mesh is None:
+            return element
+        copy = _copy_mesh_file(mesh_file(urdf_path, mesh.filename), mesh_dir)
+        geometry = dataclasses.replace(element.geometry,
+                                       mesh=dataclasses.replace(mesh, filename=os.path.relpath(copy, urdf_dir)))
+        return dataclasses.replace(element, geometry=geometry)
 
-    The null filename handler keeps mesh names exactly as given (relative); the default one makes
-    them absolute, which breaks a folder that is written in a temporary place and then renamed.
-    """
-    return yourdfpy.URDF.load(urdf_path, build_scene_graph=False, load_meshes=False,
-                              filename_handler=yourdfpy.filename_handler_null).robot
+    if not any(e.geometry is not None and e.geometry.mesh is not None for e in (*link.visuals, *link.collisions)):
+        return link
+    return dataclasses.replace(link, visuals=[moved(v) for v in link.visuals],
+                               collisions=[moved(c) for c in link.collisions])
+
+
+def _copy_mesh_file(source: Path, mesh_dir: Path) -> Path:
+    """`source` copied into `mesh_dir` as `object_<content hash><suffix>` (PyBullet caches meshes by
+    file name); a copy already there is kept, so each file is copied once per folder."""
+    stat = source.stat()
+    path = mesh_dir / f"object_{_file_digest(str(source.resolve()), stat.st_mtime_ns, stat.st_size)}{source.suffix}"
+    if not path.exists():
+        write_bytes_atomic(path, source.read_bytes())
+    return path
+
+
+@functools.lru_cache(maxsize=1024)
+def _file_digest(path: str, mtime_ns: int, size: int) -> str:
+    """The content hash of a file, read once per file version (an object has a few dozen meshes)."""
+    return hashlib.sha1(Path(path).read_bytes()).hexdigest()[:16]
 
 
 def _origins_first(xml_text: str | bytes) -> bytes:

@@ -1,0 +1,180 @@
+"""Objects whose links are meshes (as PartNet-Mobility's are): the test cabinet of
+tests/data/objects/build_mesh_cabinet.py loads, its adapted URDF written into another folder carries
+copies of its meshes, the reward's surface points lie on its meshes, and a missing mesh is a one-line
+ObjectError. The built-in objects (boxes and cylinders only) are written as they always were."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import shutil
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from learn import bullet_records as bullet
+from learn.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf
+from learn.design_spaces import get_design_space
+from learn.envs import link_surface_points
+from learn.folder_files import check_urdf_meshes, is_inside
+from learn.geometry import build_mesh, collision_parts
+from learn.objects import TASKS, ObjectError, ObjectSpec, Site, TaskState, load_object
+from learn.sim import Sim
+
+REPO = Path(__file__).resolve().parent.parent
+DATA = REPO / "tests" / "data" / "objects"
+CABINET = DATA / "mesh_cabinet"
+
+
+def _builder():
+    spec = importlib.util.spec_from_file_location("build_mesh_cabinet", DATA / "build_mesh_cabinet.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up while the file runs
+    spec.loader.exec_module(module)
+    return module
+
+
+def cabinet_spec(folder: Path = CABINET) -> ObjectSpec:
+    """The object.json of `folder` as an ObjectSpec (until `load_object` takes a folder)."""
+    meta = json.loads((folder / "object.json").read_text())
+    state = meta["state"]
+    return ObjectSpec(
+        name=meta["name"], urdf_path=folder / meta["urdf"], fixed_base=meta["fixed_base"],
+        self_collision=meta["self_collision"], attach_link=meta["attach_link"],
+        attach_xyz_m=tuple(meta["attach_frame"]["xyz_m"]), attach_rpy_rad=tuple(meta["attach_frame"]["rpy_rad"]),
+        site=Site(kind="face", face_size_m=tuple(meta["site"]["face_size_m"])),
+        state=TaskState(kind="joint", target=state["target"], tolerance=state["tolerance"], unit=state["unit"],
+                        joint=state["joint"]),
+        rest_joint=None, dims={},
+    )
+
+
+def default_adaptation(spec: ObjectSpec) -> Adaptation:
+    """The primitive space's middle design, as the environment builds it."""
+    space = get_design_space("primitive")
+    params = space.decode(np.zeros(space.dim)).params
+    mesh = build_mesh(params, spec.site.kind)
+    return Adaptation(mesh, tuple(collision_parts(params, spec.site.kind)), PrintedMass().solid_fraction(mesh))
+
+
+def mesh_names(urdf_path: Path) -> list[str]:
+    return [m.get("filename") for m in ET.parse(urdf_path).getroot().iter("mesh")]
+
+
+def test_the_committed_cabinet_is_its_generators_and_small(tmp_path):
+    _builder().write_mesh_cabinet(tmp_path)
+    fresh = tmp_path / "mesh_cabinet"
+    names = sorted(p.relative_to(fresh) for p in fresh.rglob("*") if p.is_file())
+    assert names == sorted(p.relative_to(CABINET) for p in CABINET.rglob("*") if p.is_file())
+    for name in names:
+        assert (fresh / name).read_bytes() == (CABINET / name).read_bytes(), \
+            f"run python tests/data/objects/build_mesh_cabinet.py ({name})"
+    assert sum((CABINET / name).stat().st_size for name in names) < 60_000
+    urdf_meshes = mesh_names(CABINET / "mesh_cabinet.urdf")
+    assert urdf_meshes and all(name.startswith("meshes/") and name.endswith(".obj") for name in urdf_meshes)
+
+
+def test_the_cabinet_loads_in_pybullet_with_a_hinged_mesh_door():
+    spec = cabinet_spec()
+    sim = Sim()
+    try:
+        p = sim.p
+        body = p.loadURDF(str(spec.urdf_path), useFixedBase=spec.fixed_base, flags=p.URDF_USE_INERTIA_FROM_FILE)
+        door = bullet.link_names(p, body)[spec.attach_link]
+        hinge = bullet.joint_info(p, body, bullet.joint_names(p, body)[spec.state.joint])
+        assert hinge.type == p.JOINT_REVOLUTE and np.allclose(hinge.axis, (0, 0, 1))
+        assert [s[2] for s in p.getCollisionShapeData(body, door)] == [p.GEOM_MESH]
+        assert len(p.getCollisionShapeData(body, -1)) == 5
+        lo, hi = (np.asarray(v) for v in p.getAABB(body, -1))
+        np.testing.assert_allclose(hi - lo, (0.35, 0.40, 0.45), atol=0.01)  # the mm door mesh scaled to metres
+        lo, hi = (np.asarray(v) for v in p.getAABB(body, door))
+        np.testing.assert_allclose(hi - lo, (0.018, 0.396, 0.444), atol=0.01)
+    finally:
+        sim.close()
+
+
+def test_the_adapted_cabinet_written_elsewhere_carries_copies_of_its_meshes(tmp_path):
+    spec = cabinet_spec()
+    out = tmp_path / "elsewhere" / "sim"
+    urdf = write_adapted_urdf(spec, default_adaptation(spec), out / "object_adapted.urdf", out / "meshes")
+    meshes = check_urdf_meshes(urdf, ObjectError)  # every mesh named inside the folder
+    assert all(is_inside(out, m) and m.is_file() for m in meshes)
+    originals = set(mesh_names(spec.urdf_path))
+    assert originals.isdisjoint(mesh_names(urdf))
+    copies = [m for m in meshes if m.name.startswith("object_")]
+    assert len(copies) == len(originals) * 2  # each piece's visual and collision
+    assert {m.read_bytes() for m in copies} == {(CABINET / name).read_bytes() for name in originals}
+    door = ET.parse(urdf).getroot().find("link[@name='door']/collision/geometry/mesh")
+    assert door.get("scale") == "0.001 0.001 0.001"
+    files = sorted((out / "meshes").iterdir())
+    write_adapted_urdf(spec, default_adaptation(spec), out / "again.urdf", out / "meshes")
+    assert sorted((out / "meshes").iterdir()) == files  # copied once per folder
+
+    sim = Sim()
+    try:
+        p = sim.p
+        body = p.loadURDF(str(urdf), useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE)
+        links = bullet.link_names(p, body)
+        assert {"door", "adaptation"} <= set(links)
+        shapes = p.getCollisionShapeData(body, links["door"])
+        assert [Path(s[4].decode()).parent for s in shapes] == [(out / "meshes").resolve()]
+        lo, hi = (np.asarray(v) for v in p.getAABB(body, links["door"]))
+        np.testing.assert_allclose(hi - lo, (0.018, 0.396, 0.444), atol=0.01)
+    finally:
+        sim.close()
+
+
+def test_a_missing_mesh_is_an_object_error_naming_the_urdf_and_the_file(tmp_path):
+    folder = tmp_path / "mesh_cabinet"
+    shutil.copytree(CABINET, folder)
+    (folder / "meshes" / "door_mm.obj").unlink()
+    spec = cabinet_spec(folder)
+    for write in (lambda: write_adapted_urdf(spec, default_adaptation(spec), tmp_path / "out" / "o.urdf"),
+                  lambda: link_surface_points(spec, "door", 10)):
+        with pytest.raises(ObjectError) as caught:
+            write()
+        message = str(caught.value)
+        assert "door_mm.obj" in message and str(spec.urdf_path) in message and "\n" not in message
+
+
+def test_a_mesh_outside_the_object_folder_is_refused(tmp_path):
+    folder = tmp_path / "mesh_cabinet"
+    shutil.copytree(CABINET, folder)
+    urdf = folder / "mesh_cabinet.urdf"
+    shutil.copy(folder / "meshes" / "door_mm.obj", tmp_path / "door_mm.obj")
+    urdf.write_text(urdf.read_text().replace("meshes/door_mm.obj", "../door_mm.obj"))
+    with pytest.raises(ObjectError, match="outside the folder"):
+        link_surface_points(cabinet_spec(folder), "door", 10)
+
+
+def test_surface_points_of_the_mesh_door_lie_on_its_slab():
+    """The door's OBJ is in millimetres, scaled and placed by its collision origin: the points must
+    be on the slab x in [-0.018, 0], y in [0.002, 0.398], z in [-0.222, 0.222] (door frame)."""
+    points = link_surface_points(cabinet_spec(), "door", 400, seed=0)
+    centre, half = np.array([-0.009, 0.2, 0.0]), np.array([0.009, 0.198, 0.222])
+    ratio = np.abs(points - centre) / half
+    assert points.shape == (400, 3)
+    assert np.all(ratio <= 1 + 1e-9) and np.allclose(ratio.max(axis=1), 1.0)  # inside, and on a face
+    assert np.ptp(points, axis=0) == pytest.approx(2 * half, abs=0.02)  # spread over the whole slab
+
+
+def test_surface_points_of_a_sphere(tmp_path):
+    urdf = tmp_path / "ball.urdf"
+    urdf.write_text('<robot name="ball"><link name="ball"><collision><origin xyz="0.1 0 0.2"/>'
+                    '<geometry><sphere radius="0.05"/></geometry></collision></link></robot>')
+    spec = cabinet_spec()
+    ball = ObjectSpec(**{**vars(spec), "urdf_path": urdf, "attach_link": "ball"})
+    distances = np.linalg.norm(link_surface_points(ball, "ball", 200) - (0.1, 0.0, 0.2), axis=1)
+    assert np.all((distances > 0.05 * 0.98) & (distances <= 0.05 + 1e-9))
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_a_builtin_object_is_written_as_its_committed_urdf(task, tmp_path):
+    """No meshes, nothing copied: the object part of every adapted URDF is the bytes it always was."""
+    spec = load_object(task)
+    written = write_adapted_urdf(spec, None, tmp_path / "sim" / "object.urdf", tmp_path / "sim" / "meshes")
+    assert written.read_bytes() == spec.urdf_path.read_bytes()
+    assert not any((tmp_path / "sim" / "meshes").iterdir())

@@ -16,12 +16,12 @@ import numpy as np
 import pytest
 
 from learn import bullet_records as bullet
-from learn.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf
+from learn.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf, write_moved_adaptation
 from learn.design_spaces import get_design_space
 from learn.envs import link_surface_points
 from learn.folder_files import check_urdf_meshes, is_inside
 from learn.geometry import build_mesh, collision_parts
-from learn.objects import TASKS, ObjectError, ObjectSpec, Site, TaskState, load_object
+from learn.objects import TASKS, ObjectError, ObjectSpec, Site, TaskState, load_object, pose_matrix
 from learn.sim import Sim
 
 REPO = Path(__file__).resolve().parent.parent
@@ -120,9 +120,39 @@ def test_the_adapted_cabinet_written_elsewhere_carries_copies_of_its_meshes(tmp_
         links = bullet.link_names(p, body)
         assert {"door", "adaptation"} <= set(links)
         shapes = p.getCollisionShapeData(body, links["door"])
-        assert [Path(s[4].decode()).parent for s in shapes] == [(out / "meshes").resolve()]
+        assert [Path(s[4].decode()).resolve().parent for s in shapes] == [(out / "meshes").resolve()]
         lo, hi = (np.asarray(v) for v in p.getAABB(body, links["door"]))
         np.testing.assert_allclose(hi - lo, (0.018, 0.396, 0.444), atol=0.01)
+    finally:
+        sim.close()
+
+
+def test_an_export_of_the_cabinet_is_self_contained_and_its_moved_mounts_load(tmp_path):
+    """`fab export`'s sim/ folder passes `fab verify`'s check that every mesh is inside it, and the
+    mount-error copies that verification writes in a scratch folder still find the object's meshes."""
+    from fab.cad import build_part
+    from fab.export import write_simulation
+    from fab.options import FabOptions
+    from fab.units import site_to_mm
+    from fab.verify import exported_adaptation
+
+    spec = cabinet_spec()
+    space = get_design_space("primitive")
+    options = FabOptions()
+    part = build_part(space.decode(np.zeros(space.dim)).params, site_to_mm(spec.site), options.clearance_mm,
+                      options.min_wall_mm)
+    folder = tmp_path / "printouts" / "cabinet"
+    write_simulation(folder, spec, part, options, use_coacd=False)
+    exported = exported_adaptation(folder)
+    moved = write_moved_adaptation(exported.urdf_path, tmp_path / "scratch" / "mount_0.urdf",
+                                   pose_matrix((0.002, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    sim = Sim()
+    try:
+        for urdf in (exported.urdf_path, moved):
+            body = sim.p.loadURDF(str(urdf), useFixedBase=True, flags=sim.p.URDF_USE_INERTIA_FROM_FILE)
+            door = bullet.link_names(sim.p, body)["door"]
+            shapes = sim.p.getCollisionShapeData(body, door)
+            assert [Path(s[4].decode()).resolve().parent for s in shapes] == [(folder / "sim" / "meshes").resolve()]
     finally:
         sim.close()
 

@@ -122,8 +122,9 @@ def write_adapted_urdf(spec: ObjectSpec, adaptation: Adaptation | None, out_path
     mesh_dir = Path(mesh_dir) if mesh_dir is not None else urdf_dir
     mesh_dir.mkdir(parents=True, exist_ok=True)
     base = parsed_robot(spec.urdf_path)
-    links = [_with_copied_meshes(link, spec.urdf_path, mesh_dir, urdf_dir) for link in base.links]
-    robot = dataclasses.replace(base, links=links, joints=list(base.joints))
+    names = _copied_object_meshes(base, spec.urdf_path, mesh_dir, urdf_dir)
+    robot = dataclasses.replace(base, links=[_renamed_meshes(link, names) for link in base.links],
+                                joints=list(base.joints))
     if adaptation is not None:
         com, inertia = adaptation.inertia()
         visual_path = _write_mesh(adaptation.visual, mesh_dir, "adaptation")
@@ -173,23 +174,30 @@ def write_robot_urdf(robot: yourdfpy.Robot, out_path: Path) -> Path:
     return write_bytes_atomic(Path(out_path), _origins_first(text))
 
 
-def _with_copied_meshes(link: yourdfpy.Link, urdf_path: Path, mesh_dir: Path, urdf_dir: Path) -> yourdfpy.Link:
-    """`link` (of the object's parsed URDF, shared: not changed) with each mesh file it names copied
-    into `mesh_dir` and named relative to `urdf_dir`, its scale kept. A link without meshes (every
-    built-in object's) is returned as it is, so their URDFs are the bytes they always were."""
-    def moved(element):
+def _copied_object_meshes(robot: yourdfpy.Robot, urdf_path: Path, mesh_dir: Path, urdf_dir: Path) -> dict[str, str]:
+    """Each mesh file the object's URDF names (once, however many elements name it) copied into
+    `mesh_dir`: {the name in the object's URDF: the copy's name relative to `urdf_dir`}."""
+    names = {e.geometry.mesh.filename for link in robot.links for e in (*link.visuals, *link.collisions)
+             if e.geometry is not None and e.geometry.mesh is not None}
+    return {name: os.path.relpath(_copy_mesh_file(mesh_file(urdf_path, name), mesh_dir), urdf_dir)
+            for name in sorted(names)}
+
+
+def _renamed_meshes(link: yourdfpy.Link, names: dict[str, str]) -> yourdfpy.Link:
+    """`link` (of the object's parsed URDF, shared: not changed) naming its meshes' copies, their scale
+    kept. A link without meshes (every built-in object's) is returned as it is, so their URDFs are the
+    bytes they always were."""
+    def renamed(element):
         mesh = element.geometry.mesh if element.geometry is not None else None
         if mesh is None:
             return element
-        copy = _copy_mesh_file(mesh_file(urdf_path, mesh.filename), mesh_dir)
-        geometry = dataclasses.replace(element.geometry,
-                                       mesh=dataclasses.replace(mesh, filename=os.path.relpath(copy, urdf_dir)))
+        geometry = dataclasses.replace(element.geometry, mesh=dataclasses.replace(mesh, filename=names[mesh.filename]))
         return dataclasses.replace(element, geometry=geometry)
 
     if not any(e.geometry is not None and e.geometry.mesh is not None for e in (*link.visuals, *link.collisions)):
         return link
-    return dataclasses.replace(link, visuals=[moved(v) for v in link.visuals],
-                               collisions=[moved(c) for c in link.collisions])
+    return dataclasses.replace(link, visuals=[renamed(v) for v in link.visuals],
+                               collisions=[renamed(c) for c in link.collisions])
 
 
 def _copy_mesh_file(source: Path, mesh_dir: Path) -> Path:

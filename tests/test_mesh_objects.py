@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import trimesh
 
 from learn import bullet_records as bullet
 from learn.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf, write_moved_adaptation
@@ -191,14 +192,24 @@ def test_surface_points_of_the_mesh_door_lie_on_its_slab():
     assert np.ptp(points, axis=0) == pytest.approx(2 * half, abs=0.02)  # spread over the whole slab
 
 
-def test_surface_points_of_a_sphere(tmp_path):
-    urdf = tmp_path / "ball.urdf"
-    urdf.write_text('<robot name="ball"><link name="ball"><collision><origin xyz="0.1 0 0.2"/>'
-                    '<geometry><sphere radius="0.05"/></geometry></collision></link></robot>')
+def test_surface_points_of_a_sphere_and_of_a_turned_stl(tmp_path):
+    """A sphere, and an STL rod (along its own z, 10 x 10 x 100 mm, scale 0.001) turned by its origin
+    to lie along the link's x: the points lie on each."""
+    rod = trimesh.creation.box(extents=(10.0, 10.0, 100.0))
+    (tmp_path / "rod.stl").write_bytes(trimesh.exchange.stl.export_stl(rod))
+    urdf = tmp_path / "toy.urdf"
+    urdf.write_text(
+        '<robot name="toy"><link name="ball"><collision><origin xyz="0.1 0 0.2"/>'
+        '<geometry><sphere radius="0.05"/></geometry></collision></link>'
+        '<link name="rod"><collision><origin xyz="0 0 0.3" rpy="0 1.5707963267948966 0"/>'
+        '<geometry><mesh filename="rod.stl" scale="0.001 0.001 0.001"/></geometry></collision></link></robot>')
     spec = cabinet_spec()
-    ball = ObjectSpec(**{**vars(spec), "urdf_path": urdf, "attach_link": "ball"})
-    distances = np.linalg.norm(link_surface_points(ball, "ball", 200) - (0.1, 0.0, 0.2), axis=1)
+    toy = ObjectSpec(**{**vars(spec), "urdf_path": urdf, "attach_link": "ball"})
+    distances = np.linalg.norm(link_surface_points(toy, "ball", 200) - (0.1, 0.0, 0.2), axis=1)
     assert np.all((distances > 0.05 * 0.98) & (distances <= 0.05 + 1e-9))
+    points = link_surface_points(toy, "rod", 200)
+    ratio = np.abs(points - (0.0, 0.0, 0.3)) / (0.05, 0.005, 0.005)
+    assert np.all(ratio <= 1 + 1e-6) and np.allclose(ratio.max(axis=1), 1.0)
 
 
 @pytest.mark.parametrize("task", TASKS)

@@ -185,11 +185,13 @@ def report(results, out, specs):
 
 
 def _register_training_commands() -> None:
+    from learn.object_cli import object_group
     from learn.train_cli import eval_command, sweep_command, train_command
 
     main.add_command(train_command)
     main.add_command(eval_command)
     main.add_command(sweep_command)
+    main.add_command(object_group)
 
 
 _register_training_commands()

@@ -212,13 +212,13 @@ def task_state(joint: yourdfpy.Joint, target: float, tolerance: float | None, fl
     if not math.isfinite(target) or target == 0.0:
         raise ObjectError(f"--target must be a finite number other than 0 (the joint's start), got {target:g}")
     if target < 0:
-        hint = ("the joint's axis in your URDF" if flipped else
-                f"--target {-target:g} with --flip-axis (the copied URDF then has joint {joint.name!r}'s axis and "
-                "limits reversed), or flip the joint's <axis> in your URDF")
-        raise ObjectError(f"--target {target:g} {unit} is below joint {joint.name!r}'s start position 0: the task "
-                          f"state must grow from 0 toward its target; give {hint}")
+        hint = ("flip the joint's <axis> in your URDF" if flipped else
+                f"give --target {-target:g} with --flip-axis (the copied URDF then has the axis and limits of "
+                f"joint {joint.name!r} reversed), or flip the joint's <axis> in your URDF")
+        raise ObjectError(f"--target {target:g} {unit} is below the start position 0 of joint {joint.name!r}: the "
+                          f"task state must grow from 0 toward its target; {hint}")
     if target > upper:
-        raise ObjectError(f"--target {target:g} {unit} is outside joint {joint.name!r}'s limits "
+        raise ObjectError(f"--target {target:g} {unit} is outside the limits of joint {joint.name!r}: "
                           f"[{lower:g}, {upper:g}] {unit}")
     if tolerance is None:
         tolerance = max(TOLERANCE_FRACTION * target, MIN_TOLERANCE[unit])
@@ -306,9 +306,9 @@ def face_site(pieces: list[trimesh.Trimesh], face: str, link: str) -> SiteFrame:
     problem = mount_problem(SMALLEST_DESIGN, site) if usable.min() > 0 else "nothing is left of it"
     usable_mm = np.maximum(usable, 0.0) * 1e3
     if problem is not None:
-        raise ObjectError(f"--face {face}: link {link!r}'s {face} face is {usable_mm[0]:.0f} x {usable_mm[1]:.0f} mm "
-                          f"once {FACE_MARGIN_M * 1e3:g} mm are kept free at each edge: too small for the smallest "
-                          f"design ({problem})")
+        raise ObjectError(f"--face {face}: the {face} face of link {link!r} is {usable_mm[0]:.0f} x "
+                          f"{usable_mm[1]:.0f} mm once {FACE_MARGIN_M * 1e3:g} mm are kept free at each edge: too "
+                          f"small for the smallest design ({problem})")
     notes = ()
     if any(mount_problem(design, site) for design in LARGEST_DESIGNS):
         notes = (f"the face ({usable_mm[0]:.0f} x {usable_mm[1]:.0f} mm) is too small for the largest primitive "
@@ -331,8 +331,8 @@ def rod_site(pieces: list[trimesh.Trimesh], link: str) -> SiteFrame:
     radius = 0.5 * float(np.delete(extent, along).min())
     nearest = min(_distance(piece, centre) for piece in pieces)
     if nearest > ON_FACE_M:
-        raise ObjectError(f"--rod: the centre of link {link!r}'s bounds is {nearest * 1e3:.0f} mm off its geometry "
-                          "(a bent or split rod?): a rod site needs a straight rod")
+        raise ObjectError(f"--rod: the centre of the bounds of link {link!r} is {nearest * 1e3:.0f} mm off its "
+                          "geometry (a bent or split rod?): a rod site needs a straight rod")
     if 2.0 * (radius + MIN_WALL_M) > PrimitiveParams.WIDTH_M.low:
         raise ObjectError(f"--rod: link {link!r} is {2e3 * radius:.0f} mm thick across its length: too thick for a "
                           f"sleeve ({PrimitiveParams.WIDTH_M.low * 1e3:.0f} mm at the smallest); use --face")
@@ -384,7 +384,8 @@ def plan_object(urdf: Path, name: str, link: str, face: str | None, joint: str, 
         "layout": layout,
     }
     xml = ElementTree.tostring(source.root, encoding="utf-8", xml_declaration=True)
-    notes = frame.notes + ((f"joint {joint!r}'s axis and limits are reversed in the copied URDF",) if flip_axis else ())
+    flipped = (f"the axis and limits of joint {joint!r} are reversed in the copied URDF",) if flip_axis else ()
+    notes = frame.notes + flipped
     return ObjectPlan(meta=meta, urdf_name=urdf_name, urdf_xml=xml, mesh_copies=mesh_copies, notes=notes)
 
 

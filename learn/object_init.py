@@ -116,7 +116,7 @@ def read_urdf(path: Path, flip_joint: str | None = None) -> UrdfSource:
     try:
         robot = yourdfpy.URDF.load(io.BytesIO(ElementTree.tostring(root)), build_scene_graph=True,
                                    load_meshes=False)
-    except (ValueError, KeyError, TypeError, AttributeError) as exc:
+    except (ValueError, KeyError, IndexError, TypeError, AttributeError) as exc:
         raise ObjectError(f"URDF {path} does not parse as a robot description: {exc}") from None
     return UrdfSource(path=path, root=root, robot=robot, mesh_files=mesh_files)
 
@@ -160,7 +160,7 @@ def _number(value: float) -> str:
 
 
 def _names(names) -> str:
-    return ", ".join(sorted(names))
+    return ", ".join(sorted(names)) or "none"
 
 
 def check_link(source: UrdfSource, link: str) -> None:
@@ -175,7 +175,7 @@ def task_joint(source: UrdfSource, joint: str, link: str) -> yourdfpy.Joint:
     if joint not in joints:
         moving = [n for n, j in joints.items() if j.type != "fixed"]
         raise ObjectError(f"--joint {joint!r} is not a joint of {source.path.name}; its moving joints: "
-                          f"{_names(moving) or 'none'}")
+                          f"{_names(moving)}")
     spec = joints[joint]
     if spec.type == "continuous":
         raise ObjectError(f"--joint {joint!r} is continuous (no limits): the task needs a range; make it "

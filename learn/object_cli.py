@@ -66,8 +66,39 @@ def init_command(urdf, out, link, face, rod, joint, target, tolerance, floating,
 
 
 def _v(values) -> str:
-    return "[" + ", ".join(f"{v:.3f}" for v in values) + "]"
+    return "[" + ", ".join(f"{round(float(v), 3) + 0.0:.3f}" for v in values) + "]"
 
 
 def _mm(values) -> str:
     return " x ".join(f"{v * 1e3:.0f}" for v in values)
+
+
+@object_group.command("check")
+@click.argument("folder", type=click.Path(path_type=Path, file_okay=False))
+def check_command(folder):
+    """Check that the Panda can do FOLDER's task where its layout puts it, and draw FOLDER/check.png (start
+    and target). Exit 1 with the reason when a check fails."""
+    from learn.design_params import DesignError
+    from learn.object_check import CheckRow, check_object, render_check
+
+    try:
+        report = check_object(folder)
+    except ObjectError as exc:
+        raise click.ClickException(str(exc)) from None
+    rows = list(report.rows)
+    image = Path(folder) / "check.png"
+    try:
+        render_check(report.spec, image)
+        rows.append(CheckRow("picture", str(image), "ok"))
+    except DesignError as exc:
+        rows.append(CheckRow("picture", "not drawn", "FAIL", f"the environment refuses the start: {exc}"))
+    except OSError as exc:
+        raise click.ClickException(f"cannot write {image}: {exc}") from None
+    width = max(len(r.check) for r in rows)
+    value_width = max(len(r.value) for r in rows)
+    for row in rows:
+        click.echo(f"{row.check:<{width}}  {row.value:<{value_width}}  {row.status}")
+    failures = [r for r in rows if r.status == "FAIL"]
+    if failures:
+        raise click.ClickException("; ".join(r.reason for r in failures))
+    click.echo(f"{report.spec.name}: every check passed")

@@ -81,6 +81,8 @@ def check_command(folder):
     from learn.design_params import DesignError
     from learn.object_check import CheckRow, check_object, render_check
 
+    if not Path(folder).is_dir():
+        raise click.ClickException(f"{folder} is not a folder: give an object folder (`learn object init` makes one)")
     try:
         report = check_object(folder)
     except ObjectError as exc:

@@ -24,6 +24,8 @@ import trimesh
 import yourdfpy
 from scipy.spatial.transform import Rotation
 
+from learn.objects import frame_quaternion
+
 SITE_AHEAD_M = 0.575
 SITE_Z_M = (0.08, 0.75)
 VERTICAL_OUT_M = 0.10
@@ -109,8 +111,7 @@ def gripper_down_xyzw(closing) -> tuple[float, ...]:
     if c[1] < -1e-9 or (abs(c[1]) <= 1e-9 and c[0] < 0):
         c = -c
     down = np.array([0.0, 0.0, -1.0])
-    rotation = np.column_stack([np.cross(c, down), c, down])
-    return tuple(float(q) for q in Rotation.from_matrix(rotation).as_quat())
+    return frame_quaternion(np.cross(c, down), c, down)
 
 
 def _wrap(angle: float) -> float:

@@ -73,7 +73,9 @@ def test_init_makes_the_drawer_again(drawer_folder):
         {k: committed["state"][k] for k in ("kind", "joint", "target", "unit")}
     assert made["state"]["tolerance"] == pytest.approx(0.0075)  # 5 % of 0.15 m
     layout = made["layout"]
-    assert layout["object_yaw_rad"] == 0.0 and np.allclose(layout["ee_start_xyzw"], DOWN_FINGERS_Y)
+    assert layout["object_yaw_rad"] == committed["layout"]["object_yaw_rad"] == 0.0
+    assert np.allclose(layout["ee_start_xyzw"], committed["layout"]["ee_start_xyzw"])
+    assert np.allclose(layout["ee_start_xyzw"], DOWN_FINGERS_Y)
     # the front (the site) travels from 0.65 to 0.50 m ahead of the robot: centred at 0.575 m
     assert layout["object_xyz_m"] == pytest.approx([0.85, 0.0, 0.0])
     assert layout["ee_start_m"] == pytest.approx([0.55, 0.0, 0.40])  # 0.10 m out of the front, 0.12 m above
@@ -101,6 +103,9 @@ def test_the_box_lid_opens_upward_and_passes_check(tmp_path):
     assert np.allclose(made["attach_frame"]["xyz_m"], [-0.075, 0.0, 0.01])  # the lid's top, centred
     assert np.allclose(made["site"]["face_size_m"], [0.19, 0.14])
     assert made["state"]["unit"] == "rad" and made["state"]["tolerance"] == pytest.approx(0.075)
+    # the box's own start orientation (the fingers close across a handle's bar on the lid)
+    committed = json.loads((BOX / "object.json").read_text())
+    assert np.allclose(made["layout"]["ee_start_xyzw"], committed["layout"]["ee_start_xyzw"])
     assert np.allclose(made["layout"]["ee_start_xyzw"], DOWN_FINGERS_X)
     result = learn("object", "check", out)
     assert result.exit_code == 0, result.output
@@ -251,6 +256,10 @@ def test_init_refuses_bad_input_and_writes_nothing(tmp_path, case):
         assert sorted(p.name for p in out.iterdir()) == ["object.json", "object.urdf"]
         return
     assert_nothing_written(tmp_path, out)
+
+
+def test_check_takes_a_folder():
+    assert_refused(learn("object", "check", "no_such_folder"), "is not a folder")
 
 
 @pytest.mark.parametrize("case", ["target beyond limits", "out of reach", "not json"])

@@ -6,6 +6,8 @@ The checks, on the bare object in a simulator of their own (`Sim`), placed as th
 - the attachment frame moves with the joint, and stays inside the environment's workspace
   (`learn.envs.WORKSPACE_M`) from 0 to the target (beyond the target, up to the joint's upper limit,
   leaving it is a warning: the task does not need it);
+- a sphere of PROBE_RADIUS_M GRASP_OUT_M in front of a face site, where a part on it is grasped, is
+  clear of the object at the start and at the target (a face inside a cabinet is not);
 - the Panda's IK (`PandaHand.reset`, as the environment's start) puts its end-effector point within
   REACH_TOLERANCE_M of the layout's start and of a pose GRASP_OUT_M in front of the site (out along a
   face's normal; on a rod, the rod), with the start's hand orientation, at the joint's start and at
@@ -29,6 +31,7 @@ from learn.sim import Sim
 
 REACH_TOLERANCE_M = 0.01
 GRASP_OUT_M = 0.03
+PROBE_RADIUS_M = 0.01
 DRIVE_S = 2.0
 DEFAULT_DRIVE_FORCE = 100.0  # N or N m, for a joint whose URDF gives no effort limit
 MOVES_M = 0.005
@@ -90,6 +93,19 @@ class _Scene:
         link[:3, :3] = np.asarray(self.sim.p.getMatrixFromQuaternion(state.frame_orientation)).reshape(3, 3)
         link[:3, 3] = state.frame_position
         return link @ self.spec.attach_transform()
+
+    def covering_links(self, position_m, radius_m: float) -> list[str]:
+        """The object's links that a sphere of `radius_m` at `position_m` touches or overlaps."""
+        p = self.sim.p
+        shape = p.createCollisionShape(p.GEOM_SPHERE, radius=radius_m)
+        probe = p.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=shape, basePosition=list(position_m))
+        try:
+            hits = {c.link_b for c in bullet.closest_points(p, probe, self.body, 0.0)}
+        finally:
+            p.removeBody(probe)
+        names = {index: name for name, index in bullet.link_names(p, self.body).items()}
+        names[-1] = p.getBodyInfo(self.body)[0].decode()  # (base link name, body name)
+        return sorted(names[i] for i in hits)
 
     def add_panda(self) -> None:
         from learn.hands import PandaHand
@@ -197,12 +213,19 @@ def _reach_rows(scene: _Scene) -> list[CheckRow]:
     spec = scene.spec
     layout = spec.layout
     rows = [_reach_row(scene, "hand start", layout.ee_start_m, "the layout's hand start")]
-    for label, value in (("reach site at start", 0.0), ("reach site at target", spec.state.target)):
+    for when, value in (("start", 0.0), ("target", spec.state.target)):
         scene.set_joint(value)
         site = scene.site_pose()
-        out = GRASP_OUT_M if spec.site.kind == "face" else 0.0
-        goal = site[:3, 3] + out * site[:3, 2]
-        rows.append(_reach_row(scene, label, goal, "the pose in front of the site " + label.split(" site ")[1]))
+        if spec.site.kind == "face":
+            goal = site[:3, 3] + GRASP_OUT_M * site[:3, 2]
+            covering = scene.covering_links(goal, PROBE_RADIUS_M)
+            rows.append(CheckRow(f"site clear at {when}", ", ".join(covering) or "clear", "FAIL" if covering else "ok",
+                                 f"the point {GRASP_OUT_M * 1e3:.0f} mm in front of the site at the {when} ({_v(goal)} "
+                                 f"m) is within {PROBE_RADIUS_M * 1e3:.0f} mm of link {', '.join(covering)}: the face "
+                                 "is covered (is it the face you meant?)"))
+        else:
+            goal = site[:3, 3]
+        rows.append(_reach_row(scene, f"reach site at {when}", goal, f"the pose in front of the site at the {when}"))
     scene.set_joint(0.0)
     return rows
 

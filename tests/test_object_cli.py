@@ -262,11 +262,15 @@ def test_check_takes_a_folder():
     assert_refused(learn("object", "check", "no_such_folder"), "is not a folder")
 
 
-@pytest.mark.parametrize("case", ["target beyond limits", "out of reach", "not json"])
+@pytest.mark.parametrize("case", ["target beyond limits", "out of reach", "not json", "covered face"])
 def test_check_refuses_a_folder_edited_into_an_unusable_one(drawer_folder, tmp_path, case):
     folder = tmp_path / "edited"
     shutil.copytree(drawer_folder, folder)
-    if case == "target beyond limits":
+    if case == "covered face":  # the drawer's back, inside the cabinet: a face, but nothing reaches it
+        assert init(DRAWER / "drawer.urdf", folder, *DRAWER_INIT[:2], "--face", "+x", *DRAWER_INIT[4:],
+                    "--force").exit_code == 0
+        phrases = ("site at the start", "link cabinet: the face is covered")
+    elif case == "target beyond limits":
         edited(folder, lambda meta: meta["state"].update(target=0.45))
         phrases = ("state.target", "outside the joint's limits")
     elif case == "out of reach":

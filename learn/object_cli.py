@@ -9,7 +9,7 @@ from pathlib import Path
 
 import click
 
-from learn.object_init import FACES
+from learn.object_site import FACES
 from learn.objects import ObjectError
 
 

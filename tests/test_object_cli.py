@@ -15,7 +15,8 @@ from PIL import Image
 from learn.cli import main
 from learn.envs import DOWN_FINGERS_X, DOWN_FINGERS_Y
 from learn.object_check import check_object
-from learn.object_init import FACE_MARGIN_M, plan_object
+from learn.object_init import plan_object
+from learn.object_site import FACE_MARGIN_M
 
 REPO = Path(__file__).resolve().parent.parent
 DRAWER = REPO / "objects" / "drawer"

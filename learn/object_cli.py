@@ -36,11 +36,12 @@ def object_group() -> None:
 @click.option("--force", is_flag=True, help="replace --out if it exists")
 def init_command(urdf, out, link, face, rod, joint, target, tolerance, floating, flip_axis, force):
     """Make an object folder from URDF: object.json (site, task, layout), the URDF and its meshes."""
-    from learn.object_init import plan_object, write_object_folder
+    from learn.object_init import check_out_folder, plan_object, write_object_folder
 
     if (face is None) == (not rod):
         raise click.UsageError("give the site: --face SIDE or --rod (one of them)")
     try:
+        check_out_folder(out, force)
         plan = plan_object(urdf, out.name, link, face, joint, target, tolerance, floating, flip_axis)
         write_object_folder(plan, out, force)
     except ObjectError as exc:

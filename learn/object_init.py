@@ -27,7 +27,7 @@ import yourdfpy
 from learn.atomic_files import write_json_atomic
 from learn.object_layout import default_layout, lowest_point_m, site_poses_m
 from learn.object_site import FACES, face_site, link_collision_meshes, rod_site
-from learn.objects import ObjectError
+from learn.objects import OBJECT_FILE, ObjectError
 
 TOLERANCE_FRACTION = 0.05
 """the default tolerance: this fraction of the target's range (from the start position 0) ..."""
@@ -248,35 +248,41 @@ def _rename_meshes(source: UrdfSource) -> dict[str, Path]:
     return copies
 
 
-def write_object_folder(plan: ObjectPlan, out: Path, force: bool = False) -> Path:
-    """Write the folder: into a temporary sibling, then renamed onto `out` (replacing it if `force`)."""
+def check_out_folder(out: Path, force: bool = False) -> None:
+    """Refuse to write onto a file, or onto a folder with something in it unless `force`."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ObjectError(f"--out {out} exists and is not a folder")
     if out.is_dir() and any(out.iterdir()) and not force:
         raise ObjectError(f"--out {out} exists and is not empty: pass --force to replace it")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)  # a killed run's
+
+
+def write_object_folder(plan: ObjectPlan, out: Path, force: bool = False) -> Path:
+    """Write the folder: into a temporary sibling, then renamed onto `out` (the folder there, with
+    `force`, is moved aside first and removed once the new one is in place; put back on an error)."""
+    check_out_folder(out, force)
+    target = Path(out).resolve()  # `--out .` has no name to put a sibling beside
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = target.with_name(f".{target.name}.tmp{os.getpid()}")
+    aside = target.with_name(f".{target.name}.old{os.getpid()}")
+    for leftover in (tmp, aside):  # a killed run's
+        shutil.rmtree(leftover, ignore_errors=True)
     tmp.mkdir()
-    old = None
+    moved_aside = False
     try:
         (tmp / plan.urdf_name).write_bytes(plan.urdf_xml)
         for name, file in plan.mesh_copies.items():
             (tmp / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(file, tmp / name)
-        write_json_atomic(tmp / "object.json", plan.meta)
-        if out.exists():
-            old = out.with_name(f"{tmp.name}.old")
-            os.replace(out, old)
-        os.replace(tmp, out)
-    except BaseException:
-        if old is not None and not out.exists():
-            os.replace(old, out)
-            old = None
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+        write_json_atomic(tmp / OBJECT_FILE, plan.meta)
+        if target.exists():
+            os.replace(target, aside)
+            moved_aside = True
+        os.replace(tmp, target)
+        moved_aside = False
+        shutil.rmtree(aside, ignore_errors=True)
     finally:
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
-    return out
+        if moved_aside:  # the new folder did not arrive: the old one goes back
+            os.replace(aside, target)
+        shutil.rmtree(tmp, ignore_errors=True)
+    return Path(out)

@@ -42,7 +42,7 @@ def init_command(urdf, out, link, face, rod, joint, target, tolerance, floating,
         raise click.UsageError("give the site: --face SIDE or --rod (one of them)")
     try:
         check_out_folder(out, force)
-        plan = plan_object(urdf, out.name, link, face, joint, target, tolerance, floating, flip_axis)
+        plan = plan_object(urdf, out.resolve().name, link, face, joint, target, tolerance, floating, flip_axis)
         write_object_folder(plan, out, force)
     except ObjectError as exc:
         raise click.ClickException(str(exc)) from None

@@ -16,6 +16,7 @@ from learn.cli import main
 from learn.envs import DOWN_FINGERS_X, DOWN_FINGERS_Y
 from learn.object_check import check_object
 from learn.object_init import plan_object
+from learn.object_layout import default_layout
 from learn.object_site import FACE_MARGIN_M
 
 REPO = Path(__file__).resolve().parent.parent
@@ -166,6 +167,19 @@ def test_a_mesh_door_opening_toward_negative_angles(tmp_path):
     # collision geometry, boxes and cylinders only until mesh links land there.
     report = check_object(out)
     assert report.failures == (), report.rows
+
+
+def test_the_default_layout_turns_a_side_face_to_the_robot_and_lifts_a_low_site():
+    # a face whose normal is the object's +y, 2 cm above the floor, moving out along +y by 0.1 m
+    frame = np.eye(4)
+    frame[:3, :3] = np.column_stack([(-1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0)])
+    poses = np.repeat(frame[None], 5, axis=0)
+    poses[:, :3, 3] = np.column_stack([np.zeros(5), np.linspace(0.2, 0.3, 5), np.full(5, 0.02)])
+    layout = default_layout(poses, "face", "+y", lowest_m=0.0)
+    assert layout["object_yaw_rad"] == pytest.approx(np.pi / 2)  # the normal turns to world -x
+    assert layout["object_xyz_m"] == pytest.approx([0.825, 0.0, 0.06])  # path 0.625 .. 0.525 ahead, site at 8 cm
+    assert layout["ee_start_m"] == pytest.approx([0.525, 0.0, 0.20])  # 0.10 out of the face, 0.12 above it
+    assert np.allclose(layout["ee_start_xyzw"], DOWN_FINGERS_Y)
 
 
 BAR_URDF = """<?xml version="1.0"?>

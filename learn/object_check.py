@@ -237,8 +237,9 @@ def _reach_row(scene: _Scene, label: str, goal, what: str) -> CheckRow:
     shoulder = bullet.link_state(scene.sim.p, scene.hand.body, scene.hand.arm_joints[1]).frame_position
     distance = float(np.linalg.norm(np.asarray(goal) - np.asarray(shoulder)))
     return CheckRow(label, f"{error * 1e3:.0f} mm off", "FAIL",
-                    f"the Panda's hand ends {error:.2f} m from {what} ({_v(goal)} m, {distance:.2f} m from its "
-                    "shoulder): beyond its reach; move layout.object_xyz_m or layout.ee_start_m")
+                    f"the Panda's hand, oriented as at its start, ends {error:.2f} m from {what} ({_v(goal)} m, "
+                    f"{distance:.2f} m from its shoulder): beyond its reach; move layout.object_xyz_m (or "
+                    "layout.ee_start_m, layout.ee_start_xyzw)")
 
 
 def _v(values) -> str:

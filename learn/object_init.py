@@ -226,7 +226,10 @@ def plan_object(urdf: Path, name: str, link: str, face: str | None, joint: str, 
     }
     xml = ElementTree.tostring(source.root, encoding="utf-8", xml_declaration=True)
     flipped = (f"the axis and limits of joint {joint!r} are reversed in the copied URDF",) if flip_axis else ()
-    notes = frame.notes + flipped
+    massless = sorted(name_ for name_, link_ in source.robot.link_map.items()
+                      if link_.inertial is None and (floating or name_ != source.robot.base_link))
+    unweighed = (f"links without <inertial>, which PyBullet gives 1 kg: {', '.join(massless)}",) if massless else ()
+    notes = frame.notes + flipped + unweighed
     return ObjectPlan(meta=meta, urdf_name=urdf_name, urdf_xml=xml, mesh_copies=mesh_copies, notes=notes)
 
 

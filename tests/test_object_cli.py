@@ -207,6 +207,8 @@ def test_a_rod_site_runs_along_the_rod(tmp_path):
     assert np.allclose(plan.meta["attach_frame"]["xyz_m"], [0.0, 0.0, 0.06], atol=1e-6)
     assert np.allclose(plan.meta["attach_frame"]["rpy_rad"], [0.0, 0.0, np.pi / 2])  # x along the link's y
     assert plan.meta["layout"]["object_yaw_rad"] == 0.0  # the bar already runs across the reach
+    assert np.allclose(plan.meta["layout"]["ee_start_xyzw"], DOWN_FINGERS_X)  # the fingers close across it
+    assert plan.notes == ("links without <inertial>, which PyBullet gives 1 kg: bar",)  # the fixed base's is moot
     # the bucket's bail is an arch: the centre of its bounds is off the wire
     assert_refused(init(REPO / "objects/bucket/bucket.urdf", tmp_path / "bail", "--link", "bail", "--rod",
                         "--joint", "bail_pivot", "--target", "1.0"), "off its geometry")

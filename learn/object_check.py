@@ -146,8 +146,8 @@ def _joint_rows(scene: _Scene) -> list[CheckRow]:
     in_range = lower <= 0.0 < state.target <= upper
     rows.append(CheckRow("joint range", f"0 .. {state.target:g} {unit} of [{lower:g}, {upper:g}]",
                          "ok" if in_range else "FAIL",
-                         "" if in_range else f"the target {state.target:g} {unit} is outside joint "
-                                             f"{state.joint!r}: its range runs from 0 to {upper:g} {unit}"))
+                         "" if in_range else f"the target {state.target:g} {unit} is outside the range of joint "
+                                             f"{state.joint!r}, 0 to {upper:g} {unit}"))
     scene.set_joint(0.0)
     force = info.max_force if info.max_force > 0 else DEFAULT_DRIVE_FORCE
     p.setJointMotorControl2(scene.body, scene.joint, p.POSITION_CONTROL, targetPosition=state.target, force=force)

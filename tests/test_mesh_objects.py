@@ -39,18 +39,8 @@ def _builder():
 
 
 def cabinet_spec(folder: Path = CABINET) -> ObjectSpec:
-    """The object.json of `folder` as an ObjectSpec (until `load_object` takes a folder)."""
-    meta = json.loads((folder / "object.json").read_text())
-    state = meta["state"]
-    return ObjectSpec(
-        name=meta["name"], urdf_path=folder / meta["urdf"], fixed_base=meta["fixed_base"],
-        self_collision=meta["self_collision"], attach_link=meta["attach_link"],
-        attach_xyz_m=tuple(meta["attach_frame"]["xyz_m"]), attach_rpy_rad=tuple(meta["attach_frame"]["rpy_rad"]),
-        site=Site(kind="face", face_size_m=tuple(meta["site"]["face_size_m"])),
-        state=TaskState(kind="joint", target=state["target"], tolerance=state["tolerance"], unit=state["unit"],
-                        joint=state["joint"]),
-        rest_joint=None, dims={},
-    )
+    """The cabinet as `load_object` reads any object folder."""
+    return load_object(str(folder))
 
 
 def default_adaptation(spec: ObjectSpec) -> Adaptation:

@@ -146,6 +146,18 @@ class AdaptedObjectFile:
     adaptation_mesh_m: trimesh.Trimesh
 
 
+@dataclass(frozen=True)
+class Camera:
+    """A view for `AdaptationEnv.render`: the point looked at (world frame, m), its distance (m), and the
+    direction looked from as PyBullet's yaw and pitch (degrees) with the vertical field of view (degrees)."""
+
+    target_m: tuple[float, float, float]
+    distance_m: float
+    yaw_deg: float = -150.0
+    pitch_deg: float = -25.0
+    fov_deg: float = 50.0
+
+
 def link_surface_points(spec: ObjectSpec, link_name: str, n: int, seed: int = 0) -> np.ndarray:
     """(n, 3) points on the collision surface of a URDF link, in the link frame (metres)."""
     model = yourdfpy.URDF.load(str(spec.urdf_path), build_scene_graph=False, load_meshes=False)
@@ -503,15 +515,18 @@ class AdaptationEnv(gym.Env):
                                     object_position_m=self._object_xyz, object_orientation_xyzw=self.layout.object_xyzw)
 
     # ------------------------------------------------------------------ rendering
-    def render(self, width: int = 480, height: int = 360) -> np.ndarray:
-        """(height, width, 3) uint8 RGB of the scene. Before an episode's design step that is the scene as
-        it stands (the robot, and the last episode's object if there was one): Gymnasium's checker and
-        video recorders render right after `reset`, and want a frame, not None."""
+    def render(self, width: int = 480, height: int = 360, camera: Camera | None = None) -> np.ndarray:
+        """(height, width, 3) uint8 RGB of the scene, seen by `camera` (default: looking at the object
+        from 1 m, `Camera`). Before an episode's design step that is the scene as it stands (the robot,
+        and the last episode's object if there was one): Gymnasium's checker and video recorders render
+        right after `reset`, and want a frame, not None."""
         p = self.sim.p
-        object_xyz = getattr(self, "_object_xyz", np.asarray(self.layout.object_xyz_m, dtype=float))  # before reset
-        target = object_xyz + np.array([-0.1, 0.0, 0.2])
-        view = p.computeViewMatrixFromYawPitchRoll(target.tolist(), 1.0, -150.0, -25.0, 0.0, 2)
-        proj = p.computeProjectionMatrixFOV(50.0, width / height, 0.05, 5.0)
+        if camera is None:
+            object_xyz = getattr(self, "_object_xyz", np.asarray(self.layout.object_xyz_m, dtype=float))  # before reset
+            camera = Camera(tuple((object_xyz + np.array([-0.1, 0.0, 0.2])).tolist()), 1.0)
+        view = p.computeViewMatrixFromYawPitchRoll(list(camera.target_m), camera.distance_m, camera.yaw_deg,
+                                                   camera.pitch_deg, 0.0, 2)
+        proj = p.computeProjectionMatrixFOV(camera.fov_deg, width / height, 0.05, 5.0)
         _, _, rgba, _, _ = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER)
         return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
 

@@ -1,7 +1,7 @@
 """`learn report results/<sweep> [results/<other> ...] --out docs/`: `RESULTS.md` and its figures from
 the runs of one or more results folders.
 
-Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig4_low_friction.png`,
+Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig3_success_chain.png`, `fig4_low_friction.png`,
 `fig5_designs_<space>.png`; a figure without runs is not written, and an old copy of it is removed
 so the folder matches the document) and `RESULTS.md`:
 - how complete the grid is: per sweep spec (`sweeps/*.toml` unless given), its runs finished, in
@@ -28,9 +28,22 @@ import math
 from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
-from learn.claims import GAP, SEEDS_PER_CELL, STEPS80, Claim, Comparison, Group, Side, eval_group, paper_claims
+from learn.claims import (
+    GAP,
+    LOW_FRICTION,
+    PAPER_SPACES,
+    SEEDS_PER_CELL,
+    STEPS80,
+    Claim,
+    Comparison,
+    Group,
+    Side,
+    eval_group,
+    paper_claims,
+)
 from learn.curve_measures import FINAL_ITERATIONS, SUSTAINED_ITERATIONS
-from learn.plots import GALLERY_SPACES, write_figures
+from learn.design_gallery import FAILED_BELOW, GALLERY_SPACES
+from learn.plots import NOT_DRAWN, SMOOTH_ITERATIONS, write_figures
 from learn.results_data import (
     ENVS,
     GroupKey,
@@ -46,11 +59,25 @@ from learn.sweep import SweepError, load_spec
 
 REPORT_FILE = "RESULTS.md"
 SPECS_DIR = Path(__file__).resolve().parent.parent / "sweeps"
+_CURVES = ("each curve the mean over seeds of a centred moving average of training success over "
+           f"{SMOOTH_ITERATIONS} iterations (16 episodes a PPO iteration; for CMA-ES a generation's episodes), "
+           "the band +- one standard error over seeds; one colour per curve in every figure")
 FIGURES = {
-    "fig3_success.png": "Figure 3: training success against environment steps, ours and random per design space, "
-                        "no adaptation and CMA-ES (friction 1; mean +- s.e. over seeds)",
-    "fig4_low_friction.png": "Figure 4: the Panda at friction 0.3: ours, random, Control UP, Control UP + CMA-ES",
-    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (the first seed of ours per environment)"
+    "fig3_success.png": "Figure 3: training success against environment steps at friction 1 in the paper's design "
+                        f"spaces ({', '.join(PAPER_SPACES)}): ours and random design (dashed, a lighter shade) per "
+                        "space, no adaptation, and CMA-ES (design and open-loop control, in the space its panel's "
+                        f"title names); {_CURVES}",
+    "fig3_success_chain.png": "Figure 3, chain design space: ours and random design in the chain space as in figure 3, "
+                              f"drawn once each of its groups has at least {SEEDS_PER_CELL} seeds, rows only for the "
+                              "hands it ran on",
+    "fig4_low_friction.png": f"Figure 4: the Panda at friction {LOW_FRICTION:g} (solid) beside the same method at "
+                             "friction 1 (dashed, no band); top row ours, random design and Control UP on their own "
+                             "budget, bottom row Control UP + CMA-ES, whose steps count its Control UP run's first "
+                             "(the paper's accounting), so its curves start where that run ended; " + _CURVES,
+    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs of ours after the design step, hand at its start "
+                                "pose: per environment the seed with the best evaluation success (on its panel, with "
+                                f"the seeds it was chosen from), marked failed (red) below {FAILED_BELOW:g}; rows only "
+                                "for the hands the space ran on"
        for s in GALLERY_SPACES},
 }
 
@@ -237,7 +264,7 @@ def _figures_section(figures: dict[str, bool]) -> str:
         if figures.get(name):
             lines += [f"{caption}:", "", f"![{name.removesuffix('.png')}]({name})", ""]
         else:
-            lines += [f"{caption}: not drawn, none of its runs has finished.", ""]
+            lines += [f"{caption}: not drawn, {NOT_DRAWN.get(name, 'none of its runs has finished')}.", ""]
     return "\n".join(lines)
 
 

@@ -53,13 +53,88 @@ def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
 
 def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_axis(tmp_path):
     """Figure 3 from box runs alone: the other five panels say so, on the same 0..1000-step axis."""
-    from learn.plots import _panel, _pyplot
+    from learn.figure_files import pyplot
+    from learn.plots import Legend, curve_panel
     from learn.results_data import load_results
 
     _results(tmp_path)
     runs = list(load_results(tmp_path).runs)
-    fig, ax = _pyplot().subplots()
-    assert _panel(ax, [], "panda / bucket", runs) == 0
+    fig, ax = pyplot().subplots()
+    assert curve_panel(ax, [], "panda / bucket", max(r.trained_steps for r in runs), Legend()) == 0
     assert ax.get_xlim() == (0.0, 1000.0)
     assert [t.get_text() for t in ax.texts] == ["no finished runs yet"]
-    _pyplot().close(fig)
+    pyplot().close(fig)
+
+
+def test_smoothing_is_a_centred_moving_average_that_shrinks_at_the_ends():
+    from learn.plots import smoothed
+
+    assert np.allclose(smoothed([0, 0, 1, 0, 0, 1, 1], window=5), [1 / 3, 1 / 4, 1 / 5, 2 / 5, 3 / 5, 2 / 4, 2 / 3])
+    assert np.allclose(smoothed(np.full(8, 0.25)), 0.25)  # a flat curve stays flat, ends included
+
+
+def test_a_curve_starts_where_its_data_start_and_nothing_is_filled_in(tmp_path):
+    """An up-cmaes run counts its Control UP run's steps first: its curve starts there, not at 0."""
+    from learn.plots import mean_and_error
+    from learn.results_data import load_results
+
+    for seed in (0, 1):
+        run = write_run(tmp_path, "box", "panda", "handle", "ours", seed, 0.5, [0.5, 0.6, 0.7, 0.8, 0.9])
+        lines = (run / "metrics.csv").read_text().splitlines()
+        shifted = [lines[0]] + [",".join([f.split(",")[0], str(5000 + 100 * seed + 200 * k)] + f.split(",")[2:])
+                                for k, f in enumerate(lines[1:])]
+        (run / "metrics.csv").write_text("\n".join(shifted) + "\n")
+    grid, mean, error = mean_and_error(list(load_results(tmp_path).runs))
+    assert grid[0] == 5100 and grid[-1] == 5800  # where both seeds have data
+    assert mean.min() > 0.45 and np.all(error >= 0)  # no zeros filled in before the data
+
+
+def test_each_curve_has_one_colour_and_no_baseline_shares_its_space_s():
+    from matplotlib.colors import to_hex
+
+    from learn.plots import SPACE_COLOURS, curve_colour
+
+    assert curve_colour("ours", "handle") == to_hex(SPACE_COLOURS["handle"])
+    assert curve_colour("random", "handle") != curve_colour("ours", "handle")
+    assert curve_colour("cmaes", "handle") == curve_colour("cmaes", "primitive")  # one colour per method
+    assert curve_colour("cmaes", "handle") not in {to_hex(c) for c in SPACE_COLOURS.values()}
+    assert curve_colour("ours", "none") == curve_colour("random", "none")  # no adaptation, whoever trains it
+
+
+def test_the_chain_figure_waits_for_enough_seeds(tmp_path):
+    from learn.plots import plot_chain_figure
+    from learn.results_data import load_results
+
+    for seed in (0, 1):
+        write_run(tmp_path, "box", "panda", "chain", "ours", seed, 0.5, [0.1, 0.5, 0.9, 1.0, 1.0])
+    runs = list(load_results(tmp_path).runs)
+    assert plot_chain_figure(runs, tmp_path / "chain.png") is None  # two seeds: not drawn
+    write_run(tmp_path, "box", "panda", "chain", "ours", 2, 0.5, [0.1, 0.5, 0.9, 1.0, 1.0])
+    assert plot_chain_figure(list(load_results(tmp_path).runs), tmp_path / "chain.png").is_file()
+
+
+def test_the_gallery_shows_the_best_seed_and_marks_failed_designs(tmp_path):
+    from learn.design_gallery import _panel_title, best_runs
+    from learn.results_data import load_results
+
+    for seed, success in ((0, 0.2), (1, 0.9), (2, 0.9)):
+        write_run(tmp_path, "box", "barrett", "handle", "ours", seed, success, [0.1, 0.5])
+    write_run(tmp_path, "drawer", "barrett", "handle", "ours", 0, 0.3, [0.1, 0.2])
+    chosen = best_runs(list(load_results(tmp_path).runs), "handle")
+    (box, n_box), (drawer, _) = chosen[("barrett", "box")], chosen[("barrett", "drawer")]
+    assert (box.cell.seed, n_box) == (1, 3)  # the best evaluation, the lower seed on a tie
+    assert _panel_title(box, n_box) == ("barrett / box: eval 0.90\n(seed 1, best of 3)", "black")
+    assert "FAILED, eval 0.30" in _panel_title(drawer, 1)[0]
+
+
+def test_the_gallery_frames_the_barrett_hand(tmp_path):
+    """The Barrett hand (dark grey) is in the frame, not cut at its edge: the camera holds hand and site."""
+    from learn.design_gallery import render_design
+    from learn.results_data import load_results
+
+    write_run(tmp_path, "drawer", "barrett", "handle", "ours", 0, 1.0, [0.1, 0.5])
+    (run,) = load_results(tmp_path).runs
+    image = render_design(run).astype(int)
+    dark = np.flatnonzero((image.max(axis=2) < 80).any(axis=1))  # rows holding the hand's dark links
+    assert dark.size > 40, dark.size
+    assert dark.min() > 0  # the hand starts inside the frame, not above its top edge

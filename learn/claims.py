@@ -391,5 +391,8 @@ def paper_claims(groups: dict[GroupKey, list[RunRecord]]) -> list[Claim]:
         Claim("Ours is more sample-efficient than Control UP + CMA-ES",
               "(as above, for \"Control UP + CMA-ES\"; its steps include the Control UP run's)",
               _against_baseline(g, "up-cmaes", STEPS80),
-              note="the paper's figure 4 is at friction 0.3 on the Panda; compared here wherever both were run"),
+              note="the paper's figure 4 is at friction 0.3 on the Panda; compared here wherever both were run. "
+                   "Control UP + CMA-ES's steps count its Control UP run's first, the paper's accounting, so a "
+                   "comparison at the common horizon may end before its design search has begun; the steps of "
+                   "its design search alone are in the tables per environment"),
     ]

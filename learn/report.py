@@ -13,7 +13,8 @@ so the folder matches the document) and `RESULTS.md`:
 - per environment (task x hand), the free runs grouped over seeds: evaluation success (mean +-
   standard error over seeds, and each seed's 95 % Wilson interval over its episodes), final and
   last-10-iteration training success, steps to 80 % training success (first iteration and
-  sustained over 5, `learn.curve_measures`);
+  sustained over 5, `learn.curve_measures`; for Control UP + CMA-ES counted as the paper counts them,
+  its Control UP run's steps first, and from the start of its own design search);
 - the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
   a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's,
   -ppo.<key>=<value>) in their own table, beside their counterparts in the paper's setting:
@@ -270,14 +271,27 @@ def _figures_section(figures: dict[str, bool]) -> str:
 
 def _to80_cell(members: list[RunRecord], sustained: bool = False) -> str:
     """Steps to 80 % training success (first iteration, or `sustained` over SUSTAINED_ITERATIONS), mean +-
-    s.e. over seeds with a seed that never reached it counted as its budget; (reached/seeds)."""
+    s.e. over seeds with a seed that never reached it counted as its budget; (reached/seeds). A method
+    whose steps count another run's first (up-cmaes: its Control UP run's, the paper's accounting) also
+    gets its own steps alone, or says they are unknown."""
     at = [m.steps_to_80_sustained if sustained else m.steps_to_80 for m in members]
     reached = sum(s is not None for s in at)
     if reached == 0:
         return f"never (0/{len(members)})"
-    e = seed_estimate([s if s is not None else m.trained_steps for s, m in zip(at, members, strict=True)])
-    text = f"{e.mean / 1000:.0f}k" + (f" +- {e.se / 1000:.0f}k" if e.se is not None else "")
-    return f"{text} ({reached}/{len(members)})"
+    text = f"{_steps_mean_text(at, [m.trained_steps for m in members])} ({reached}/{len(members)})"
+    if not any(m.start_steps != 0 for m in members):
+        return text
+    if any(m.start_steps is None for m in members):
+        return f"{text}; its own steps unknown (its Control UP run is not in the results)"
+    own = [None if s is None else s - m.start_steps for s, m in zip(at, members, strict=True)]
+    own_budgets = [m.trained_steps - m.start_steps for m in members]
+    return f"{text}; its own steps alone: {_steps_mean_text(own, own_budgets, digits=1)}"
+
+
+def _steps_mean_text(at: list[int | None], budgets: list[int], digits: int = 0) -> str:
+    """Mean +- s.e. over seeds in thousands with `digits` decimals, a seed at None counted as its budget."""
+    e = seed_estimate([s if s is not None else b for s, b in zip(at, budgets, strict=True)])
+    return f"{e.mean / 1000:.{digits}f}k" + (f" +- {e.se / 1000:.{digits}f}k" if e.se is not None else "")
 
 
 def _eval_cell(members: list[RunRecord]) -> str:
@@ -319,7 +333,11 @@ def _environments_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
              "80 %: first, the first iteration with training success >= 0.8; sustained, the end of the first "
              f"{SUSTAINED_ITERATIONS} consecutive iterations averaging >= 0.8 (a curve that touches 0.8 once and "
              "falls back has the first, not the second); mean over seeds with a seed that never reached it counted "
-             "as its budget; (reached) counts the seeds that did.\n"]
+             "as its budget; (reached) counts the seeds that did. Control UP + CMA-ES (up-cmaes) searches a design "
+             "for a Control UP run's trained policy, and its steps count that run's first, as the paper counts them "
+             "(its figure 4, and the claims above): its steps and steps to 80 % include them, and *its own steps "
+             "alone* are the same measure counted from the start of its design search. The other methods count "
+             "from 0.\n"]
     for task, hand in ENVS:
         rows = [_row(k, m) for k, m in groups.items() if (k.task, k.hand) == (task, hand) and not k.variant]
         lines.append(f"### {task}-{hand}\n")

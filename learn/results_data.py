@@ -24,7 +24,7 @@ from learn.hands import HANDS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
-from learn.runs import CONFIG_FILE, POLICY_FILE
+from learn.runs import CONFIG_FILE, POLICY_FILE, last_logged_steps
 from learn.sweep import Cell, demo_tag, ppo_tag, price_tag
 from learn.train_config import DemoStartConfig
 
@@ -48,6 +48,9 @@ class RunRecord:
     eval_success: float  # deterministic evaluation success rate
     eval_episodes: int
     wall_s: float  # training wall time, nan if not recorded
+    # Steps counted before the run's own: for up-cmaes its Control UP run's (its curve starts there, the
+    # paper's accounting); 0 for every other method; None when that run is not in the results folder.
+    start_steps: int | None = 0
 
     @property
     def name(self) -> str:
@@ -65,6 +68,14 @@ class RunRecord:
         """How the run departs from the paper's setting (`Cell.variant`, read from its config, so a
         folder renamed by hand is still told apart); "" for none."""
         return self.cell.variant
+
+    @property
+    def own_steps_to_80(self) -> int | None:
+        """`steps_to_80` without the steps counted before the run's own (`start_steps`); None if it never
+        reached 80 % or those steps are unknown."""
+        if self.steps_to_80 is None or self.start_steps is None:
+            return None
+        return self.steps_to_80 - self.start_steps
 
     @property
     def final_success(self) -> float:
@@ -154,11 +165,19 @@ def read_run(run_dir: Path) -> RunRecord:
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
         wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
+        start = _up_run_steps(run_dir, config["cmaes"]["up_run"]) if config["method"] == "up-cmaes" else 0
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
     if steps.size == 0:
         raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
-    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s)
+    return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s, start)
+
+
+def _up_run_steps(run_dir: Path, up_run: str) -> int | None:
+    """The steps of the Control UP run an up-cmaes run started from, read from that run's folder beside
+    this one: the config's path is where the run trained (another machine's absolute path, perhaps), and
+    the report must read the same on every clone. None if that folder is not there."""
+    return last_logged_steps(run_dir.parent / Path(up_run).name)
 
 
 # ---------------------------------------------------------------------------------------- groups of seeds

@@ -153,3 +153,26 @@ def test_the_committed_results_md_is_what_learn_report_makes_of_results(monkeypa
     drawn = {name: (repo / "docs" / name).is_file() for name in FIGURES}
     text = render_report(folder, "learn report results/campaign --out docs", sorted(SPECS_DIR.glob("*.toml")), drawn)
     assert text == (repo / "docs" / "RESULTS.md").read_text()
+
+
+def test_up_cmaes_steps_to_80_are_given_with_and_without_its_control_up_run(tmp_path):
+    """Up-cmaes counts its Control UP run's steps first (the paper's accounting); the report also gives its
+    own, from that run found beside it by name (the config's path is the training machine's)."""
+    import shutil
+
+    from learn.report import _to80_cell
+
+    up = write_run(tmp_path, "box", "panda", "handle", "control-up", 0, 0.5, FLAT)  # ends at 1000 steps
+    run = write_run(tmp_path, "box", "panda", "handle", "ours", 0, 0.9, RISING)
+    config = json.loads((run / "config.json").read_text())
+    config["method"], config["cmaes"]["up_run"] = "up-cmaes", f"/another/machine/runs/{up.name}"
+    (run / "config.json").write_text(json.dumps(config))
+    header, *rows = (run / "metrics.csv").read_text().splitlines()
+    rows = [",".join([r.split(",")[0], str(int(r.split(",")[1]) + 1000), *r.split(",")[2:]]) for r in rows]
+    (run / "metrics.csv").write_text("\n".join([header, *rows]) + "\n")
+    (searched,) = [r for r in load_results(tmp_path).runs if r.cell.method == "up-cmaes"]
+    assert (searched.start_steps, searched.steps_to_80, searched.own_steps_to_80) == (1000, 1600, 600)
+    assert _to80_cell([searched]) == "2k (1/1); its own steps alone: 0.6k"
+    shutil.rmtree(up)
+    (searched,) = load_results(tmp_path).runs
+    assert searched.start_steps is None and "its own steps unknown" in _to80_cell([searched])

@@ -167,7 +167,7 @@ def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
               help="where the PNGs go [default: the results folder]")
 def plot(results, out):
     """Figures 3-5 of the paper from a sweep's results folder (PNG)."""
-    from learn.plots import plot_results
+    from learn.plots import plot_results, skip_reason
     from learn.results_data import ResultsError
 
     try:
@@ -175,7 +175,7 @@ def plot(results, out):
     except (ResultsError, OSError) as exc:
         raise click.ClickException(f"cannot plot {results}: {exc}") from None
     for name, path in written.items():
-        click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")
+        click.echo(f"wrote {path}" if path is not None else f"skipped {name}: {skip_reason(name)}")
 
 
 @main.command()
@@ -187,6 +187,7 @@ def plot(results, out):
 def report(results, out, specs):
     """RESULTS.md from one or more results folders: the paper's claims with verdicts from the runs, tables,
     figures."""
+    from learn.plots import skip_reason
     from learn.report import write_report
     from learn.results_data import ResultsError
 
@@ -195,7 +196,7 @@ def report(results, out, specs):
     except (ResultsError, OSError) as exc:
         raise click.ClickException(f"cannot report on {' '.join(map(str, results))}: {exc}") from None
     for name, path in written.items():
-        click.echo(f"wrote {path}" if path is not None else f"skipped {name}: the results hold none of its runs")
+        click.echo(f"wrote {path}" if path is not None else f"skipped {name}: {skip_reason(name)}")
 
 
 def _register_training_commands() -> None:

@@ -55,6 +55,11 @@ RANDOM_LIGHTEN = 0.45  # random's shade of its space's hue: this far towards whi
 NOT_DRAWN = {"fig3_success_chain.png": f"fewer than {SEEDS_PER_CELL} seeds in one of its groups, or no runs"}
 
 
+def skip_reason(name: str) -> str:
+    """Why the figure `name` was not drawn."""
+    return NOT_DRAWN.get(name, "the results hold none of its runs")
+
+
 def _free(runs: list[RunRecord]) -> list[RunRecord]:
     """The runs in the paper's setting (`RunRecord.variant`: no priced design step, hysteresis,
     demonstration start or PPO settings of their own)."""

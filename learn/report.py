@@ -1,7 +1,7 @@
 """`learn report results/<sweep> [results/<other> ...] --out docs/`: `RESULTS.md` and its figures from
 the runs of one or more results folders.
 
-Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig4_low_friction.png`,
+Writes into `out`: the figures of `learn plot` (`fig3_success.png`, `fig3_success_chain.png`, `fig4_low_friction.png`,
 `fig5_designs_<space>.png`; a figure without runs is not written, and an old copy of it is removed
 so the folder matches the document) and `RESULTS.md`:
 - how complete the grid is: per sweep spec (`sweeps/*.toml` unless given), its runs finished, in
@@ -13,7 +13,8 @@ so the folder matches the document) and `RESULTS.md`:
 - per environment (task x hand), the free runs grouped over seeds: evaluation success (mean +-
   standard error over seeds, and each seed's 95 % Wilson interval over its episodes), final and
   last-10-iteration training success, steps to 80 % training success (first iteration and
-  sustained over 5, `learn.curve_measures`);
+  sustained over 5, `learn.curve_measures`; for Control UP + CMA-ES counted as the paper counts them,
+  its Control UP run's steps first, and from the start of its own design search);
 - the variants (a priced design step, names ending -w<weight>-b<budget>; gripper hysteresis, -g<band>;
   a control actor cloned from n demonstrations, -d<n>; PPO settings other than the preset's,
   -ppo.<key>=<value>) in their own table, beside their counterparts in the paper's setting:
@@ -28,9 +29,22 @@ import math
 from pathlib import Path
 
 from learn.atomic_files import write_text_atomic
-from learn.claims import GAP, SEEDS_PER_CELL, STEPS80, Claim, Comparison, Group, Side, eval_group, paper_claims
+from learn.claims import (
+    GAP,
+    LOW_FRICTION,
+    PAPER_SPACES,
+    SEEDS_PER_CELL,
+    STEPS80,
+    Claim,
+    Comparison,
+    Group,
+    Side,
+    eval_group,
+    paper_claims,
+)
 from learn.curve_measures import FINAL_ITERATIONS, SUSTAINED_ITERATIONS
-from learn.plots import GALLERY_SPACES, write_figures
+from learn.design_gallery import FAILED_BELOW, GALLERY_SPACES
+from learn.plots import NOT_DRAWN, SMOOTH_ITERATIONS, write_figures
 from learn.results_data import (
     ENVS,
     GroupKey,
@@ -46,11 +60,25 @@ from learn.sweep import SweepError, load_spec
 
 REPORT_FILE = "RESULTS.md"
 SPECS_DIR = Path(__file__).resolve().parent.parent / "sweeps"
+_CURVES = ("each curve the mean over seeds of a centred moving average of training success over "
+           f"{SMOOTH_ITERATIONS} iterations (16 episodes a PPO iteration; for CMA-ES a generation's episodes), "
+           "the band +- one standard error over seeds; one colour per curve in every figure")
 FIGURES = {
-    "fig3_success.png": "Figure 3: training success against environment steps, ours and random per design space, "
-                        "no adaptation and CMA-ES (friction 1; mean +- s.e. over seeds)",
-    "fig4_low_friction.png": "Figure 4: the Panda at friction 0.3: ours, random, Control UP, Control UP + CMA-ES",
-    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs (the first seed of ours per environment)"
+    "fig3_success.png": "Figure 3: training success against environment steps at friction 1 in the paper's design "
+                        f"spaces ({', '.join(PAPER_SPACES)}): ours and random design (dashed, a lighter shade) per "
+                        "space, no adaptation, and CMA-ES (design and open-loop control, in the space its panel's "
+                        f"title names); {_CURVES}",
+    "fig3_success_chain.png": "Figure 3, chain design space: ours and random design in the chain space as in figure 3, "
+                              f"drawn once each of its groups has at least {SEEDS_PER_CELL} seeds, rows only for the "
+                              "hands it ran on",
+    "fig4_low_friction.png": f"Figure 4: the Panda at friction {LOW_FRICTION:g} (solid) beside the same method at "
+                             "friction 1 (dashed, no band); top row ours, random design and Control UP on their own "
+                             "budget, bottom row Control UP + CMA-ES, whose steps count its Control UP run's first "
+                             "(the paper's accounting), so its curves start where that run ended; " + _CURVES,
+    **{f"fig5_designs_{s}.png": f"Figure 5: the learned {s} designs of ours after the design step, hand at its start "
+                                "pose: per environment the seed with the best evaluation success (on its panel, with "
+                                f"the seeds it was chosen from), marked failed (red) below {FAILED_BELOW:g}; rows only "
+                                "for the hands the space ran on"
        for s in GALLERY_SPACES},
 }
 
@@ -237,20 +265,33 @@ def _figures_section(figures: dict[str, bool]) -> str:
         if figures.get(name):
             lines += [f"{caption}:", "", f"![{name.removesuffix('.png')}]({name})", ""]
         else:
-            lines += [f"{caption}: not drawn, none of its runs has finished.", ""]
+            lines += [f"{caption}: not drawn, {NOT_DRAWN.get(name, 'none of its runs has finished')}.", ""]
     return "\n".join(lines)
 
 
 def _to80_cell(members: list[RunRecord], sustained: bool = False) -> str:
     """Steps to 80 % training success (first iteration, or `sustained` over SUSTAINED_ITERATIONS), mean +-
-    s.e. over seeds with a seed that never reached it counted as its budget; (reached/seeds)."""
+    s.e. over seeds with a seed that never reached it counted as its budget; (reached/seeds). A method
+    whose steps count another run's first (up-cmaes: its Control UP run's, the paper's accounting) also
+    gets its own steps alone, or says they are unknown."""
     at = [m.steps_to_80_sustained if sustained else m.steps_to_80 for m in members]
     reached = sum(s is not None for s in at)
     if reached == 0:
         return f"never (0/{len(members)})"
-    e = seed_estimate([s if s is not None else m.trained_steps for s, m in zip(at, members, strict=True)])
-    text = f"{e.mean / 1000:.0f}k" + (f" +- {e.se / 1000:.0f}k" if e.se is not None else "")
-    return f"{text} ({reached}/{len(members)})"
+    text = f"{_steps_mean_text(at, [m.trained_steps for m in members])} ({reached}/{len(members)})"
+    if not any(m.start_steps != 0 for m in members):
+        return text
+    if any(m.start_steps is None for m in members):
+        return f"{text}; its own steps unknown (its Control UP run is not in the results)"
+    own = [None if s is None else s - m.start_steps for s, m in zip(at, members, strict=True)]
+    own_budgets = [m.trained_steps - m.start_steps for m in members]
+    return f"{text}; its own steps alone: {_steps_mean_text(own, own_budgets, digits=1)}"
+
+
+def _steps_mean_text(at: list[int | None], budgets: list[int], digits: int = 0) -> str:
+    """Mean +- s.e. over seeds in thousands with `digits` decimals, a seed at None counted as its budget."""
+    e = seed_estimate([s if s is not None else b for s, b in zip(at, budgets, strict=True)])
+    return f"{e.mean / 1000:.{digits}f}k" + (f" +- {e.se / 1000:.{digits}f}k" if e.se is not None else "")
 
 
 def _eval_cell(members: list[RunRecord]) -> str:
@@ -292,7 +333,11 @@ def _environments_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
              "80 %: first, the first iteration with training success >= 0.8; sustained, the end of the first "
              f"{SUSTAINED_ITERATIONS} consecutive iterations averaging >= 0.8 (a curve that touches 0.8 once and "
              "falls back has the first, not the second); mean over seeds with a seed that never reached it counted "
-             "as its budget; (reached) counts the seeds that did.\n"]
+             "as its budget; (reached) counts the seeds that did. Control UP + CMA-ES (up-cmaes) searches a design "
+             "for a Control UP run's trained policy, and its steps count that run's first, as the paper counts them "
+             "(its figure 4, and the claims above): its steps and steps to 80 % include them, and *its own steps "
+             "alone* are the same measure counted from the start of its design search. The other methods count "
+             "from 0.\n"]
     for task, hand in ENVS:
         rows = [_row(k, m) for k, m in groups.items() if (k.task, k.hand) == (task, hand) and not k.variant]
         lines.append(f"### {task}-{hand}\n")

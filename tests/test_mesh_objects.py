@@ -209,3 +209,32 @@ def test_a_builtin_object_is_written_as_its_committed_urdf(task, tmp_path):
     written = write_adapted_urdf(spec, None, tmp_path / "sim" / "object.urdf", tmp_path / "sim" / "meshes")
     assert written.read_bytes() == spec.urdf_path.read_bytes()
     assert not any((tmp_path / "sim" / "meshes").iterdir())
+
+
+def test_a_user_object_folder_trains_evaluates_and_exports_from_the_command_line(tmp_path):
+    """`learn train --object DIR` on a mesh-only object, then `learn eval` and `fab export` read the run:
+    no code of the object's own, no scripted demonstration."""
+    from click.testing import CliRunner
+
+    from fab.cli import main as fab_main
+    from learn.cli import main as learn_main
+
+    folder = tmp_path / "mesh_cabinet"
+    shutil.copytree(CABINET, folder)
+    run = tmp_path / "run"
+    trained = CliRunner().invoke(learn_main, ["train", "--object", str(folder), "--steps", "2000", "--num-envs", "1",
+                                              "--seed", "0", "--out", str(run)])
+    assert trained.exit_code == 0, trained.output
+    config = json.loads((run / "config.json").read_text())
+    assert config["env"]["task"] == str(folder.resolve())
+    assert json.loads((run / "design.json").read_text())["task"] == config["env"]["task"]
+    evaluated = CliRunner().invoke(learn_main, ["eval", "--run", str(run), "--episodes", "2"])
+    assert evaluated.exit_code == 0, evaluated.output
+    assert json.loads((run / "eval.json").read_text())["episodes"] == 2
+    exported = CliRunner().invoke(fab_main, ["export", "--run", str(run), "--out", str(tmp_path / "exports"),
+                                             "--no-verify", "--force"])
+    assert exported.exit_code == 0, exported.output
+    urdf = tmp_path / "exports" / "run" / "sim" / "object_adapted.urdf"
+    meshes = check_urdf_meshes(urdf, AssertionError)  # the cabinet's meshes travel with the export
+    assert len(meshes) >= 6 and all(m.is_file() for m in meshes)
+    assert list((tmp_path / "exports" / "run").glob("*_part.stl"))

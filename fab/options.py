@@ -12,6 +12,7 @@ from learn.adapted_urdf import PrintedMass
 from learn.mountability import FACE_MOUNT, FaceMountDims
 
 from .errors import FabError
+from .printer_profiles import builtin_names, builtin_profile
 from .units import m_to_mm, mm_to_m
 
 
@@ -23,9 +24,9 @@ class Printer:
     build_volume_mm: tuple[float, float, float]
 
 
+# One per built-in profile (fab/profiles/*.ini), whose bed_shape and max_print_height are the truth.
 PRINTERS: dict[str, Printer] = {
-    "ender3": Printer("ender3", (220.0, 220.0, 250.0)),
-    "ender5": Printer("ender5", (220.0, 220.0, 300.0)),
+    name: Printer(name, builtin_profile(name).build_volume_mm) for name in builtin_names()
 }
 
 

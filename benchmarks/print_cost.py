@@ -49,8 +49,8 @@ def measure(run_dir: Path, out: Path, episodes: int) -> dict:
         "run": run_dir.name,
         "design": {k: (round(v, 4) if isinstance(v, float) else v) for k, v in params_to_json(design.params).items()
                    if k != "space"},
-        "grams": round(sum(s.filament_g for s in sliced), 1),
-        "minutes": round(sum(s.print_time_s for s in sliced) / 60.0, 1),
+        "grams": round(sum(s.filament_g for s in sliced.jobs), 1),
+        "minutes": round(sum(s.print_time_s for s in sliced.jobs) / 60.0, 1),
         "estimate_g": round(predicted.grams, 1),
         "estimate_min": round(predicted.minutes, 1),
         "eval_success": json.loads(eval_path.read_text())["success_rate"] if eval_path.is_file() else None,

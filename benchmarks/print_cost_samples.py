@@ -67,12 +67,12 @@ def main() -> None:
                         skipped += 1
                         print(f"skip {run.name}: {str(exc).splitlines()[0]}")
                         continue
-                    grams = sum(r.filament_g for r in sliced)
-                    minutes = sum(r.print_time_s for r in sliced) / 60.0
+                    grams = sum(r.filament_g for r in sliced.jobs)
+                    minutes = sum(r.print_time_s for r in sliced.jobs) / 60.0
                     samples.append({"task": task, "site": site, "space": space_name,
                                     "action": [float(a) for a in action],
                                     "features": features(params, site), "slicer_g": round(grams, 3),
-                                    "slicer_min": round(minutes, 2), "pieces": len(sliced)})
+                                    "slicer_min": round(minutes, 2), "pieces": sum(len(r.pieces) for r in sliced.jobs)})
                     print(f"{run.name}: {grams:.1f} g, {minutes:.0f} min", flush=True)
     write_json_atomic(args.out, {"printer": "ender3", "profile": "fab/profiles/ender3.ini", "samples": samples,
                                  "skipped": skipped})

@@ -23,6 +23,10 @@ from .errors import FabError, MeshFileError, PrintabilityError
 from .options import PRINTERS, FabOptions, get_printer
 
 
+def _printer_names() -> list[str]:
+    return sorted(PRINTERS)
+
+
 def _fail(message: str) -> NoReturn:
     """Stop with `Error: message` on stderr and exit code 1: click's form, as `learn` prints its errors."""
     raise click.ClickException(message) from None
@@ -315,27 +319,66 @@ def check(stl: Path, printer: str, nozzle_mm: float, as_json: bool) -> None:
     click.echo("printable" + (" with support" if report.needs_support else ""))
 
 
-@main.command(name="slice")
+def _printer_epilog() -> str:
+    """One line per built-in profile: the Ender models it is for and their build volume (its printer_notes)."""
+    from .printer_profiles import builtin_names, builtin_profile
+
+    lines = []
+    for name in builtin_names():
+        models, _, rest = builtin_profile(name).description.partition(": ")
+        lines.append(f"  {name:<11} {models.removeprefix('Creality ')}: {rest.split(';')[0]}")
+    return "\b\nPrinters (--printer, fab/profiles/<name>.ini; PLA, 0.4 mm nozzle, 0.2 mm layers):\n" + "\n".join(lines)
+
+
+def _slice_profile(printer: str | None, profile_file: Path | None):
+    """The profile `--printer` or `--profile` names (not both), checked before anything is written."""
+    from .printer_profiles import load_profile
+    from .slice import find_slicer
+
+    if printer is not None and profile_file is not None:
+        raise click.UsageError("--printer names a built-in profile, --profile your own file: give one")
+    profile = load_profile(printer or "ender3", profile_file)
+    find_slicer()
+    return profile
+
+
+def _print_sliced(sliced, folder: Path) -> None:
+    for note in sliced.notes:
+        click.echo(note)
+    for job in sliced.jobs:
+        support = ", support" if job.support else ""
+        click.echo(f"{', '.join(job.pieces)}: {job.gcode}  {job.print_time}  {job.filament_g:.1f} g "
+                   f"({job.part_g:.1f} g part)  {job.filament_mm / 1000:.2f} m filament{support}")
+    section = sliced.section
+    total_s = section["print_time_s"]
+    click.echo(f"project: {', '.join(job.project for job in sliced.jobs)} (PrusaSlicer opens and slices it)")
+    mass = section["mass"]
+    click.echo(f"total: {total_s // 3600}h {total_s % 3600 // 60}m, {section['filament_g']:.1f} g "
+               f"{section['settings'].get('filament_type', '')}; part {mass['sliced_part_g']:.1f} g vs the "
+               f"simulation's {mass['model_g']:.1f} g; report: {folder / 'report.json'}")
+    for warning in sliced.warnings:
+        click.echo(f"warning: {warning}", err=True)
+
+
+@main.command(name="slice", epilog=_printer_epilog())
 @click.argument("folder", type=click.Path(path_type=Path))
-@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
-def slice_cmd(folder: Path, printer: str) -> None:
-    """Slice an exported folder to G-code with PrusaSlicer and add its estimates to report.json."""
+@click.option("--printer", type=click.Choice(_printer_names()), default=None,
+              help="A built-in profile (listed below) [default: ender3].")
+@click.option("--profile", "profile_file", type=click.Path(path_type=Path), default=None,
+              help="Your own PrusaSlicer printer config (.ini, File > Export > Export Config) instead of --printer.")
+def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> None:
+    """Slice an exported folder with PrusaSlicer: G-code, a 3MF project (part.3mf) and report.json's slice
+    section. Every piece goes on one plate when they fit the bed together; the G-code's header must
+    match the profile (printer, bed, nozzle, temperatures, material), else nothing is written."""
     from .slice import slice_export
 
     try:
-        results = slice_export(folder, printer)
+        profile = _slice_profile(printer, profile_file)
+        sliced = slice_export(folder, profile_file=profile.path if profile_file else None,
+                              printer=profile.name)
     except FabError as exc:
-        _fail(str(exc))
-    for r in results:
-        click.echo(
-            f"{r.piece}: {r.gcode}  {r.print_time}  {r.filament_g:.1f} g  "
-            f"{r.filament_mm / 1000:.2f} m filament"
-        )
-    total_s = sum(r.print_time_s for r in results)
-    click.echo(
-        f"total: {total_s // 3600}h {total_s % 3600 // 60}m, {sum(r.filament_g for r in results):.1f} g PLA; "
-        f"report: {folder / 'report.json'}"
-    )
+        _fail(f"{exc}\nnothing was written")
+    _print_sliced(sliced, folder)
 
 
 @main.command()

@@ -111,7 +111,7 @@ def read_profile(path: Path, builtin: bool = False) -> PrinterProfile:
         raise ProfileError(f"printer profile {path} has no {' or '.join(missing)}: not a PrusaSlicer printer config")
     profile = PrinterProfile(name=path.stem, path=path.resolve(), settings=settings, builtin=builtin)
     _number(settings["nozzle_diameter"].split(",")[0], "nozzle_diameter", path)
-    profile.bed_mm  # a bed that cannot be read is refused here, not mid-slice
+    _bed_points(settings["bed_shape"], path)  # a bed that cannot be read is refused here, not mid-slice
     return profile
 
 

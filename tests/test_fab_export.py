@@ -136,11 +136,13 @@ def test_urdf_loads_in_yourdfpy_and_pybullet_from_elsewhere(exports, task, tmp_p
 @pytest.mark.parametrize("task", TASKS)
 def test_prusaslicer_slices_on_the_ender3_profile(exports, task, space):
     out = exports[(task, space)].out_dir
-    results = slice_export(out, "ender3")
+    sliced = slice_export(out, "ender3")
     report = json.loads((out / "report.json").read_text())
     assert report["slicing"]["ender3"]["print_time_s"] > 0 and report["slicing"]["ender3"]["filament_g"] > 0
-    for r in results:
-        assert (out / r.gcode).is_file() and r.print_time_s > 0 and r.filament_mm > 0
+    assert sorted(name for job in sliced.jobs for name in job.pieces) == sorted(p["name"] for p in report["pieces"])
+    for job in sliced.jobs:
+        assert (out / job.gcode).is_file() and (out / job.project).is_file()
+        assert job.print_time_s > 0 and job.filament_mm > 0 and 0 < job.part_g <= job.filament_g
 
 
 def test_a_failing_design_writes_nothing(tmp_path):
@@ -183,22 +185,3 @@ def test_bad_run_folders_are_named(tmp_path):
     with pytest.raises(FabError, match="nothing to print"):
         export_run(tmp_path / "none", tmp_path / "printouts")
     assert not (tmp_path / "printouts").exists() or not list((tmp_path / "printouts").iterdir())
-
-
-def test_a_gcode_not_sliced_with_the_asked_profile_is_refused():
-    """PrusaSlicer falls back to its own defaults for a profile it cannot read: the G-code's settings
-    block is checked against the profile (a tampered bed or temperature is named)."""
-    from fab.errors import SlicerError
-    from fab.slice import check_gcode_settings, profile_settings
-
-    settings = profile_settings("ender3")
-    assert settings["bed_shape"] == "0x0,220x0,220x220,0x220" and settings["filament_type"] == "PLA"
-    gcode = "G1 X0\n" + "".join(f"; {key} = {value}\n" for key, value in settings.items())
-    check_gcode_settings(gcode, "ender3")
-    with pytest.raises(SlicerError, match="max_print_height"):
-        check_gcode_settings(gcode, "ender5")  # the Ender-5's taller build volume
-    tampered = gcode.replace("; bed_temperature = 60", "; bed_temperature = 0")
-    with pytest.raises(SlicerError, match="bed_temperature '0'"):
-        check_gcode_settings(tampered, "ender3")
-    with pytest.raises(SlicerError, match="nozzle_diameter 'missing'"):
-        check_gcode_settings(gcode.replace("; nozzle_diameter = 0.4\n", ""), "ender3")

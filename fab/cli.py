@@ -96,6 +96,9 @@ def main(verbose: bool) -> None:
               help="Least parity ratio that passes.")
 @click.option("--force", is_flag=True,
               help="Verify even when the run's eval.json says its policy solves no episode (success 0.00).")
+@click.option("--slice", "then_slice", is_flag=True,
+              help="Then slice it for --printer as `fab slice` does (G-code, part.3mf, the slice section); "
+                   "a part that cannot be sliced is not written either.")
 def export(
     run_dir: Path,
     out_root: Path,
@@ -107,8 +110,10 @@ def export(
     episodes: int,
     threshold: float,
     force: bool,
+    then_slice: bool,
 ) -> None:
-    """Build, check and write the printable part of a run's design, then verify it in simulation."""
+    """Build, check and write the printable part of a run's design, then verify it in simulation
+    (and slice it, --slice)."""
     from .export import export_run
 
     if not no_verify and not force and _evaluated_success(run_dir) == 0.0:
@@ -117,17 +122,24 @@ def export(
               "longer, or verify anyway (--force)\nnothing was written")
     verified = {}
 
-    def verify(folder: Path, report: dict) -> None:
+    def finish(folder: Path, report: dict) -> None:
+        """Verify, then slice, in the staging folder: a failure of either leaves no export behind."""
         from .handoff import verify_export
+        from .slice import slice_folder
         from .verify import VerifyOptions
 
-        verified["result"] = verify_export(
-            folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold), report=report
-        )
+        if not no_verify:
+            verified["result"] = verify_export(
+                folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold), report=report
+            )
+        if then_slice:
+            verified["sliced"] = slice_folder(folder, report, profile)
 
     try:
         options = _options(printer, clearance_mm, nozzle_mm)
-        result = export_run(run_dir, out_root, options, use_coacd=use_coacd, finish=None if no_verify else verify)
+        profile = _slice_profile(printer, None) if then_slice else None
+        result = export_run(run_dir, out_root, options, use_coacd=use_coacd,
+                            finish=finish if then_slice or not no_verify else None)
     except PrintabilityError as exc:
         if exc.report is not None:
             for piece in exc.report.pieces:
@@ -165,6 +177,8 @@ def export(
     for name in report["files_sha256"]:
         if not name.startswith("sim/meshes/"):
             click.echo(f"  {name}")
+    if "sliced" in verified:
+        _print_sliced(verified["sliced"], result.out_dir)
     if "result" in verified:
         _print_parity(verified["result"])
 

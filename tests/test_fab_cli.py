@@ -50,6 +50,31 @@ def test_export_check_slice(tmp_path):
         assert json.loads((out / "report.json").read_text())["slicing"]["ender5"]["print_time_s"] > 0
 
 
+def test_export_then_slice_in_one_command(tmp_path):
+    """`fab export --slice`: the export folder arrives with its G-code, its 3MF project and the slice
+    section; without PrusaSlicer, nothing arrives at all."""
+    write_design(tmp_path / "runs" / "box_primitive", "box", "panda", params("primitive", "min"))
+    no_programs = tmp_path / "empty_path"
+    no_programs.mkdir()
+    done = fab("export", "--run", "runs/box_primitive", "--out", "printouts", "--no-verify", "--slice",
+               cwd=tmp_path, path=no_programs)
+    assert done.returncode == 1 and "apt-get install prusa-slicer" in done.stderr and "Traceback" not in done.stderr
+    assert not (tmp_path / "printouts").exists()
+    if not HAS_PRUSA:
+        return
+    done = fab("export", "--run", "runs/box_primitive", "--out", "printouts", "--no-verify", "--slice",
+               "--printer", "ender3v2", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    out = tmp_path / "printouts" / "box_primitive"
+    assert (out / "box_primitive_part_ender3v2.gcode").is_file() and (out / "part.3mf").is_file()
+    assert "part.3mf" in done.stdout and "box_primitive_part_ender3v2.gcode" in done.stdout
+    report = json.loads((out / "report.json").read_text())
+    section = report["slicing"]["ender3v2"]
+    assert section["settings"]["layer_height_mm"] == 0.2 and section["settings"]["printer_model"] == "ENDER3V2"
+    assert section["jobs"][0]["project"] == "part.3mf" and "part.3mf" in report["files_sha256"]
+    assert section["mass"]["model_g"] == round(report["simulation"]["mass_kg"] * 1000, 2)
+
+
 def test_slice_and_verify_of_the_out_folder_name_the_export_folder_to_give(tmp_path):
     """`fab export --out printouts` writes printouts/<run>/: the parent is not a part, and the error says
     which folder is."""

@@ -26,10 +26,10 @@ environment keeps its part unless a better run with a policy is there.
                                        policy.pt, so `fab verify <out>/<task>-<hand>` and
                                        `fab export --run <out>/<task>-<hand>/<run name>` need no training
 
-G-code is not kept (`fab slice <out>/<task>-<hand>` writes it). Everything is built in a hidden staging
-folder inside `out`; only when every environment is done are the folders moved onto their names (an
-environment without a part loses its old folder) and README.md written, so a failure before that
-leaves `out` as it was.
+G-code is not kept (`fab slice <out>/<task>-<hand>` writes it); the 3MF project `part.3mf` is.
+Everything is built in a hidden staging folder inside `out`; only when every environment is done
+are the folders moved onto their names (an environment without a part loses its old folder) and
+README.md written, so a failure before that leaves `out` as it was.
 """
 
 from __future__ import annotations
@@ -341,7 +341,9 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         f"{', then sliced by PrusaSlicer' if options.slice else ''}. "
         "Each folder holds the print-ready STLs (mm, print orientation), `part.png`, `report.json` (checks, "
         "parity, strength, slicing), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
-        "itself (`<run name>/`: config, design, metrics, evaluation and the final policy). G-code is not kept; "
+        "itself (`<run name>/`: config, design, metrics, evaluation and the final policy)"
+        f"{', and `part.3mf` (the PrusaSlicer project: pieces on the bed, print settings)' if options.slice else ''}. "
+        "G-code is not kept; "
         "other exports written here (`fab export --out printouts/`) are not committed.\n",
         "| environment | part | run | design | eval success | parity ratio (exported / ideal) | robust success "
         "| open loop | strength (weakest safety factor) | print time | PLA |",

@@ -78,7 +78,8 @@ def main(verbose: bool) -> None:
 @click.option(
     "--out", "out_root", required=True, type=click.Path(path_type=Path), help="Where <run name>/ is written."
 )
-@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True,
+              help="Its build volume bounds the part; `fab slice --help` lists the Ender models of each.")
 @click.option(
     "--clearance-mm",
     type=float,

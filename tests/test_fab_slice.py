@@ -182,3 +182,14 @@ def test_an_unknown_printer_or_a_bad_profile_is_one_line(tmp_path):
         errors = [line for line in done.stderr.splitlines() if line.startswith("Error: ")]
         assert done.returncode != 0 and len(errors) == 1 and words in errors[0], done.stderr
         assert "Traceback" not in done.stderr
+
+
+@needs_prusa
+def test_a_users_own_profile_slices_under_its_own_name(tmp_path):
+    folder = _plates(tmp_path / "one", [(20, 20, 2)], mass_g=1.0)
+    own = tmp_path / "my_ender.ini"
+    own.write_text(builtin_profile("ender3").path.read_text().replace("\ntemperature = 200\n", "\ntemperature = 210\n"))
+    sliced = slice_export(folder, profile_file=own)
+    assert sliced.key == "profile-my_ender" and sliced.jobs[0].gcode == "plates_piece0_profile-my_ender.gcode"
+    section = json.loads((folder / "report.json").read_text())["slicing"]["profile-my_ender"]
+    assert section["profile"] == str(own.resolve()) and section["settings"]["nozzle_temperature_c"] == 210

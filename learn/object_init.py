@@ -204,11 +204,11 @@ def plan_object(urdf: Path, name: str, link: str, face: str | None, joint: str, 
     check_link(source, link)
     joint_spec = task_joint(source, joint, link)
     state = task_state(joint_spec, target, tolerance, flipped=flip_axis)
-    pieces = link_collision_meshes(source.robot, link, source.mesh_files)
+    pieces = link_collision_meshes(source.robot, link, source.mesh_files, source.path)
     frame = face_site(pieces, face, link) if face is not None else rod_site(pieces, link)
     values = np.linspace(0.0, state["target"], 21)
     poses = site_poses_m(source.robot, link, frame.transform(), joint, values)
-    all_pieces = {other: link_collision_meshes(source.robot, other, source.mesh_files)
+    all_pieces = {other: link_collision_meshes(source.robot, other, source.mesh_files, source.path)
                   for other in source.robot.link_map}
     layout = default_layout(poses, frame.site["kind"], face, lowest_point_m(source.robot, all_pieces))
     urdf_name = source.path.name

@@ -20,6 +20,7 @@ from scipy.spatial.transform import Rotation
 from learn.design_params import HandleParams, PrimitiveParams
 from learn.mountability import MIN_WALL_M, mount_problem
 from learn.objects import ObjectError, Site
+from learn.urdf_geometry import collision_pieces
 
 FACES = ("+x", "-x", "+y", "-y", "+z", "-z")
 FACE_MARGIN_M = 0.005
@@ -51,41 +52,11 @@ class SiteFrame:
         return out
 
 
-def geometry_mesh(geometry: yourdfpy.Geometry, mesh_files: dict[str, Path]) -> trimesh.Trimesh | None:
-    """A URDF geometry as a mesh in its element's frame (metres); None for a geometry without volume."""
-    if geometry.box is not None:
-        return trimesh.creation.box(extents=geometry.box.size)
-    if geometry.cylinder is not None:
-        return trimesh.creation.cylinder(radius=geometry.cylinder.radius, height=geometry.cylinder.length,
-                                         sections=32)
-    if geometry.sphere is not None:
-        return trimesh.creation.icosphere(subdivisions=2, radius=geometry.sphere.radius)
-    if geometry.mesh is not None:
-        file = mesh_files[geometry.mesh.filename]
-        try:
-            mesh = trimesh.load(file, force="mesh")
-        except (ValueError, OSError, KeyError, IndexError) as exc:
-            raise ObjectError(f"mesh file {file} does not load: {exc}") from None
-        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.vertices) == 0:
-            raise ObjectError(f"mesh file {file} holds no triangles")
-        scale = geometry.mesh.scale
-        if scale is not None:
-            mesh.apply_scale(np.broadcast_to(np.asarray(scale, dtype=float), (3,)))
-        return mesh
-    return None
-
-
-def link_collision_meshes(robot: yourdfpy.URDF, link: str,
-                          mesh_files: dict[str, Path]) -> list[trimesh.Trimesh]:
+def link_collision_meshes(robot: yourdfpy.URDF, link: str, mesh_files: dict[str, Path],
+                          urdf_path: Path) -> list[trimesh.Trimesh]:
     """The link's collision pieces as meshes in the link's frame (metres); `mesh_files`: the file each
     mesh name of the URDF means."""
-    pieces = []
-    for collision in robot.link_map[link].collisions:
-        mesh = geometry_mesh(collision.geometry, mesh_files)
-        if mesh is not None:
-            mesh.apply_transform(collision.origin if collision.origin is not None else np.eye(4))
-            pieces.append(mesh)
-    return pieces
+    return collision_pieces(robot.link_map[link], urdf_path, mesh_files.__getitem__)
 
 
 def face_site(pieces: list[trimesh.Trimesh], face: str, link: str) -> SiteFrame:

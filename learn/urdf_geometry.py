@@ -12,6 +12,7 @@ Lengths in metres; a link's geometry is expressed in its URDF link frame.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -52,8 +53,12 @@ def mesh_file(urdf_path: Path, filename: str) -> Path:
     return path
 
 
-def geometry_mesh(geometry: yourdfpy.Geometry, urdf_path: Path) -> trimesh.Trimesh:
-    """A URDF geometry as a triangle mesh in its own frame (the element's origin not applied)."""
+def geometry_mesh(geometry: yourdfpy.Geometry, urdf_path: Path,
+                  mesh_path: Callable[[str], Path] | None = None) -> trimesh.Trimesh:
+    """A URDF geometry as a triangle mesh in its own frame (the element's origin not applied).
+
+    `mesh_path` gives the file a mesh name means: by default `mesh_file` (inside the URDF's folder);
+    `learn object init` reads a user's URDF before its folder exists and resolves the names itself."""
     if geometry.box is not None:
         return trimesh.creation.box(extents=geometry.box.size)
     if geometry.cylinder is not None:
@@ -62,7 +67,7 @@ def geometry_mesh(geometry: yourdfpy.Geometry, urdf_path: Path) -> trimesh.Trime
     if geometry.sphere is not None:
         return trimesh.creation.icosphere(subdivisions=SPHERE_SUBDIVISIONS, radius=geometry.sphere.radius)
     if geometry.mesh is not None:
-        path = mesh_file(urdf_path, geometry.mesh.filename)
+        path = (mesh_path or functools.partial(mesh_file, urdf_path))(geometry.mesh.filename)
         try:
             mesh = trimesh.load(str(path), force="mesh")
         except Exception as exc:  # trimesh raises many types for unreadable files
@@ -76,17 +81,24 @@ def geometry_mesh(geometry: yourdfpy.Geometry, urdf_path: Path) -> trimesh.Trime
     raise ObjectError(f"{urdf_path}: a geometry with no box, cylinder, sphere or mesh")
 
 
+def collision_pieces(link: yourdfpy.Link, urdf_path: Path,
+                     mesh_path: Callable[[str], Path] | None = None) -> list[trimesh.Trimesh]:
+    """A link's collision elements as meshes in the link frame (metres), one per element."""
+    pieces = []
+    for collision in link.collisions:
+        mesh = geometry_mesh(collision.geometry, urdf_path, mesh_path)
+        mesh.apply_transform(collision.origin if collision.origin is not None else np.eye(4))
+        pieces.append(mesh)
+    return pieces
+
+
 def link_collision_mesh(urdf_path: Path, link_name: str) -> trimesh.Trimesh:
     """The union (concatenation) of a link's collision geometry, in the link frame (metres)."""
     robot = parsed_robot(urdf_path)
     links = {link.name: link for link in robot.links}
     if link_name not in links:
         raise ObjectError(f"{urdf_path} has no link {link_name!r}")
-    pieces = []
-    for collision in links[link_name].collisions:
-        mesh = geometry_mesh(collision.geometry, urdf_path)
-        mesh.apply_transform(collision.origin if collision.origin is not None else np.eye(4))
-        pieces.append(mesh)
+    pieces = collision_pieces(links[link_name], urdf_path)
     if not pieces:
         raise ObjectError(f"{urdf_path}: link {link_name!r} has no collision geometry")
     return trimesh.util.concatenate(pieces)

@@ -417,18 +417,20 @@ def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> N
 @click.option("--tries", type=click.IntRange(min=1), default=3, show_default=True,
               help="Verified parts per environment compared for strength (minutes each); the part carried "
                    "in --out is still tried after them.")
+@click.option("--max-print-min", type=click.FloatRange(min=0.0, min_open=True), default=120.0, show_default=True,
+              help="A part estimated to print longer ranks after every part within it (README marks it).")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
 @click.option("--list", "list_only", is_flag=True,
-              help="Only list each environment's runs in the order they would be tried (evaluation success, "
-                   "estimated print time, steps to 80 %); export nothing.")
+              help="Only list each environment's runs in the order they would be tried (within --max-print-min, "
+                   "evaluation success, estimated print time, steps to 80 %); export nothing.")
 def printouts(results, out, min_success, printer, episodes, threshold, workers, min_strength, allow_weak, tries,
-              no_slice, list_only):
+              max_print_min, no_slice, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
     options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
                               workers=workers, min_strength=min_strength, allow_weak=allow_weak, tries=tries,
-                              slice=not no_slice)
+                              max_print_min=max_print_min, slice=not no_slice)
     if list_only:
         try:
             click.echo("\n".join(ranking_lines(list(results), out, options)))

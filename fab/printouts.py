@@ -1,13 +1,13 @@
 """`fab printouts results/<sweep> --out printouts/`: the proven part of each environment, from a sweep.
 
 Per environment (task x hand) the candidates are the finished runs (`learn.results_data`) with a
-design of their own: a free design step (priced runs are issue 10's experiments, whose parts trade
-success for grams), a design space other than `none`, a method other than Control UP (it learns no
+design of their own: a design space other than `none`, a method other than Control UP (it learns no
 design: it is evaluated on a new uniform design per episode), the final policy on disk, and
-evaluation success >= `min_success`. They are ranked by evaluation success, then the shorter print
-(`learn.print_cost`'s estimate from the design: among parts that work as well, a maker prints the
-cheaper one; the drawer's 120 mm knob takes a day), then fewer steps to 80 % training success, then
-name. The first that exports (every printability check), passes `fab verify`'s parity and holds (its
+evaluation success >= `min_success`, under the paper's free design step or a print budget alike. A
+part estimated (`learn.print_cost`) to print within `max_print_min` ranks before every longer one: a
+maker starts a print of an afternoon, not of a day. Then they are ranked by evaluation success, then
+the shorter print (among parts that work as well, a maker prints the cheaper one), then fewer steps
+to 80 % training success, then name. The first that exports (every printability check), passes `fab verify`'s parity and holds (its
 weakest strength check, layers or glued joint, at least `min_strength` under the verification's design
 finger load) is the environment's part. Strength is only known after verification, so a tie on success
 does not rank by it; when none of the first `tries` verified parts holds, the part carried from the
@@ -55,6 +55,9 @@ from .export import REPORT_FILE, export_run, recorded_run_dir, replace_dir
 from .options import FabOptions, get_printer
 from .strength import SAFETY_FACTOR, weakest_factor
 
+MAX_PRINT_MIN = 120.0
+"""a part estimated to print longer ranks after every part within it: two hours, an afternoon's print"""
+
 log = logging.getLogger(__name__)
 
 README_FILE = "README.md"
@@ -86,6 +89,8 @@ class PrintoutOptions:
     """print the strongest part tried when none reaches `min_strength` (with a warning), instead of none"""
     tries: int = 3
     """verified parts per environment compared for strength at most (each verification takes minutes)"""
+    max_print_min: float = MAX_PRINT_MIN
+    """a part estimated to print longer ranks after every part within it (README.md marks it)"""
 
 
 @dataclass(frozen=True)
@@ -104,9 +109,10 @@ class Printout:
         return f"{self.task}-{self.hand}"
 
 
-def rank_key(run: RunRecord) -> tuple:
-    return (-run.eval_success, estimated_print_min(run), run.steps_to_80 if run.steps_to_80 is not None else math.inf,
-            run.name)
+def rank_key(run: RunRecord, max_print_min: float = MAX_PRINT_MIN) -> tuple:
+    minutes = estimated_print_min(run)
+    return (minutes > max_print_min, -run.eval_success, minutes,
+            run.steps_to_80 if run.steps_to_80 is not None else math.inf, run.name)
 
 
 def estimated_print_min(run: RunRecord) -> float:
@@ -124,14 +130,30 @@ def _print_min_of(run_dir: Path) -> float:
     return estimate_print_cost(design.params, design.spec.site.kind).minutes
 
 
-def with_design(runs: list[RunRecord], task: str, hand: str) -> list[RunRecord]:
-    """The free runs of an environment with a printable design of their own, best first."""
-    return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand) and not r.cell.cost_tag
-                   and r.cell.design != "none" and r.cell.method not in NO_DESIGN_METHODS), key=rank_key)
+def with_design(runs: list[RunRecord], task: str, hand: str, max_print_min: float = MAX_PRINT_MIN) -> list[RunRecord]:
+    """The runs of an environment with a printable design of their own, best first."""
+    return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand)
+                   and r.cell.design != "none" and r.cell.method not in NO_DESIGN_METHODS),
+                  key=lambda r: rank_key(r, max_print_min))
 
 
-def candidates(runs: list[RunRecord], task: str, hand: str, min_success: float) -> list[RunRecord]:
-    return [r for r in with_design(runs, task, hand) if r.eval_success >= min_success and r.has_policy]
+def candidates(runs: list[RunRecord], task: str, hand: str, min_success: float,
+               max_print_min: float = MAX_PRINT_MIN) -> list[RunRecord]:
+    return [r for r in with_design(runs, task, hand, max_print_min)
+            if r.eval_success >= min_success and r.has_policy]
+
+
+def setting_text(run: RunRecord) -> str:
+    """Where the run departs from the paper's setting, in words (README.md says why each part is there)."""
+    cell = run.cell
+    words = ["print budget" if cell.cost_tag else "paper's free design step"]
+    if cell.demo_tag:
+        words.append("demonstration start")
+    if cell.gripper_deadband:
+        words.append("gripper hysteresis")
+    if cell.ppo_tag:
+        words.append(f"PPO {cell.ppo_tag}")
+    return ", ".join(words)
 
 
 def load_runs(results: list[Path]) -> list[RunRecord]:
@@ -174,10 +196,10 @@ def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | Non
     runs = with_carried(load_runs(results), carried_runs(out))
     lines = []
     for task, hand in ENVS:
-        ranked = with_design(runs, task, hand)
-        tried = {r.name for r in candidates(runs, task, hand, options.min_success)}
+        ranked = with_design(runs, task, hand, options.max_print_min)
+        tried = {r.name for r in candidates(runs, task, hand, options.min_success, options.max_print_min)}
         lines.append(f"{task}-{hand}: {len(tried)} candidate(s) of {len(ranked)} run(s) with a design")
-        for run in sorted(ranked, key=lambda r: (r.name not in tried, rank_key(r))):
+        for run in sorted(ranked, key=lambda r: (r.name not in tried, rank_key(r, options.max_print_min))):
             minutes = estimated_print_min(run)
             steps = "never" if run.steps_to_80 is None else f"{run.steps_to_80 / 1000:.0f}k"
             why = ("" if run.name in tried else "  (below the least success)"
@@ -228,10 +250,10 @@ def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress,
     """The first candidate whose part exports, passes parity and holds (`min_strength`); once `tries`
     verified parts have not held, only the parts carried in `out` are still tried (an environment keeps
     a part that holds rather than print a weaker one); if none holds, the strongest tried."""
-    ranked = with_design(runs, task, hand)
+    ranked = with_design(runs, task, hand, options.max_print_min)
     rejected, weak = [], []  # weak: (factor, check, run, report) of verified parts below min_strength
     chosen = None
-    for run in candidates(runs, task, hand, options.min_success):
+    for run in candidates(runs, task, hand, options.min_success, options.max_print_min):
         if len(weak) >= options.tries and run.name not in carried:
             continue
         report = _verified_part(run, staging, options, progress, rejected)
@@ -329,10 +351,10 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
     lines = [
         "# Printouts: the proven part of each environment\n",
         f"Generated by `fab printouts {sources} --out {out}`; do not edit by hand. Per environment (task x hand): "
-        "the finished run with a learned or fixed design of its own (free design step; not Control UP, which "
-        f"has no design) with the highest evaluation success (at least {options.min_success:g}; ties: the shorter "
-        "print as the design step estimates it, then fewer steps to 80 % training success; the runs carried here "
-        "count too), exported by `fab export` for the "
+        "the finished run with a learned or fixed design of its own (not Control UP, which has no design), a part "
+        f"estimated to print within {options.max_print_min:g} min before any longer one, then the highest evaluation "
+        f"success (at least {options.min_success:g}; ties: the shorter print as the design step estimates it, then "
+        "fewer steps to 80 % training success; the runs carried here count too), exported by `fab export` for the "
         f"{options.printer} and verified ({options.episodes} episodes per condition, parity threshold "
         f"{options.threshold:g}), taken if its weakest strength check (interlayer or glued joint, under the "
         "verification's design finger load, a simulated upper bound) has a safety factor of at least "
@@ -345,20 +367,22 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         f"{', and `part.3mf` (the PrusaSlicer project: pieces on the bed, print settings)' if options.slice else ''}. "
         "G-code is not kept; "
         "other exports written here (`fab export --out printouts/`) are not committed.\n",
-        "| environment | part | run | design | eval success | parity ratio (exported / ideal) | robust success "
+        "| environment | part | run | setting | design | eval success | parity ratio (exported / ideal) | robust success "
         "| open loop | strength (weakest safety factor) | print time | PLA |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for p in printouts:
         if p.run is None:
-            lines.append(f"| {p.env} | no part: {_why_none(p, options)} | | | | | | | | | |")
+            lines.append(f"| {p.env} | no part: {_why_none(p, options)} | | | | | | | | | | |")
             continue
         r, parity = p.report, p.report["parity"]
         slicing = (r.get("slicing") or {}).get(options.printer)
         time_text = _duration(slicing["print_time_s"]) if slicing else "not sliced"
+        if slicing and slicing["print_time_s"] > options.max_print_min * 60:
+            time_text += f" (over {options.max_print_min:g} min)"
         grams = f"{slicing['filament_g']:.1f} g" if slicing else f"{r['simulation']['mass_kg'] * 1000:.1f} g (model)"
         lines.append(
-            f"| {p.env} | [{p.env}/]({p.env}/) | `{p.run.name}` | {_design_text(r)} | "
+            f"| {p.env} | [{p.env}/]({p.env}/) | `{p.run.name}` | {setting_text(p.run)} | {_design_text(r)} | "
             f"{p.run.eval_success:.2f} ({p.run.eval_episodes} episodes) | {parity['ratio']:.2f} "
             f"({parity['exported_success']:.2f} / {parity['ideal_success']:.2f}) | {parity['robust_success']:.2f} | "
             f"{parity['open_loop_success']:.2f} | {_strength_text(r['strength'], options)} | {time_text} | {grams} |")

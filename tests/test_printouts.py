@@ -20,6 +20,7 @@ from fab.printouts import (
     load_runs,
     make_printouts,
     ranking_lines,
+    setting_text,
     with_carried,
 )
 
@@ -36,24 +37,29 @@ def _with_policy(run: Path) -> Path:
 def test_the_best_run_with_a_design_of_its_own_is_chosen(tmp_path):
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 0.9, RISING))
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "random", 0, 0.9, FAST))  # same, sooner at 80 %
-    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, price=1.0))  # priced
+    _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, price=1.0))  # budget
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "control-up", 0, 1.0, RISING))  # no design
     _with_policy(write_run(tmp_path, "drawer", "panda", "none", "ours", 0, 1.0, RISING))  # no adaptation
     write_run(tmp_path, "drawer", "panda", "primitive", "ours", 2, 1.0, RISING)  # no policy.pt
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "cmaes", 0, 0.5, RISING))  # below 0.8
     ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
-    assert [r.name for r in ranked] == ["drawer-panda-primitive-random-s0-f1", "drawer-panda-primitive-ours-s0-f1"]
+    assert [r.name for r in ranked] == ["drawer-panda-primitive-ours-s1-f1-w1-b0",  # a budget's run counts too
+                                        "drawer-panda-primitive-random-s0-f1", "drawer-panda-primitive-ours-s0-f1"]
+    assert [setting_text(r) for r in ranked[:2]] == ["print budget", "paper's free design step"]
 
 
-def test_among_parts_that_work_as_well_the_shorter_print_is_chosen(tmp_path):
+def test_a_part_within_two_hours_comes_first_then_the_shorter_print_among_equals(tmp_path):
     """The drawer knob at action 0.9 is a 58 x 115 mm cuboid (about a day on the Ender-3), at -0.6 a
-    25 x 40 mm cylinder (under 2 h): the small one wins although it reached 80 % later."""
+    25 x 40 mm cylinder (under 2 h): the small ones come first, even at less success; among parts that
+    work as well the small one wins although it reached 80 % later."""
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 0, 1.0, FAST, action=0.9))
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 1, 1.0, RISING, action=-0.6))
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "ours", 2, 0.98, FAST, action=-0.6))  # 1 fewer
     ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
-    assert [r.name[-5:] for r in ranked] == ["s1-f1", "s0-f1", "s2-f1"]
-    assert estimated_print_min(ranked[0]) < 120.0 < 600.0 < estimated_print_min(ranked[1])
+    assert [r.name[-5:] for r in ranked] == ["s1-f1", "s2-f1", "s0-f1"]  # within 2 h first, though less successful
+    assert estimated_print_min(ranked[0]) < 120.0 < 600.0 < estimated_print_min(ranked[2])
+    longer_allowed = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8, max_print_min=1e6)
+    assert [r.name[-5:] for r in longer_allowed] == ["s1-f1", "s0-f1", "s2-f1"]
 
 
 def test_list_shows_the_order_and_why_a_run_cannot_be_tried(tmp_path):

@@ -2,18 +2,18 @@
 
 Per environment (task x hand) the candidates are the finished runs (`learn.results_data`) with a
 design of their own: a design space other than `none`, a method other than Control UP (it learns no
-design: it is evaluated on a new uniform design per episode), the final policy on disk, and
-evaluation success >= `min_success`, under the paper's free design step or a print budget alike. A
-part estimated (`learn.print_cost`) to print within `max_print_min` ranks before every longer one: a
-maker starts a print of an afternoon, not of a day. Then they are ranked by evaluation success, then
-the shorter print (among parts that work as well, a maker prints the cheaper one), then fewer steps
-to 80 % training success, then name. The first that exports (every printability check), passes `fab verify`'s parity and holds (its
-weakest strength check, layers or glued joint, at least `min_strength` under the verification's design
-finger load) is the environment's part. Strength is only known after verification, so a tie on success
-does not rank by it; when none of the first `tries` verified parts holds, the part carried from the
-last printouts is tried next (it held then: a weaker part does not replace it), and if it does not
-hold either, the strongest tried is the part and README.md says it may break. The ones before it are
-listed with the reason.
+design: it is evaluated on a new uniform design per episode), the final policy on disk, and evaluation
+success >= `min_success`, under the paper's free design step or a print budget alike. A part estimated
+(`learn.print_cost`) to print within `max_print_min` ranks before every longer one: a maker starts a
+print of an afternoon, not of a day. Then they are ranked by evaluation success, then the shorter
+print (among parts that work as well, a maker prints the cheaper one), then fewer steps to 80 %
+training success, then name. The first that exports (every printability check), passes `fab verify`'s
+parity and holds (its weakest strength check, layers or glued joint, at least `min_strength` under the
+verification's design finger load) is the environment's part. Strength is only known after
+verification, so a tie on success does not rank by it; when none of the first `tries` verified parts
+holds, the part carried from the last printouts is tried next (it held then: a weaker part does not
+replace it), and if it does not hold either, the strongest tried is the part and README.md says it may
+break. The ones before it are listed with the reason.
 
 The runs already carried in `out/<task>-<hand>/<run name>/` are candidates as well: results/ keeps
 no policies, so on a fresh clone they are the only runs that can be exported again, and an
@@ -367,8 +367,8 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         f"{', and `part.3mf` (the PrusaSlicer project: pieces on the bed, print settings)' if options.slice else ''}. "
         "G-code is not kept; "
         "other exports written here (`fab export --out printouts/`) are not committed.\n",
-        "| environment | part | run | setting | design | eval success | parity ratio (exported / ideal) | robust success "
-        "| open loop | strength (weakest safety factor) | print time | PLA |",
+        "| environment | part | run | setting | design | eval success | parity ratio (exported / ideal) "
+        "| robust success | open loop | strength (weakest safety factor) | print time | PLA |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for p in printouts:

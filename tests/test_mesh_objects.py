@@ -211,16 +211,22 @@ def test_a_builtin_object_is_written_as_its_committed_urdf(task, tmp_path):
     assert not any((tmp_path / "sim" / "meshes").iterdir())
 
 
-def test_a_user_object_folder_trains_evaluates_and_exports_from_the_command_line(tmp_path):
-    """`learn train --object DIR` on a mesh-only object, then `learn eval` and `fab export` read the run:
-    no code of the object's own, no scripted demonstration."""
+def test_a_mesh_urdf_goes_through_init_check_train_eval_and_export_from_the_command_line(tmp_path):
+    """A user with only the cabinet's URDF and meshes: `learn object init`, `learn object check`, then
+    `learn train --object DIR` (2k steps), `learn eval` and `fab export` read the run: no code of the
+    object's own, no scripted demonstration."""
     from click.testing import CliRunner
 
     from fab.cli import main as fab_main
     from learn.cli import main as learn_main
 
-    folder = tmp_path / "mesh_cabinet"
-    shutil.copytree(CABINET, folder)
+    folder = tmp_path / "cabinet"
+    made = CliRunner().invoke(learn_main, ["object", "init", str(CABINET / "mesh_cabinet.urdf"), "--out", str(folder),
+                                           "--link", "door", "--face", "-x", "--joint", "door_hinge", "--target", "1.0"])
+    assert made.exit_code == 0, made.output
+    assert len(list((folder / "meshes").iterdir())) == 6  # the URDF's meshes travel with the folder
+    checked = CliRunner().invoke(learn_main, ["object", "check", str(folder)])
+    assert checked.exit_code == 0 and "every check passed" in checked.output, checked.output
     run = tmp_path / "run"
     trained = CliRunner().invoke(learn_main, ["train", "--object", str(folder), "--steps", "2000", "--num-envs", "1",
                                               "--seed", "0", "--out", str(run)])

@@ -162,13 +162,15 @@ def waypoint_velocities(waypoints: np.ndarray, step_s: float, v_max: np.ndarray,
     return velocities
 
 
-def check_limits(trajectory: JointTrajectory, limits: JointLimits) -> list[Check]:
-    """One check per limit and joint: position range, |velocity|, |acceleration|, |jerk| (sampled)."""
+def check_limits(trajectory: JointTrajectory, limits: JointLimits, position_tolerance_rad: float = 0.0) -> list[Check]:
+    """One check per limit and joint: position range (to within `position_tolerance_rad` of the URDF's),
+    |velocity|, |acceleration|, |jerk| (sampled)."""
     checks = []
     q = trajectory.q_rad
     for j in range(7):
         low, high = float(q[:, j].min()), float(q[:, j].max())
-        ok = limits.q_min_rad[j] <= low and high <= limits.q_max_rad[j]
+        ok = (limits.q_min_rad[j] - position_tolerance_rad <= low
+              and high <= limits.q_max_rad[j] + position_tolerance_rad)
         checks.append(Check(f"joint{j + 1}_position", [round(low, 4), round(high, 4)],
                             [limits.q_min_rad[j], limits.q_max_rad[j]], "rad", "within", ok,
                             where="" if ok else f"joint {j + 1} leaves its URDF range"))

@@ -43,8 +43,13 @@ def to_message(plan: JointTrajectory, rate_hz: float = POINT_RATE_HZ) -> dict:
     """The JointTrajectory message (a dict, as ROS 2 YAML writes one) of `plan`, sampled at `rate_hz`."""
     step = max(1, int(round(1.0 / (rate_hz * float(np.median(np.diff(plan.t_s)))))))
     index = list(range(0, len(plan.t_s), step))
-    if index[-1] != len(plan.t_s) - 1:
-        index.append(len(plan.t_s) - 1)
+    last = len(plan.t_s) - 1
+    if index[-1] != last:
+        # The end replaces a grid point less than half a step before it: a quintic over a sliver of an
+        # interval turns the points' rounding (1e-7 rad) into a jerk over the limit.
+        if last - index[-1] < step / 2 and len(index) > 1:
+            index.pop()
+        index.append(last)
     points = [{
         "positions": [round(float(v), 7) for v in plan.q_rad[k]],
         "velocities": [round(float(v), 7) for v in plan.qd_rad_s[k]],

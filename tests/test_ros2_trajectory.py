@@ -39,6 +39,7 @@ def test_message_reads_back_as_a_panda_joint_trajectory_at_rest_at_both_ends(pla
     times = ros2.point_times_s(message)
     assert times[0] == 0.0 and times[-1] == pytest.approx(plan.duration_s, abs=1e-9)
     assert np.allclose(np.diff(times)[:-1], 1.0 / ros2.POINT_RATE_HZ)
+    assert 0.5 / ros2.POINT_RATE_HZ <= np.diff(times)[-1] < 1.5 / ros2.POINT_RATE_HZ  # no sliver at the end
     checks = ros2.check_message(message, trajectory.JointLimits())
     assert all(c.passed for c in checks if c.severity == "error"), [c.name for c in checks if not c.passed]
     assert {"start_at_rest", "end_at_rest"} <= {c.name for c in checks}
@@ -65,6 +66,27 @@ def test_quintic_interpolation_is_exact_for_a_quintic():
     t, q, qd, qdd, jerk = ros2.interpolate({"points": points}, rate_hz=100.0)
     assert np.allclose(q[:, 0], state(t)[0]) and np.allclose(qd[:, 0], state(t)[1])
     assert np.allclose(jerk[:, 0], 60 * t ** 2 - 12)
+
+
+def test_an_end_a_sliver_after_the_last_grid_point_keeps_the_jerk_limit(plan):
+    """A motion whose last sample comes 20 us after a 10 ms grid point (as the committed drawer
+    printout's did): a quintic over those 20 us would turn the points' rounding (1e-7 rad) into jerks
+    far over the limit; the last sample takes the grid point's place instead."""
+    k, h = len(plan.t_s) // 20 * 10, 2e-5  # mid-motion, on the grid
+    jerk_k = plan.jerk_rad_s3[k]
+    q_end = plan.q_rad[k] + plan.qd_rad_s[k] * h + plan.qdd_rad_s2[k] * h ** 2 / 2 + jerk_k * h ** 3 / 6
+    qd_end = plan.qd_rad_s[k] + plan.qdd_rad_s2[k] * h + jerk_k * h ** 2 / 2
+
+    def upto(values, end):
+        return np.vstack([values[:k + 1], end])
+
+    sliver = trajectory.JointTrajectory(
+        np.append(plan.t_s[:k + 1], plan.t_s[k] + h), upto(plan.q_rad, q_end), upto(plan.qd_rad_s, qd_end),
+        upto(plan.qdd_rad_s2, plan.qdd_rad_s2[k] + jerk_k * h), plan.jerk_rad_s3[:k + 1],
+        np.append(plan.gripper_width_m[:k + 1], 0.08), np.append(plan.gripper_closed[:k + 1], False), 1.0,
+        plan.segment_s)
+    _, _, _, _, jerk = ros2.interpolate(ros2.to_message(sliver))
+    assert np.all(np.abs(jerk) <= np.asarray(trajectory.FRANKA_JERK_RAD_S3))
 
 
 def test_an_end_in_motion_fails_its_rest_check(plan):

@@ -21,6 +21,7 @@ from learn.package_version import package_version
 from . import orient, printability
 from .errors import FabError, MeshFileError, PrintabilityError
 from .options import PRINTERS, FabOptions, get_printer
+from .verdicts import TRAJECTORY_FRACTION
 
 
 def _fail(message: str) -> NoReturn:
@@ -90,6 +91,9 @@ def main(verbose: bool) -> None:
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio that passes.")
+@click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True), default=TRAJECTORY_FRACTION,
+              show_default=True, help="Least open-loop success of the Panda's timed trajectories, as a fraction of "
+                                      "the exported part's closed-loop success (no effect for the Barrett hand).")
 @click.option("--force", is_flag=True,
               help="Verify even when the run's eval.json says its policy solves no episode (success 0.00).")
 def export(
@@ -102,6 +106,7 @@ def export(
     no_verify: bool,
     episodes: int,
     threshold: float,
+    trajectory_fraction: float,
     force: bool,
 ) -> None:
     """Build, check and write the printable part of a run's design, then verify it in simulation."""
@@ -117,9 +122,8 @@ def export(
         from .handoff import verify_export
         from .verify import VerifyOptions
 
-        verified["result"] = verify_export(
-            folder, run_dir, VerifyOptions(episodes=episodes, threshold=threshold), report=report
-        )
+        checks = VerifyOptions(episodes=episodes, threshold=threshold, trajectory_fraction=trajectory_fraction)
+        verified["result"] = verify_export(folder, run_dir, checks, report=report)
 
     try:
         options = _options(printer, clearance_mm, nozzle_mm)
@@ -173,14 +177,17 @@ def export(
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True)
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio (exported / ideal success) that passes.")
+@click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True), default=TRAJECTORY_FRACTION,
+              show_default=True, help="Least open-loop success of the Panda's timed trajectories, as a fraction of "
+                                      "the exported part's closed-loop success (no effect for the Barrett hand).")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Worker processes (0: this process).")
 @click.option("--overwrite", is_flag=True,
               help="Replace FOLDER's verification even when it is from more episodes than --episodes.")
 @click.option("--out", "out_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
               help="Write a copy of FOLDER with this verification into this new folder; FOLDER stays as it is.")
-def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, workers: int, overwrite: bool,
-           out_dir: Path | None) -> None:
+def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, trajectory_fraction: float,
+           workers: int, overwrite: bool, out_dir: Path | None) -> None:
     """Re-simulate an export folder's part (ideal, exported, print and mount errors, open loop).
 
     A verification from fewer episodes than the one FOLDER holds (a quick check of a committed printout)
@@ -190,7 +197,8 @@ def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, 
 
     if overwrite and out_dir is not None:
         raise click.UsageError("--overwrite replaces FOLDER's verification, --out writes it elsewhere: pick one")
-    options = VerifyOptions(episodes=episodes, threshold=threshold, workers=workers)
+    options = VerifyOptions(episodes=episodes, threshold=threshold, trajectory_fraction=trajectory_fraction,
+                            workers=workers)
     target, keep, copied = folder, False, False
     try:
         report = read_report(folder)
@@ -249,9 +257,10 @@ def _print_parity(result) -> None:
         click.echo(f"fragile: below {parity.options.robust_fraction:g} x ideal under {', '.join(parity.fragile)}")
     if result.trajectory is not None:
         t = result.trajectory
-        click.echo(f"trajectory: {t['file']}, {t['duration_s']:.2f} s at {t['rate_hz']:.0f} Hz, time scale "
-                   f"{t['time_scale']:g}, limits {'ok' if t['passed'] else 'FAIL'}, open-loop replay "
-                   f"{'succeeds' if t['open_loop_replay_success'] else 'FAILS'}")
+        click.echo(f"trajectory: {t['file']} (+ {t['ros2_file']}, {t['script']}), {t['duration_s']:.2f} s at "
+                   f"{t['rate_hz']:.0f} Hz, time scale {t['time_scale']:g}, limits {'ok' if t['passed'] else 'FAIL'}, "
+                   f"open-loop replay {'succeeds' if t['open_loop_replay_success'] else 'FAILS'}")
+    click.echo(result.open_loop.reason)
     section = result.report.get("strength") or {}
     if section.get("load"):
         load = section["load"]
@@ -265,6 +274,8 @@ def _print_parity(result) -> None:
         worst = parity.result("exported")
         _fail(f"sim-print parity fails: exported success {worst.success_rate:.2f} vs ideal {parity.ideal:.2f} "
               f"(ratio {ratio} < {parity.options.threshold}); failing condition: exported")
+    if result.open_loop.passed is False:
+        _fail(f"the robot's open-loop replay fails: {result.open_loop.reason}")
 
 
 @main.command()
@@ -348,6 +359,9 @@ def slice_cmd(folder: Path, printer: str) -> None:
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio that passes.")
+@click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True), default=TRAJECTORY_FRACTION,
+              show_default=True, help="Least open-loop success of a Panda part's timed trajectories, as a fraction "
+                                      "of its closed-loop success.")
 @click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
               help="Verification worker processes (0: this process).")
 @click.option("--min-strength", type=click.FloatRange(min=0.0), default=3.0, show_default=True,
@@ -363,13 +377,14 @@ def slice_cmd(folder: Path, printer: str) -> None:
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (evaluation success, "
                    "estimated print time, steps to 80 %); export nothing.")
-def printouts(results, out, min_success, printer, episodes, threshold, workers, min_strength, allow_weak, tries,
-              no_slice, list_only):
+def printouts(results, out, min_success, printer, episodes, threshold, trajectory_fraction, workers, min_strength,
+              allow_weak, tries, no_slice, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
     options = PrintoutOptions(min_success=min_success, printer=printer, episodes=episodes, threshold=threshold,
-                              workers=workers, min_strength=min_strength, allow_weak=allow_weak, tries=tries,
+                              trajectory_fraction=trajectory_fraction, workers=workers, min_strength=min_strength,
+                              allow_weak=allow_weak, tries=tries,
                               slice=not no_slice)
     if list_only:
         try:

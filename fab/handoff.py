@@ -3,9 +3,14 @@
 Writes into the export folder, each file atomically and only once everything is measured:
     parity.png                 success per condition (closed and open loop)
     rollout.gif                the policy using the exported part (first verification seed it solves)
-    trajectory_panda.csv/.json the Panda's joint trajectory of that rollout, jerk-limited, limit-checked,
-                               replayed open loop in simulation at its own timing (Panda runs only)
-    report.json                gains `parity` and `trajectory` sections (written last)
+    trajectory_panda.csv/.json, trajectory_panda_ros2.yaml, run_on_franka.py
+                               the Panda's joint trajectory, jerk-limited, limit-checked, replayed open
+                               loop in simulation at its own timing, and a franky script that runs it
+                               (Panda runs only; `fab.robot_handoff`)
+    report.json                gains `parity`, `trajectory`, `robot` and `strength` sections (written last)
+
+The verdict: parity (`fab.verify`) and, for the Panda, the open-loop success of the timed trajectories
+(`fab.robot_trajectory`); either failing fails the verification.
 """
 
 from __future__ import annotations
@@ -17,12 +22,20 @@ from pathlib import Path
 import numpy as np
 
 from learn import part_strength
-from learn.atomic_files import write_json_atomic, write_text_atomic
+from learn.atomic_files import write_json_atomic
 from learn.folder_files import is_inside, path_inside
 from learn.machine_seal import is_sealed
 
-from . import pictures, strength, trajectory
+from . import pictures, strength
 from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir, sha256_of
+from .robot_handoff import build_robot_files, write_robot_files
+from .robot_trajectory import (
+    NO_TRAJECTORY_REASON,
+    OpenLoopVerdict,
+    chosen_replay,
+    open_loop_verdict,
+    replay_solved_seeds,
+)
 from .verify import (
     PARITY_PICTURE_FILE,
     Condition,
@@ -38,10 +51,6 @@ from .verify import (
 )
 
 ROLLOUT_GIF_FILE = "rollout.gif"
-TRAJECTORY_CSV_FILE = "trajectory_panda.csv"
-TRAJECTORY_JSON_FILE = "trajectory_panda.json"
-REPLAY_HOLD_S = 1.0
-MAX_TRAJECTORY_SEEDS = 5  # after the trajectory ends the robot holds its last pose this long
 
 
 @dataclass(frozen=True)
@@ -50,6 +59,14 @@ class VerifyResult:
     parity: Parity
     trajectory: dict | None  # the report's trajectory section
     report: dict
+    open_loop: OpenLoopVerdict
+
+    @property
+    def verdict(self) -> str:
+        """pass, fail or undefined: parity's, failed too by an open-loop replay below its threshold."""
+        if self.parity.verdict != "pass":
+            return self.parity.verdict
+        return "fail" if self.open_loop.passed is False else "pass"
 
 
 def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) -> Path:
@@ -85,11 +102,15 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     check_unchanged(folder, report)
     run = load_run(resolve_run(report, run_dir, folder), report)
     parity = measure_parity(folder, report, run, options)
-    section = csv_text = None
-    if report["hand"] == "panda" and parity.exported > 0:
-        section, csv_text = _trajectory(folder, run, parity)
+    replays = replay_solved_seeds(folder, run, parity) if report["hand"] == "panda" and parity.exported > 0 else []
+    verdict = open_loop_verdict(report["hand"], parity, replays, options.trajectory_fraction)
+    chosen = chosen_replay(replays)
+    step_s = run.config.env.episode_s / run.config.env.control_steps
+    files = build_robot_files(replays, chosen, verdict, run, step_s) if chosen is not None else None
+    section = files.trajectory if files is not None else _no_trajectory(report, replays, verdict)
     if not write:
-        return VerifyResult(folder, parity, section, {**report, "strength": strength_section(folder, report, parity)})
+        return VerifyResult(folder, parity, files.trajectory if files is not None else None,
+                            {**report, "strength": strength_section(folder, report, parity)}, verdict)
     frames = _rollout_frames(folder, run, _source_seed(parity)) if gif else None
     # Everything is measured: write the files, the report last.
     ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
@@ -98,20 +119,32 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     if frames:
         fps = run.config.env.control_steps / run.config.env.episode_s
         pictures.write_gif(frames, folder / ROLLOUT_GIF_FILE, fps=fps)
-    if section is not None:
-        write_text_atomic(folder / TRAJECTORY_CSV_FILE, csv_text)
-        write_json_atomic(folder / TRAJECTORY_JSON_FILE, section)
+    if files is not None:
+        write_robot_files(folder, files)
     report["parity"] = {**parity.to_json(), "picture": PARITY_PICTURE_FILE,
                         "rollout_gif": ROLLOUT_GIF_FILE if frames else None,
                         "run_dir": recorded_run_dir(run.run_dir, folder)}
     report["strength"] = strength_section(folder, report, parity)
-    report["trajectory"] = section if section is not None else {
-        "file": None, "reason": "the Barrett hand is driven floating: no joint trajectory"
-        if report["hand"] != "panda" else "the exported part solved no verification episode"}
+    report["trajectory"] = section
+    report["robot"] = files.robot if files is not None else {"files": None, "reason": section["reason"]}
+    result = VerifyResult(folder, parity, section if files is not None else None, report, verdict)
+    report["verdict"] = {"result": result.verdict, "parity": parity.verdict, "open_loop": verdict.to_json()["verdict"],
+                         "reason": verdict.reason}
     if on_disk:
         report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)
-    return VerifyResult(folder, parity, section, report)
+    return result
+
+
+def _no_trajectory(report: dict, replays, verdict: OpenLoopVerdict) -> dict:
+    """The report's trajectory section when there is none to export, and why."""
+    if report["hand"] != "panda":
+        reason = NO_TRAJECTORY_REASON
+    elif replays:
+        reason = f"no timing within the limits: {replays[0].error}"
+    else:
+        reason = "the exported part solved no verification episode"
+    return {"file": None, "reason": reason, "open_loop": verdict.to_json()}
 
 
 def committed_episodes(report: dict) -> int | None:
@@ -210,69 +243,6 @@ def _source_seed(parity: Parity) -> int:
 def _solved_seeds(parity: Parity) -> list[int]:
     outcomes = parity.result("exported").outcomes
     return [s for s, o in zip(parity.seeds, outcomes, strict=True) if o.success]
-
-
-def _trajectory(folder: Path, run, parity: Parity) -> tuple[dict, str]:
-    """The trajectory of the first solved seed whose timed open-loop replay also succeeds.
-
-    Waypoints are the start pose and then the joint targets the rollout commanded at each control
-    step (what the arm was told to reach in 0.125 s), not the lagging measured angles."""
-    env_cfg = run.config.env
-    step_s = env_cfg.episode_s / env_cfg.control_steps
-    options = trajectory.TrajectoryOptions()
-    tried = []
-    for seed in _solved_seeds(parity)[:MAX_TRAJECTORY_SEEDS]:
-        outcome = parity.result("exported").outcomes[parity.seeds.index(seed)]
-        closed = np.array([c.close for c in outcome.commands], dtype=bool)
-        waypoints = np.vstack([outcome.joints_rad[:1], [c.targets for c in outcome.commands]])
-        plan, checks = trajectory.plan(waypoints, outcome.widths_m, closed, step_s, options)
-        tried.append(seed)
-        replay_success = replay_in_sim(folder, run, seed, plan)
-        if replay_success:
-            break
-    limits = options.limits
-    section = {
-        "file": TRAJECTORY_CSV_FILE,
-        "columns": ["time_s", *[f"q{j + 1}_rad" for j in range(7)], "gripper_width_m", "gripper_closed"],
-        "units": {"time": "s", "joints": "rad", "gripper_width": "m (measured opening in simulation)",
-                  "gripper_closed": "1: grasp (close with force), 0: open"},
-        "rate_hz": options.rate_hz, "duration_s": round(plan.duration_s, 4),
-        "source": {"condition": "exported", "seed": seed, "seeds_tried": tried, "control_steps": int(outcome.steps),
-                   "simulated_step_s": step_s, "waypoints": "start angles, then the commanded joint targets"},
-        "time_scale": round(plan.time_scale, 4),
-        "rollout_duration_s": round(step_s * int(outcome.steps), 4),
-        "generator": "ruckig (jerk-limited, one state-to-state segment per control step)",
-        "planning_fraction": options.planning_fraction,
-        "limits": {"q_min_rad": list(limits.q_min_rad), "q_max_rad": list(limits.q_max_rad),
-                   "q_source": "the simulated Panda's URDF (pybullet_data)",
-                   "velocity_rad_s": list(limits.velocity_rad_s),
-                   "acceleration_rad_s2": list(limits.acceleration_rad_s2), "jerk_rad_s3": list(limits.jerk_rad_s3),
-                   "source": "libfranka's published Franka Panda limits"},
-        "checks": [c.to_json() for c in checks],
-        "passed": all(c.passed for c in checks if c.severity == "error"),
-        "open_loop_replay_success": replay_success,
-    }
-    return section, trajectory.to_csv(plan)
-
-
-def replay_in_sim(folder: Path, run, seed: int, plan: trajectory.JointTrajectory) -> bool:
-    """Follow the timed trajectory open loop on the exported part, joint targets at every physics step."""
-    env = make_env(run.config.env, Condition("exported", "open", exported_adaptation(folder)))
-    try:
-        env.reset(seed=seed)
-        env.step({"design": run.design_action})
-        dt_s = env.config.physics.dt_s
-        check_every = env.config.substeps
-        ticks = int(np.ceil((plan.duration_s + REPLAY_HOLD_S) / dt_s))
-        for tick in range(ticks):
-            k = min(int(round(tick * dt_s * (len(plan.t_s) - 1) / plan.duration_s)), len(plan.t_s) - 1)
-            env.hand.command_joints(plan.q_rad[k], bool(plan.gripper_closed[k]))
-            env.sim.step(1)
-            if tick % check_every == check_every - 1 and env.is_success():
-                return True
-        return bool(env.is_success())
-    finally:
-        env.close()
 
 
 def _rollout_frames(folder: Path, run, seed: int) -> list[np.ndarray]:

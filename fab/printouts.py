@@ -54,6 +54,7 @@ from .errors import FabError
 from .export import REPORT_FILE, export_run, recorded_run_dir, replace_dir
 from .options import FabOptions, get_printer
 from .strength import SAFETY_FACTOR, weakest_factor
+from .verdicts import TRAJECTORY_FRACTION
 
 log = logging.getLogger(__name__)
 
@@ -75,6 +76,8 @@ class PrintoutOptions:
     """verification episodes per condition"""
     threshold: float = 0.9
     """the least parity ratio that passes"""
+    trajectory_fraction: float = TRAJECTORY_FRACTION
+    """the least open-loop success of a Panda part's timed trajectories, as a fraction of closed-loop"""
     workers: int = 2
     """verification worker processes"""
     slice: bool = True
@@ -297,16 +300,20 @@ def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> 
         # from is not in the printout, and the staging folder is not where the printout ends up
         report["run_dir"] = recorded_run_dir(carried, folder)
         report.pop("run_dir_seal", None)  # the carried copy is inside the printout: no seal needed
-        verified["parity"] = verify_export(folder, carried, VerifyOptions(
-            episodes=options.episodes, threshold=options.threshold, workers=options.workers), report=report).parity
+        verified["result"] = verify_export(folder, carried, VerifyOptions(
+            episodes=options.episodes, threshold=options.threshold, trajectory_fraction=options.trajectory_fraction,
+            workers=options.workers), report=report)
 
     result = export_run(run.run_dir, staging, FabOptions(printer=get_printer(options.printer)), finish=finish)
-    parity = verified["parity"]
+    parity, open_loop = verified["result"].parity, verified["result"].open_loop
     if parity.verdict != "pass":
         shutil.rmtree(result.out_dir)
         ratio = "undefined" if parity.ratio is None else f"{parity.ratio:.2f}"
         raise ParityFailed(f"sim-print parity {parity.verdict}: exported {parity.exported:.2f} vs ideal "
                            f"{parity.ideal:.2f} (ratio {ratio}, threshold {options.threshold})")
+    if open_loop.passed is False:  # the robot's file would not do what the policy does
+        shutil.rmtree(result.out_dir)
+        raise ParityFailed(f"the robot's open-loop replay fails: {open_loop.reason}")
     return json.loads((result.out_dir / REPORT_FILE).read_text())
 
 

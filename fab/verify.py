@@ -52,8 +52,10 @@ from .errors import CadError, FabError
 from .export import SIM_MESH_FILE, URDF_FILE, export_report_path, read_stl, write_simulation
 from .options import FabOptions, get_printer
 from .units import m_to_mm, site_to_mm
+from .verdicts import TRAJECTORY_FRACTION
 
 PARITY_PICTURE_FILE = "parity.png"
+
 
 
 class VerifyError(FabError):
@@ -76,12 +78,14 @@ class VerifyOptions:
     """mount rotation error about the face normal (about the rod)"""
     robust_fraction: float = 0.8
     """a condition below this fraction of the ideal success names the design fragile"""
+    trajectory_fraction: float = TRAJECTORY_FRACTION
+    """the least open-loop success of the timed trajectories, as a fraction of closed-loop, that passes"""
 
     def validate(self) -> None:
         if not isinstance(self.episodes, int) or self.episodes < 1:
             raise VerifyError(f"episodes must be a positive integer, got {self.episodes!r}")
-        if not (0.0 < self.threshold <= 1.0) or not (0.0 < self.robust_fraction <= 1.0):
-            raise VerifyError("threshold and robust_fraction must be in (0, 1]")
+        if not all(0.0 < v <= 1.0 for v in (self.threshold, self.robust_fraction, self.trajectory_fraction)):
+            raise VerifyError("threshold, robust_fraction and trajectory_fraction must be in (0, 1]")
         if self.workers < 0:
             raise VerifyError("workers must be >= 0")
 

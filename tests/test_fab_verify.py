@@ -37,7 +37,10 @@ from learn import bullet_records as bullet
 
 REPO = Path(__file__).resolve().parent.parent
 RUN = REPO / "tests" / "data" / "runs" / "drawer_primitive"
-QUICK = VerifyOptions(episodes=3, workers=2)
+# The fixture's 40k-step policy: its timed trajectories replay open loop in 15 of 20 verification seeds
+# (0.75 of closed loop; 2 of its first 3), under the default 0.8 (test_the_verdict_fails_an_open_loop_
+# replay_below_its_fraction); the other tests judge them against 0.5.
+QUICK = VerifyOptions(episodes=3, workers=2, trajectory_fraction=0.5)
 
 
 def fab(*args, cwd):
@@ -81,10 +84,13 @@ def test_verify_writes_parity_trajectory_and_pictures(verified):
     assert names == {("ideal", "closed")} | {(n, loop) for n in expected for loop in ("closed", "open")}
     assert all(len(c["successes"]) == QUICK.episodes for c in parity["conditions"])
     assert len(set(parity["seeds"])) == QUICK.episodes
-    for name in ("parity.png", "rollout.gif", "trajectory_panda.csv", "trajectory_panda.json"):
+    for name in ("parity.png", "rollout.gif", "trajectory_panda.csv", "trajectory_panda.json",
+                 "trajectory_panda_ros2.yaml", "run_on_franka.py"):
         assert (verified.folder / name).stat().st_size > 1000, name
     section = report["trajectory"]
     assert section["passed"] and section["open_loop_replay_success"]
+    assert section["open_loop"]["verdict"] == "pass" and report["verdict"]["result"] == "pass"
+    assert section["open_loop"]["success"] == pytest.approx(2 / 3)  # seeds 2 and 3 of 3 (see QUICK)
     assert {c["name"] for c in section["checks"]} >= {f"joint{j}_{k}" for j in range(1, 8)
                                                       for k in ("position", "velocity", "acceleration", "jerk")}
 
@@ -102,6 +108,78 @@ def test_trajectory_file_stays_within_every_limit(verified):
     assert np.all(np.abs(qd).max(axis=0) <= np.asarray(limits["velocity_rad_s"]) + 0.01)
     qdd = np.diff(qd, axis=0) / dt
     assert np.all(np.abs(qdd).max(axis=0) <= np.asarray(limits["acceleration_rad_s2"]) + 5.0)
+
+
+def test_the_ros2_file_replayed_open_loop_succeeds_as_the_csv_does(verified, run_copy):
+    """Both files, read back as a user gets them, followed open loop in simulation on the exported part
+    from the seed they were made for (the CSV at its 1 kHz samples, the YAML as its controller
+    interpolates it, with the gripper commands of trajectory_panda.json)."""
+    from fab import ros2_trajectory as ros2
+    from fab.robot_trajectory import replay_in_sim
+
+    folder = verified.folder
+    report = json.loads((folder / "report.json").read_text())
+    meta = json.loads((folder / "trajectory_panda.json").read_text())
+    run = load_run(run_copy, report)
+    data = np.loadtxt(folder / "trajectory_panda.csv", delimiter=",", skiprows=1)
+    csv_plan = trajectory.JointTrajectory(data[:, 0], data[:, 1:8], data[:, 1:8] * 0, data[:, 1:8] * 0,
+                                          data[1:, 1:8] * 0, data[:, 8], data[:, 9] > 0.5, 1.0, np.ones(1))
+    message = ros2.read_message(folder / "trajectory_panda_ros2.yaml")
+    checks = ros2.check_message(message, trajectory.JointLimits())
+    assert all(c.passed for c in checks if c.severity == "error")
+    yaml_plan = ros2.as_joint_trajectory(message, meta["gripper_events"])
+    assert np.array_equal(yaml_plan.gripper_closed, np.interp(yaml_plan.t_s, csv_plan.t_s, data[:, 9]) > 0.5)
+    seed = meta["source"]["seed"]
+    csv_success, pose = replay_in_sim(folder, run, seed, csv_plan)
+    yaml_success, _ = replay_in_sim(folder, run, seed, yaml_plan)
+    assert csv_success and yaml_success
+    assert pose[:3, 3] == pytest.approx(report["robot"]["object_pose_in_robot_base"]["xyz_m"], abs=1e-6)
+
+
+def test_report_says_where_the_robot_stands_and_starts(verified):
+    report = json.loads((verified.folder / "report.json").read_text())
+    robot = report["robot"]
+    placed = np.asarray(robot["object_pose_in_robot_base"]["xyz_m"])
+    nominal = np.asarray(robot["layout"]["object_xyz_m"])
+    noise = robot["layout"]["placement_noise_xy_m"]
+    assert np.all(np.abs(placed[:2] - nominal[:2]) <= noise + 1e-9) and placed[2] == pytest.approx(nominal[2])
+    assert robot["robot_base_in_object_frame"]["xyz_m"] == pytest.approx(list(-placed), abs=1e-6)  # unrotated
+    first = np.loadtxt(verified.folder / "trajectory_panda.csv", delimiter=",", skiprows=1, max_rows=1)
+    assert robot["start_joints_rad"] == pytest.approx(list(first[1:8]), abs=1e-6)
+    versions = robot["versions"]
+    assert all(versions[name] for name in ("pybullet", "numpy", "torch", "robot-adaptations"))
+
+
+def test_the_verdict_fails_an_open_loop_replay_below_its_fraction(verified, run_copy, tmp_path):
+    """At the default fraction the fixture's trajectories (2 of 3 replayed) fail: exit 1, one line that
+    says why; the files stay, with the verdict, as for a parity failure."""
+    folder = _copy(verified.folder, tmp_path)
+    done = fab("verify", folder, "--run", run_copy, "--episodes", 3, cwd=tmp_path)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert done.stderr.strip().count("\n") == 0 and "Traceback" not in done.stderr
+    assert "open-loop replay fails" in done.stderr and "0.67 < 0.8 x closed-loop success 1.00" in done.stderr
+    report = json.loads((folder / "report.json").read_text())
+    assert report["parity"]["verdict"] == "pass" and report["verdict"]["result"] == "fail"
+    assert report["trajectory"]["open_loop"]["verdict"] == "fail"
+
+
+def test_open_loop_verdict_compares_with_the_closed_loop_success():
+    from types import SimpleNamespace
+
+    from fab.robot_trajectory import SeedReplay, open_loop_verdict
+
+    def replays(n_success, n):
+        return [SeedReplay(i, None, (), i < n_success, None, 10) for i in range(n)]
+
+    parity = SimpleNamespace(exported=1.0, seeds=tuple(range(20)))
+    assert open_loop_verdict("panda", parity, replays(16, 20), 0.8).passed  # 0.8 >= 0.8 x 1.0
+    failed = open_loop_verdict("panda", parity, replays(15, 20), 0.8)
+    assert failed.passed is False and "0.75 < 0.8 x closed-loop success 1.00" in failed.reason
+    half = SimpleNamespace(exported=0.5, seeds=tuple(range(20)))
+    assert open_loop_verdict("panda", half, replays(8, 10), 0.8).passed  # 0.4 >= 0.8 x 0.5
+    barrett = open_loop_verdict("barrett", parity, [], 0.8)
+    assert barrett.passed is None and "Barrett" in barrett.reason and barrett.to_json()["verdict"] == "not applicable"
+    assert open_loop_verdict("panda", SimpleNamespace(exported=0.0, seeds=(1,)), [], 0.8).passed is None
 
 
 def test_a_too_fast_trajectory_is_slowed_until_it_fits():
@@ -229,7 +307,8 @@ def test_bad_inputs_get_a_clear_error_and_write_nothing(export, run_copy, tmp_pa
 
 
 def test_export_verifies_by_default_and_refuses_a_run_without_policy(run_copy, tmp_path):
-    done = fab("export", "--run", run_copy, "--out", tmp_path / "printouts", "--episodes", 2, cwd=tmp_path)
+    done = fab("export", "--run", run_copy, "--out", tmp_path / "printouts", "--episodes", 2,
+               "--trajectory-fraction", QUICK.trajectory_fraction, cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "parity ratio" in done.stdout and "trajectory:" in done.stdout
     report = json.loads((tmp_path / "printouts" / "drawer_primitive" / "report.json").read_text())
@@ -281,6 +360,8 @@ def test_untrained_barrett_run_has_undefined_parity(tmp_path):
     assert report["parity"]["verdict"] == "undefined" and report["parity"]["ratio"] is None
     assert {c["loop"] for c in report["parity"]["conditions"]} == {"closed", "open"}
     assert report["trajectory"]["file"] is None and "Barrett" in report["trajectory"]["reason"]
+    assert report["verdict"]["open_loop"] == "not applicable" and "Barrett" in report["verdict"]["reason"]
+    assert not (tmp_path / "printouts" / "drawer_barrett" / "trajectory_panda_ros2.yaml").exists()
 
 
 def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_part(tmp_path):

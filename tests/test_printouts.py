@@ -185,7 +185,10 @@ def test_printouts_export_verify_and_carry_the_run(tmp_path):
     for name in ("config.json", "design.json", "policy.pt"):
         shutil.copy2(TRAINED / name, run / name)
     out = tmp_path / "printouts"
-    made = make_printouts([tmp_path / "results"], out, PrintoutOptions(episodes=1, workers=2, slice=False))
+    # 3 episodes at a fraction of 0.5: the fixture's trajectories replay open loop in 2 of its first 3
+    # seeds (tests/test_fab_verify.py), none of 1
+    made = make_printouts([tmp_path / "results"], out, PrintoutOptions(episodes=3, trajectory_fraction=0.5,
+                                                                        workers=2, slice=False))
     (part,) = [p for p in made if p.run is not None]
     folder = out / "drawer-panda"
     report = json.loads((folder / "report.json").read_text())

@@ -1,0 +1,105 @@
+"""run_on_franka.py, the script an export folder hands a Franka user: it compiles, its dry run prints
+the plan from the files beside it without franky or a robot, bad input gets a one-line error, and
+the franky calls it makes exist with the arguments it passes (when franky-control is installed)."""
+
+from __future__ import annotations
+
+import json
+import py_compile
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fab import ros2_trajectory as ros2
+from fab import trajectory
+from fab.robot_handoff import FRANKY_SCRIPT_FILE, FRANKY_SCRIPT_SOURCE, TRAJECTORY_JSON_FILE
+
+OBJECT_POSE = {"xyz_m": [0.82, 0.004, 0.0], "xyzw": [0.0, 0.0, 0.0, 1.0]}
+
+
+@pytest.fixture(scope="module")
+def export(tmp_path_factory) -> Path:
+    """A folder with the script, a ROS 2 trajectory planned from synthetic waypoints and its JSON."""
+    folder = tmp_path_factory.mktemp("export")
+    waypoints = np.tile([0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8], (9, 1))
+    waypoints[:, 1] += np.linspace(0.0, 0.6, 9)
+    plan, _ = trajectory.plan(waypoints, np.full(9, 0.08), np.arange(8) >= 4, 0.125)
+    (folder / ros2.ROS2_TRAJECTORY_FILE).write_text(ros2.to_yaml(ros2.to_message(plan)))
+    meta = {"gripper_events": ros2.gripper_events(plan), "object_pose_in_robot_base": OBJECT_POSE, "checks": []}
+    (folder / TRAJECTORY_JSON_FILE).write_text(json.dumps(meta))
+    shutil.copy(FRANKY_SCRIPT_SOURCE, folder / FRANKY_SCRIPT_FILE)
+    return folder
+
+
+def script(folder: Path, *args) -> subprocess.CompletedProcess:
+    # -I: isolated, without this checkout on the path, as on the robot's computer
+    return subprocess.run([sys.executable, "-I", str(folder / FRANKY_SCRIPT_FILE), *args], capture_output=True,
+                          text=True, timeout=60, cwd=folder)
+
+
+def test_the_script_compiles():
+    py_compile.compile(str(FRANKY_SCRIPT_SOURCE), doraise=True)
+
+
+def test_dry_run_prints_the_plan_and_moves_nothing(export):
+    done = script(export, "--dry-run", "--dynamics-factor", "0.25")
+    assert done.returncode == 0, done.stderr
+    out = done.stdout
+    assert out.startswith("dry run: nothing moves") and "1. move to the start pose" in out
+    assert "JointWaypointMotion" in out and "3. end at rest" in out
+    assert "[0.8200, 0.0040, 0.0000]" in out  # where the object goes
+    events = json.loads((export / TRAJECTORY_JSON_FILE).read_text())["gripper_events"]
+    lines = [line for line in out.splitlines() if line.strip().startswith("at ")]
+    assert len(lines) == len(events) and "open" in lines[0] and "grasp" in lines[1]
+    # the grasp is issued at its time stretched by 1 / factor
+    assert float(lines[1].split("at")[1].split("s:")[0]) == pytest.approx(events[1]["time_s"] / 0.25, abs=0.01)
+
+
+def test_dry_run_does_not_import_franky(export, tmp_path):
+    """A `franky` that fails on import stands in for a machine without it."""
+    (tmp_path / "franky.py").write_text("raise ImportError('franky is not installed here')\n")
+    done = subprocess.run([sys.executable, str(export / FRANKY_SCRIPT_FILE), "--dry-run"], capture_output=True,
+                          text=True, timeout=60, cwd=export, env={"PYTHONPATH": str(tmp_path), "PATH": ""})
+    assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize("args, remove, says", [
+    ((), None, "--host is needed"),
+    (("--dry-run",), ros2.ROS2_TRAJECTORY_FILE, "trajectory_panda_ros2.yaml is missing"),
+    (("--dry-run", "--dynamics-factor", "1.5"), None, "--dynamics-factor must be in (0, 1]"),
+])
+def test_bad_input_gets_a_one_line_error(export, tmp_path, args, remove, says):
+    folder = tmp_path / "copy"
+    shutil.copytree(export, folder)
+    if remove:
+        (folder / remove).unlink()
+    done = script(folder, *args)
+    assert done.returncode == 1 and says in done.stderr and done.stderr.count("\n") == 1, done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_an_end_in_motion_is_refused(export, tmp_path):
+    folder = tmp_path / "copy"
+    shutil.copytree(export, folder)
+    path = folder / ros2.ROS2_TRAJECTORY_FILE
+    message = ros2.read_message(path)
+    message["points"][-1]["velocities"][0] = 0.1
+    path.write_text(ros2.to_yaml(message))
+    done = script(folder, "--dry-run")
+    assert done.returncode == 1 and "does not start and end at rest" in done.stderr
+
+
+def test_the_franky_calls_exist_with_the_arguments_the_script_passes():
+    """Builds the motions the script builds, offline (no robot is contacted without Robot(host))."""
+    franky = pytest.importorskip("franky")
+    waypoint = franky.JointWaypoint(franky.JointState([0.0] * 7, [0.01] * 7), minimum_time=franky.Duration(100))
+    franky.JointWaypointMotion([waypoint])
+    franky.JointMotion(franky.JointState([0.0] * 7))
+    for name in ("grasp_async", "move_async"):
+        assert callable(getattr(franky.Gripper, name))
+    assert any(isinstance(c.__dict__.get("relative_dynamics_factor"), property) for c in franky.Robot.__mro__)
+    assert all(callable(getattr(franky.Robot, n)) for n in ("move", "join_motion", "recover_from_errors"))

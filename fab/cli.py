@@ -224,6 +224,26 @@ def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, 
         click.echo(f"kept {folder / 'report.json'} and its pictures (from {committed} episodes per condition)")
 
 
+@main.command("robot-files")
+@click.argument("folder", type=click.Path(path_type=Path))
+@click.option("--run", "run_dir", type=click.Path(path_type=Path), default=None,
+              help="The trained run [default: as `fab verify` finds it].")
+def robot_files(folder: Path, run_dir: Path | None) -> None:
+    """Write a verified Panda export's robot files again (ROS 2 trajectory, franky script, report's robot
+    section) from its exported trajectory's seed, without verifying again."""
+    from .robot_refresh import refresh_robot_files
+
+    try:
+        files = refresh_robot_files(folder, run_dir)
+    except FabError as exc:
+        _fail(str(exc) if "nothing was written" in str(exc) else f"{exc}; nothing was written")
+    for name in files.texts:
+        click.echo(f"wrote {folder / name}")
+    xyz = ", ".join(f"{v:.4f}" for v in files.robot["object_pose_in_robot_base"]["xyz_m"])
+    click.echo(f"object base in the robot base frame: [{xyz}] m; dry run: python {folder / 'run_on_franka.py'} "
+               "--dry-run")
+
+
 def _evaluated_success(run_dir: Path) -> float | None:
     """The success rate `learn eval` wrote into the run's eval.json, or None (no evaluation, or none
     readable: the export's own checks then speak for the run)."""

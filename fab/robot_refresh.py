@@ -1,0 +1,68 @@
+"""`fab robot-files`: the robot's files of a verified Panda export, made again without verifying again.
+
+The exported trajectory's seed (report.json's `trajectory.source.seed`) is rolled out closed loop on
+the exported part (deterministic), planned and replayed as `fab verify` does; the plan must reproduce
+the folder's trajectory_panda.csv exactly, so the new files describe the motion that was verified. An
+export without a joint trajectory (the Barrett hand, or a part that solved nothing) is refused with
+one line and nothing written. The report's open-loop verdict is kept as recorded (a report from
+before it says so): measuring it takes every seed, which is `fab verify`'s job.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+
+from learn.atomic_files import write_json_atomic
+
+from .export import REPORT_FILE, file_hashes
+from .handoff import check_unchanged, resolve_run
+from .robot_handoff import TRAJECTORY_CSV_FILE, RobotFiles, RobotFilesError, build_robot_files, write_robot_files
+from .robot_trajectory import plan_and_replay
+from .trajectory import to_csv
+from .verify import Condition, exported_adaptation, load_run, make_env, read_report, run_closed_loop
+
+UNRECORDED_VERDICT = {"verdict": "not measured",
+                      "reason": "this report predates the open-loop verdict: `fab verify` measures it"}
+
+
+def refresh_robot_files(folder: Path, run_dir: Path | None = None) -> RobotFiles:
+    """Write the robot files into `folder` and their sections into its report.json; RobotFilesError
+    (nothing written) when the folder has no trajectory or the trajectory cannot be made again."""
+    folder = Path(folder)
+    report = read_report(folder)
+    section = report.get("trajectory")
+    if not isinstance(section, dict):
+        raise RobotFilesError(f"{folder} is not verified (report.json has no trajectory): run fab verify first; "
+                              "nothing was written")
+    if not section.get("file"):
+        raise RobotFilesError(f"{folder} has no joint trajectory ({section.get('reason', 'none was made')}): "
+                              "no robot files; nothing was written")
+    check_unchanged(folder, report)
+    run = load_run(resolve_run(report, run_dir, folder), report)
+    seed = int(section["source"]["seed"])
+    replay = plan_and_replay(folder, run, seed, _rollout(folder, run, seed))
+    csv_path = folder / TRAJECTORY_CSV_FILE
+    if replay.plan is None or not csv_path.is_file() or to_csv(replay.plan) != csv_path.read_text():
+        raise RobotFilesError(f"seed {seed} no longer plans to {csv_path} (the run, simulator or planner changed): "
+                              "run fab verify instead; nothing was written")
+    step_s = run.config.env.episode_s / run.config.env.control_steps
+    files = build_robot_files([replay], replay, section.get("open_loop", UNRECORDED_VERDICT), run, step_s,
+                              seeds_tried=section["source"].get("seeds_tried"))
+    write_robot_files(folder, files)
+    report["trajectory"], report["robot"] = files.trajectory, files.robot
+    report["files_sha256"] = file_hashes(folder)
+    write_json_atomic(folder / REPORT_FILE, report)
+    return files
+
+
+def _rollout(folder: Path, run, seed: int):
+    torch.set_num_threads(1)  # as verification's workers ran it: the same actions to the last bit
+    policy = run.net_spec.build()
+    policy.load_state_dict({k: torch.from_numpy(v) for k, v in run.weights.items()})
+    env = make_env(run.config.env, Condition("exported", "closed", exported_adaptation(folder)))
+    try:
+        return run_closed_loop(env, policy, run.design_action, seed)
+    finally:
+        env.close()

@@ -279,7 +279,7 @@ def _verified_part(run: RunRecord, staging: Path, options: PrintoutOptions, prog
 
 
 class ParityFailed(FabError):
-    """The exported part does not pass the verification's parity threshold."""
+    """The exported part does not pass the verification's verdict (parity, or the Panda's open-loop replay)."""
 
 
 def export_verified(run: RunRecord, staging: Path, options: PrintoutOptions) -> dict:

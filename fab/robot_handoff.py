@@ -12,6 +12,7 @@ All are written together or not at all (`learn.atomic_files.replacing_all`). Fra
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -154,8 +155,6 @@ def write_robot_files(folder: Path, files: RobotFiles) -> None:
 
 
 def _json_text(data: dict) -> str:
-    import json
-
     return json.dumps(data, indent=2, allow_nan=False) + "\n"
 
 

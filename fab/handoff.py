@@ -128,8 +128,9 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     report["trajectory"] = section
     report["robot"] = files.robot if files is not None else {"files": None, "reason": section["reason"]}
     result = VerifyResult(folder, parity, section if files is not None else None, report, verdict)
+    parity_reason = f"parity {parity.verdict} (ratio {ratio}, threshold {parity.options.threshold:g})"
     report["verdict"] = {"result": result.verdict, "parity": parity.verdict, "open_loop": verdict.to_json()["verdict"],
-                         "reason": verdict.reason}
+                         "reason": f"{parity_reason}; {verdict.reason}"}
     if on_disk:
         report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)

@@ -235,7 +235,7 @@ def robot_files(folder: Path, run_dir: Path | None) -> None:
 
     try:
         files = refresh_robot_files(folder, run_dir)
-    except FabError as exc:
+    except (FabError, DesignError, ObjectError) as exc:
         _fail(str(exc) if "nothing was written" in str(exc) else f"{exc}; nothing was written")
     for name in files.texts:
         click.echo(f"wrote {folder / name}")

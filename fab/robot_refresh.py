@@ -19,7 +19,7 @@ from learn.atomic_files import write_json_atomic
 from .export import REPORT_FILE, file_hashes
 from .handoff import check_unchanged, resolve_run
 from .robot_handoff import TRAJECTORY_CSV_FILE, RobotFiles, RobotFilesError, build_robot_files, write_robot_files
-from .robot_trajectory import plan_and_replay
+from .robot_trajectory import NO_TRAJECTORY_REASON, plan_and_replay
 from .trajectory import to_csv
 from .verify import Condition, exported_adaptation, load_run, make_env, read_report, run_closed_loop
 
@@ -36,20 +36,29 @@ def refresh_robot_files(folder: Path, run_dir: Path | None = None) -> RobotFiles
     if not isinstance(section, dict):
         raise RobotFilesError(f"{folder} is not verified (report.json has no trajectory): run fab verify first; "
                               "nothing was written")
+    if report["hand"] != "panda":
+        raise RobotFilesError(f"{folder} has no joint trajectory ({NO_TRAJECTORY_REASON}): no robot files; "
+                              "nothing was written")
     if not section.get("file"):
         raise RobotFilesError(f"{folder} has no joint trajectory ({section.get('reason', 'none was made')}): "
                               "no robot files; nothing was written")
+    source = section.get("source") if isinstance(section.get("source"), dict) else {}
+    seed, tried = source.get("seed"), source.get("seeds_tried")
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        raise RobotFilesError(f"{folder / REPORT_FILE} names no seed for its trajectory (trajectory.source.seed): "
+                              "run fab verify instead; nothing was written")
+    tried = tried if isinstance(tried, list) and all(isinstance(s, int) for s in tried) else None
     check_unchanged(folder, report)
     run = load_run(resolve_run(report, run_dir, folder), report)
-    seed = int(section["source"]["seed"])
     replay = plan_and_replay(folder, run, seed, _rollout(folder, run, seed))
     csv_path = folder / TRAJECTORY_CSV_FILE
     if replay.plan is None or not csv_path.is_file() or to_csv(replay.plan) != csv_path.read_text():
         raise RobotFilesError(f"seed {seed} no longer plans to {csv_path} (the run, simulator or planner changed): "
                               "run fab verify instead; nothing was written")
     step_s = run.config.env.episode_s / run.config.env.control_steps
-    files = build_robot_files([replay], replay, section.get("open_loop", UNRECORDED_VERDICT), run, step_s,
-                              seeds_tried=section["source"].get("seeds_tried"))
+    recorded = section.get("open_loop")
+    files = build_robot_files([replay], replay, recorded if isinstance(recorded, dict) else UNRECORDED_VERDICT, run,
+                              step_s, seeds_tried=tried)
     write_robot_files(folder, files)
     report["trajectory"], report["robot"] = files.trajectory, files.robot
     report["files_sha256"] = file_hashes(folder)

@@ -68,3 +68,15 @@ def test_a_panda_printout_gets_the_files_of_the_trajectory_it_verified(tmp_path)
     done = fab("robot-files", edited, cwd=tmp_path)
     assert done.returncode == 1 and "no longer plans to" in done.stderr and "Traceback" not in done.stderr
     assert _snapshot(edited) == before
+
+
+def test_a_report_naming_no_seed_for_its_trajectory_is_refused(tmp_path):
+    folder = tmp_path / "drawer-panda"
+    shutil.copytree(REPO / "printouts" / "drawer-panda", folder)
+    report = json.loads((folder / "report.json").read_text())
+    report["trajectory"]["source"]["seed"] = "3059370217; rm -rf"
+    (folder / "report.json").write_text(json.dumps(report))
+    before = _snapshot(folder)
+    done = fab("robot-files", folder, cwd=tmp_path)
+    assert done.returncode == 1 and "names no seed" in done.stderr and "Traceback" not in done.stderr
+    assert _snapshot(folder) == before

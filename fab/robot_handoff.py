@@ -93,6 +93,7 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
                                   f"{ros2_trajectory.CHECK_RATE_HZ:g} Hz",
                  "checks": [c.to_json() for c in ros2_checks]},
         "gripper_events": events,
+        "franky_waypoints": franky_waypoints(plan),
         "object_pose_in_robot_base": placement["object_pose_in_robot_base"],
     }
     robot = robot_section(run, plan, placement)
@@ -102,6 +103,16 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
         ros2_trajectory.ROS2_TRAJECTORY_FILE: ros2_trajectory.to_yaml(message),
         FRANKY_SCRIPT_FILE: FRANKY_SCRIPT_SOURCE.read_text(),
     })
+
+
+def franky_waypoints(plan: trajectory.JointTrajectory) -> dict:
+    """The states the plan's segments join, for run_on_franka.py: franky's JointWaypointMotion plans
+    with Ruckig between waypoints too, so at the planning fraction's dynamics factor and each segment's
+    duration as its minimum time it can follow the verified motion (accelerations there are zero)."""
+    times = np.concatenate([[0.0], np.cumsum(plan.segment_s)])
+    return {"time_s": [round(float(t), 6) for t in times],
+            "positions_rad": [[round(float(v), 7) for v in q] for q in plan.waypoints_rad],
+            "velocities_rad_s": [[round(float(v), 7) for v in qd] for qd in plan.waypoint_velocities_rad_s]}
 
 
 def object_placement(object_pose: np.ndarray) -> dict:

@@ -80,6 +80,8 @@ class JointTrajectory:
     gripper_closed: np.ndarray
     time_scale: float
     segment_s: np.ndarray  # (T,) duration of each segment
+    waypoints_rad: np.ndarray | None = None  # (T + 1, 7) the states each segment joins (at rest in
+    waypoint_velocities_rad_s: np.ndarray | None = None  # acceleration); None for a resampled trajectory
 
     @property
     def duration_s(self) -> float:
@@ -144,7 +146,7 @@ def _plan_at(waypoints, widths, closed, step_s, scale, options: TrajectoryOption
     fraction_in = np.clip((t - starts[index]) / durations[index], 0.0, 1.0)
     width = widths[index] + fraction_in * (widths[index + 1] - widths[index])
     return JointTrajectory(t, q, qd, qdd, np.diff(qdd, axis=0) * options.rate_hz, width, closed[index], scale,
-                           durations)
+                           durations, waypoints, velocities)
 
 
 def waypoint_velocities(waypoints: np.ndarray, step_s: float, v_max: np.ndarray, limits: JointLimits,

@@ -16,20 +16,20 @@ import pytest
 
 from fab import ros2_trajectory as ros2
 from fab import trajectory
-from fab.robot_handoff import FRANKY_SCRIPT_FILE, FRANKY_SCRIPT_SOURCE, TRAJECTORY_JSON_FILE
+from fab.robot_handoff import FRANKY_SCRIPT_FILE, FRANKY_SCRIPT_SOURCE, TRAJECTORY_JSON_FILE, franky_waypoints
 
 OBJECT_POSE = {"xyz_m": [0.82, 0.004, 0.0], "xyzw": [0.0, 0.0, 0.0, 1.0]}
 
 
 @pytest.fixture(scope="module")
 def export(tmp_path_factory) -> Path:
-    """A folder with the script, a ROS 2 trajectory planned from synthetic waypoints and its JSON."""
+    """A folder with the script and the JSON of a trajectory planned from synthetic waypoints."""
     folder = tmp_path_factory.mktemp("export")
     waypoints = np.tile([0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8], (9, 1))
     waypoints[:, 1] += np.linspace(0.0, 0.6, 9)
     plan, _ = trajectory.plan(waypoints, np.full(9, 0.08), np.arange(8) >= 4, 0.125)
-    (folder / ros2.ROS2_TRAJECTORY_FILE).write_text(ros2.to_yaml(ros2.to_message(plan)))
-    meta = {"gripper_events": ros2.gripper_events(plan), "object_pose_in_robot_base": OBJECT_POSE, "checks": []}
+    meta = {"gripper_events": ros2.gripper_events(plan), "franky_waypoints": franky_waypoints(plan),
+            "planning_fraction": 0.5, "object_pose_in_robot_base": OBJECT_POSE, "checks": []}
     (folder / TRAJECTORY_JSON_FILE).write_text(json.dumps(meta))
     shutil.copy(FRANKY_SCRIPT_SOURCE, folder / FRANKY_SCRIPT_FILE)
     return folder
@@ -46,17 +46,27 @@ def test_the_script_compiles():
 
 
 def test_dry_run_prints_the_plan_and_moves_nothing(export):
-    done = script(export, "--dry-run", "--dynamics-factor", "0.25")
+    done = script(export, "--dry-run")
     assert done.returncode == 0, done.stderr
     out = done.stdout
     assert out.startswith("dry run: nothing moves") and "1. move to the start pose" in out
+    assert "factor 0.5" in out and "the timing verified in simulation" in out  # the planning fraction
     assert "JointWaypointMotion" in out and "3. end at rest" in out
     assert "[0.8200, 0.0040, 0.0000]" in out  # where the object goes
-    events = json.loads((export / TRAJECTORY_JSON_FILE).read_text())["gripper_events"]
+    meta = json.loads((export / TRAJECTORY_JSON_FILE).read_text())
+    assert f"follow {len(meta['franky_waypoints']['time_s']) - 1} waypoints" in out
     lines = [line for line in out.splitlines() if line.strip().startswith("at ")]
-    assert len(lines) == len(events) and "open" in lines[0] and "grasp" in lines[1]
-    # the grasp is issued at its time stretched by 1 / factor
-    assert float(lines[1].split("at")[1].split("s:")[0]) == pytest.approx(events[1]["time_s"] / 0.25, abs=0.01)
+    assert len(lines) == len(meta["gripper_events"]) and "open" in lines[0] and "grasp" in lines[1]
+    assert float(lines[1].split("at")[1].split("s:")[0]) == pytest.approx(meta["gripper_events"][1]["time_s"], abs=0.01)
+
+
+def test_a_factor_below_the_planning_fraction_stretches_the_timing_and_says_so(export):
+    done = script(export, "--dry-run", "--dynamics-factor", "0.25")
+    assert done.returncode == 0, done.stderr
+    assert "2x slower than verified in simulation" in done.stdout
+    events = json.loads((export / TRAJECTORY_JSON_FILE).read_text())["gripper_events"]
+    lines = [line for line in done.stdout.splitlines() if line.strip().startswith("at ")]
+    assert float(lines[1].split("at")[1].split("s:")[0]) == pytest.approx(2 * events[1]["time_s"], abs=0.01)
 
 
 def test_dry_run_does_not_import_franky(export, tmp_path):
@@ -69,7 +79,7 @@ def test_dry_run_does_not_import_franky(export, tmp_path):
 
 @pytest.mark.parametrize("args, remove, says", [
     ((), None, "--host is needed"),
-    (("--dry-run",), ros2.ROS2_TRAJECTORY_FILE, "trajectory_panda_ros2.yaml is missing"),
+    (("--dry-run",), TRAJECTORY_JSON_FILE, "trajectory_panda.json is missing"),
     (("--dry-run", "--dynamics-factor", "1.5"), None, "--dynamics-factor must be in (0, 1]"),
 ])
 def test_bad_input_gets_a_one_line_error(export, tmp_path, args, remove, says):
@@ -85,10 +95,10 @@ def test_bad_input_gets_a_one_line_error(export, tmp_path, args, remove, says):
 def test_an_end_in_motion_is_refused(export, tmp_path):
     folder = tmp_path / "copy"
     shutil.copytree(export, folder)
-    path = folder / ros2.ROS2_TRAJECTORY_FILE
-    message = ros2.read_message(path)
-    message["points"][-1]["velocities"][0] = 0.1
-    path.write_text(ros2.to_yaml(message))
+    path = folder / TRAJECTORY_JSON_FILE
+    meta = json.loads(path.read_text())
+    meta["franky_waypoints"]["velocities_rad_s"][-1][0] = 0.1
+    path.write_text(json.dumps(meta))
     done = script(folder, "--dry-run")
     assert done.returncode == 1 and "does not start and end at rest" in done.stderr
 

@@ -1,21 +1,23 @@
 #!/usr/bin/env python3
-"""Run the verified trajectory on a Franka Panda with franky (`pip install franky-control pyyaml`).
+"""Run the verified trajectory on a Franka Panda with franky (`pip install franky-control`).
 
-Reads, next to this file, trajectory_panda_ros2.yaml (the joint trajectory: a ROS 2 JointTrajectory)
-and trajectory_panda.json (its gripper commands and the object placement it was verified for). Then:
+Reads trajectory_panda.json next to this file (written by `fab verify` with trajectory_panda.csv and
+the ROS 2 trajectory_panda_ros2.yaml of the same motion). Then:
   1. moves the arm to the trajectory's start pose (JointMotion) and waits for Enter;
-  2. follows the trajectory (JointWaypointMotion through its points) under a low relative dynamics
-     factor: the timing is stretched by 1 / factor, and each gripper command is issued at its
-     stretched time (grasp: close with force; open: back to the opening);
-  3. ends at rest at the last point.
+  2. follows the trajectory (JointWaypointMotion through the states its jerk-limited segments join,
+     each segment given its planned duration as minimum time) under a low relative dynamics factor,
+     and issues each gripper command at its time (grasp: close with force; open: to full opening);
+  3. ends at rest at the last waypoint.
 
-Place the object as report.json's `robot` section says (the object's base in the robot's base frame)
-before running. `--dry-run` prints what would happen and moves nothing; it needs neither franky nor a
-robot. Simulation verified the trajectory at its own timing (factor 1); slower is gentler but not
-what was simulated. Written against franky-control 2.0.0 (libfranka's FCI at 1 kHz).
+The trajectory was planned within `planning_fraction` (0.5) of every Franka limit, so the default
+dynamics factor, that fraction, keeps its verified timing while capping the robot at half its limits.
+A lower factor stretches the timing by planning_fraction / factor (gripper times too): gentler, but
+not what was simulated (in simulation the drawer and bucket tasks fail when slowed 2x). Place the
+object as report.json's `robot` section says before running. `--dry-run` prints what would happen and
+moves nothing; it needs neither franky nor a robot. Written against franky-control 2.0.0.
 
     python run_on_franka.py --dry-run
-    python run_on_franka.py --host 172.16.0.2 --dynamics-factor 0.2
+    python run_on_franka.py --host 172.16.0.2
 """
 
 from __future__ import annotations
@@ -27,83 +29,74 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-YAML_FILE = "trajectory_panda_ros2.yaml"
 JSON_FILE = "trajectory_panda.json"
-JOINT_NAMES = [f"panda_joint{j}" for j in range(1, 8)]
-WAYPOINT_SPACING_S = 0.1
-"""time between the waypoints given to franky (at the verified timing): its own Ruckig joins them, so
-every 10 ms point would only add segments"""
 OPEN_WIDTH_M = 0.08  # the Franka Hand's full opening
 GRIPPER_SPEED_M_S = 0.05
 GRASP_EPSILON_M = 0.1  # grasp counts whatever the width the fingers close on
+REST_TOLERANCE = 1e-9
 
 
 class PlanError(Exception):
-    """The trajectory files next to this script are missing or not what fab verify writes."""
+    """The trajectory file next to this script is missing or not what fab verify writes."""
 
 
 def load_plan(folder: Path) -> dict:
-    """Points (times, positions, velocities) and gripper events from the files in `folder`."""
-    yaml_path, json_path = folder / YAML_FILE, folder / JSON_FILE
-    for path in (yaml_path, json_path):
-        if not path.is_file():
-            raise PlanError(f"{path} is missing: run this script from the export folder fab verify wrote")
+    """Waypoints (times, positions, velocities), gripper events and placement from `folder`'s JSON."""
+    path = folder / JSON_FILE
+    if not path.is_file():
+        raise PlanError(f"{path} is missing: run this script from the export folder fab verify wrote")
     try:
-        import yaml
-    except ImportError:
-        raise PlanError("reading the trajectory needs PyYAML: pip install pyyaml") from None
+        meta = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise PlanError(f"cannot read {path}: {str(exc).splitlines()[0]}") from None
+    waypoints = meta.get("franky_waypoints") if isinstance(meta, dict) else None
+    events = meta.get("gripper_events") if isinstance(meta, dict) else None
     try:
-        message = yaml.safe_load(yaml_path.read_text())
-        meta = json.loads(json_path.read_text())
-    except (yaml.YAMLError, json.JSONDecodeError) as exc:
-        raise PlanError(f"cannot parse the trajectory files: {str(exc).splitlines()[0]}") from None
-    if not isinstance(message, dict) or message.get("joint_names") != JOINT_NAMES or len(message.get("points", [])) < 2:
-        raise PlanError(f"{yaml_path} is not a JointTrajectory of {', '.join(JOINT_NAMES)}")
-    points = message["points"]
-    times = [p["time_from_start"]["sec"] + p["time_from_start"]["nanosec"] * 1e-9 for p in points]
-    for end in (points[0], points[-1]):
-        if any(abs(v) > 1e-9 for v in end["velocities"] + end["accelerations"]):
-            raise PlanError(f"{yaml_path} does not start and end at rest: refusing to run it")
-    events = meta.get("gripper_events")
+        times, positions, velocities = (waypoints[k] for k in ("time_s", "positions_rad", "velocities_rad_s"))
+        ok = (len(times) == len(positions) == len(velocities) >= 2 and all(len(q) == 7 for q in positions)
+              and all(len(v) == 7 for v in velocities) and all(times[i + 1] > times[i] for i in range(len(times) - 1)))
+    except (TypeError, KeyError):
+        ok = False
+    if not ok:
+        raise PlanError(f"{path} has no franky_waypoints of 7 joints: re-run fab verify or fab robot-files")
     if not isinstance(events, list) or not events:
-        raise PlanError(f"{json_path} has no gripper_events")
-    return {"times_s": times, "positions": [p["positions"] for p in points],
-            "velocities": [p["velocities"] for p in points], "events": events,
+        raise PlanError(f"{path} has no gripper_events")
+    if any(abs(v) > REST_TOLERANCE for v in velocities[0] + velocities[-1]):
+        raise PlanError(f"{path}: the trajectory does not start and end at rest; refusing to run it")
+    return {"times_s": times, "positions": positions, "velocities": velocities, "events": events,
+            "planning_fraction": float(meta.get("planning_fraction", 0.5)),
             "object_pose": meta.get("object_pose_in_robot_base"), "duration_s": times[-1],
             "warnings": [c.get("where") or c.get("name") for c in meta.get("checks", [])
                          if isinstance(c, dict) and not c.get("passed", True)]}
 
 
-def waypoint_indices(times_s: list[float], spacing_s: float = WAYPOINT_SPACING_S) -> list[int]:
-    """Points at least `spacing_s` apart after the first, always ending with the last."""
-    chosen, last = [], times_s[0]
-    for i, t in enumerate(times_s[1:-1], start=1):
-        if t - last >= spacing_s - 1e-9:
-            chosen.append(i)
-            last = t
-    return chosen + [len(times_s) - 1]
+def stretch_of(plan: dict, factor: float) -> float:
+    """How much slower than planned (and verified) the robot runs at dynamics factor `factor`."""
+    return max(1.0, plan["planning_fraction"] / factor)
 
 
 def describe(plan: dict, factor: float, host: str | None, force_n: float) -> list[str]:
-    stretch = 1.0 / factor
-    lines = [f"robot {host or '(no --host given)'}, relative dynamics factor {factor:g}: the trajectory's "
-             f"{plan['duration_s']:.2f} s take about {plan['duration_s'] * stretch:.1f} s"]
+    stretch = stretch_of(plan, factor)
+    timing = ("the timing verified in simulation" if stretch == 1.0 else
+              f"{stretch:.2g}x slower than verified in simulation (not what was simulated)")
+    lines = [f"robot {host or '(no --host given)'}, relative dynamics factor {factor:g}: "
+             f"{plan['duration_s'] * stretch:.2f} s, {timing}"]
     if plan["object_pose"]:
-        lines.append(f"object base in the robot base frame (m): {_row(plan['object_pose']['xyz_m'], 4)}, "
-                     f"quaternion xyzw {_row(plan['object_pose']['xyzw'], 4)}")
-    lines.append(f"1. move to the start pose {_row(plan['positions'][0], 4)} rad (JointMotion), wait for Enter")
-    indices = waypoint_indices(plan["times_s"])
-    lines.append(f"2. follow {len(indices)} waypoints (JointWaypointMotion), gripper commands on the way:")
+        lines.append(f"object base in the robot base frame (m): {_row(plan['object_pose']['xyz_m'])}, "
+                     f"quaternion xyzw {_row(plan['object_pose']['xyzw'])}")
+    lines.append(f"1. move to the start pose {_row(plan['positions'][0])} rad (JointMotion), wait for Enter")
+    lines.append(f"2. follow {len(plan['positions']) - 1} waypoints (JointWaypointMotion), gripper commands "
+                 "on the way:")
     for event in plan["events"]:
         what = f"grasp (close with {force_n:g} N)" if event["command"] == "grasp" else f"open to {OPEN_WIDTH_M} m"
         lines.append(f"   at {event['time_s'] * stretch:6.2f} s: {what}")
-    lines.append(f"3. end at rest at {_row(plan['positions'][-1], 4)} rad")
+    lines.append(f"3. end at rest at {_row(plan['positions'][-1])} rad")
     lines += [f"warning: {w}" for w in plan["warnings"]]
     return lines
 
 
-def _row(values, digits: int) -> str:
-    return "[" + ", ".join(f"{v:.{digits}f}" for v in values) + "]"
+def _row(values) -> str:
+    return "[" + ", ".join(f"{v:.4f}" for v in values) + "]"
 
 
 def run(plan: dict, host: str, factor: float, force_n: float, confirm: bool) -> None:
@@ -111,7 +104,6 @@ def run(plan: dict, host: str, factor: float, force_n: float, confirm: bool) -> 
         import franky
     except ImportError:
         raise PlanError("running on the robot needs franky: pip install franky-control") from None
-
     robot = franky.Robot(host)
     robot.recover_from_errors()
     robot.relative_dynamics_factor = factor
@@ -119,14 +111,13 @@ def run(plan: dict, host: str, factor: float, force_n: float, confirm: bool) -> 
     robot.move(franky.JointMotion(franky.JointState(plan["positions"][0])))
     if confirm:
         input("at the start pose; place the object, then press Enter to run the trajectory (Ctrl-C aborts) ")
-    stretch = 1.0 / factor
-    waypoints, previous = [], 0.0
-    for i in waypoint_indices(plan["times_s"]):
-        velocity = [v * factor for v in plan["velocities"][i]]  # slowed in time by 1 / factor
-        duration_ms = int(round((plan["times_s"][i] - previous) * stretch * 1000.0))
+    stretch = stretch_of(plan, factor)
+    waypoints = []
+    for i in range(1, len(plan["positions"])):
+        velocity = [v / stretch for v in plan["velocities"][i]]
+        duration_ms = int(round((plan["times_s"][i] - plan["times_s"][i - 1]) * stretch * 1000.0))
         waypoints.append(franky.JointWaypoint(franky.JointState(plan["positions"][i], velocity),
                                               minimum_time=franky.Duration(duration_ms)))
-        previous = plan["times_s"][i]
     robot.move(franky.JointWaypointMotion(waypoints), asynchronous=True)
     start, pending = time.monotonic(), []
     for event in plan["events"]:
@@ -143,28 +134,29 @@ def run(plan: dict, host: str, factor: float, force_n: float, confirm: bool) -> 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--host", help="the robot's FCI address (needed unless --dry-run)")
-    parser.add_argument("--dynamics-factor", type=float, default=0.2,
-                        help="relative dynamics factor in (0, 1]: velocity, acceleration and jerk scale [0.2]")
+    parser.add_argument("--dynamics-factor", type=float, default=None,
+                        help="relative dynamics factor in (0, 1] [the trajectory's planning fraction, 0.5]")
     parser.add_argument("--grasp-force-n", type=float, default=40.0,
                         help="grasp force, N (the Franka Hand holds 70 N continuously) [40]")
     parser.add_argument("--dry-run", action="store_true", help="print what would happen; move nothing")
     parser.add_argument("--yes", action="store_true", help="do not wait for Enter at the start pose")
-    parser.add_argument("--folder", type=Path, default=HERE, help="where the trajectory files are [this file's]")
+    parser.add_argument("--folder", type=Path, default=HERE, help="where trajectory_panda.json is [this file's]")
     args = parser.parse_args(argv)
     try:
-        if not 0.0 < args.dynamics_factor <= 1.0:
-            raise PlanError(f"--dynamics-factor must be in (0, 1], got {args.dynamics_factor:g}")
+        plan = load_plan(args.folder)
+        factor = plan["planning_fraction"] if args.dynamics_factor is None else args.dynamics_factor
+        if not 0.0 < factor <= 1.0:
+            raise PlanError(f"--dynamics-factor must be in (0, 1], got {factor:g}")
         if not 0.0 < args.grasp_force_n <= 70.0:
             raise PlanError(f"--grasp-force-n must be in (0, 70] N, got {args.grasp_force_n:g}")
-        plan = load_plan(args.folder)
         if args.dry_run:
             print("dry run: nothing moves")
-            print("\n".join(describe(plan, args.dynamics_factor, args.host, args.grasp_force_n)))
+            print("\n".join(describe(plan, factor, args.host, args.grasp_force_n)))
             return 0
         if not args.host:
             raise PlanError("--host is needed to run on the robot (or --dry-run)")
-        print("\n".join(describe(plan, args.dynamics_factor, args.host, args.grasp_force_n)))
-        run(plan, args.host, args.dynamics_factor, args.grasp_force_n, confirm=not args.yes)
+        print("\n".join(describe(plan, factor, args.host, args.grasp_force_n)))
+        run(plan, args.host, factor, args.grasp_force_n, confirm=not args.yes)
     except PlanError as exc:
         print(f"Error: {exc}", file=sys.stderr)
         return 1

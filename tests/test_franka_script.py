@@ -92,6 +92,20 @@ def test_bad_input_gets_a_one_line_error(export, tmp_path, args, remove, says):
     assert "Traceback" not in done.stderr
 
 
+def test_a_trajectory_past_libfranka_s_range_is_not_run_but_its_dry_run_warns(export, tmp_path):
+    folder = tmp_path / "copy"
+    shutil.copytree(export, folder)
+    path = folder / TRAJECTORY_JSON_FILE
+    meta = json.loads(path.read_text())
+    meta["checks"] = [{"name": "joint6_position_libfranka", "passed": False, "severity": "warning",
+                       "where": "joint 6 passes libfranka's range (the robot would stop)"}]
+    path.write_text(json.dumps(meta))
+    dry = script(folder, "--dry-run")
+    assert dry.returncode == 0 and "warning: joint 6 passes libfranka's range" in dry.stdout
+    done = script(folder, "--host", "192.0.2.1")  # refused before franky is imported or the host contacted
+    assert done.returncode == 1 and "--accept-warnings" in done.stderr and done.stderr.count("\n") == 1
+
+
 def test_an_end_in_motion_is_refused(export, tmp_path):
     folder = tmp_path / "copy"
     shutil.copytree(export, folder)

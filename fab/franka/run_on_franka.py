@@ -140,6 +140,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="grasp force, N (the Franka Hand holds 70 N continuously) [40]")
     parser.add_argument("--dry-run", action="store_true", help="print what would happen; move nothing")
     parser.add_argument("--yes", action="store_true", help="do not wait for Enter at the start pose")
+    parser.add_argument("--accept-warnings", action="store_true",
+                        help="run even when the trajectory breaks a warning check (a joint past libfranka's range)")
     parser.add_argument("--folder", type=Path, default=HERE, help="where trajectory_panda.json is [this file's]")
     args = parser.parse_args(argv)
     try:
@@ -155,6 +157,10 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if not args.host:
             raise PlanError("--host is needed to run on the robot (or --dry-run)")
+        if plan["warnings"] and not args.accept_warnings:
+            # libfranka would stop the arm mid-task there (a reflex): better not to start
+            raise PlanError(f"the trajectory breaks a check ({plan['warnings'][0]}): not run; "
+                            "--accept-warnings runs it anyway")
         print("\n".join(describe(plan, factor, args.host, args.grasp_force_n)))
         run(plan, args.host, factor, args.grasp_force_n, confirm=not args.yes)
     except PlanError as exc:

@@ -16,7 +16,7 @@ The verdict: parity (`fab.verify`) and, for the Panda, the open-loop success of 
 from __future__ import annotations
 
 import shutil
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -28,11 +28,10 @@ from learn.machine_seal import is_sealed
 
 from . import pictures, strength
 from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir, sha256_of
-from .robot_handoff import build_robot_files, write_robot_files
+from .robot_handoff import first_writable, write_robot_files
 from .robot_trajectory import (
     NO_TRAJECTORY_REASON,
     OpenLoopVerdict,
-    chosen_replay,
     open_loop_verdict,
     replay_solved_seeds,
 )
@@ -104,9 +103,10 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     parity = measure_parity(folder, report, run, options)
     replays = replay_solved_seeds(folder, run, parity) if report["hand"] == "panda" and parity.exported > 0 else []
     verdict = open_loop_verdict(report["hand"], parity, replays, options.trajectory_fraction)
-    chosen = chosen_replay(replays)
     step_s = run.config.env.episode_s / run.config.env.control_steps
-    files = build_robot_files(replays, chosen, verdict, run, step_s) if chosen is not None else None
+    files, unwritable = first_writable(replays, verdict, run, step_s)
+    if unwritable is not None:  # the robot would get nothing it can run: that fails the verdict
+        verdict = replace(verdict, no_file=unwritable)
     section = files.trajectory if files is not None else _no_trajectory(report, replays, verdict)
     if not write:
         return VerifyResult(folder, parity, files.trajectory if files is not None else None,
@@ -141,6 +141,8 @@ def _no_trajectory(report: dict, replays, verdict: OpenLoopVerdict) -> dict:
     """The report's trajectory section when there is none to export, and why."""
     if report["hand"] != "panda":
         reason = NO_TRAJECTORY_REASON
+    elif verdict.no_file is not None:
+        reason = verdict.no_file
     elif replays:
         reason = f"no timing within the limits: {replays[0].error}"
     else:

@@ -26,7 +26,7 @@ from learn.package_version import package_version
 
 from . import ros2_trajectory, trajectory
 from .errors import FabError
-from .robot_trajectory import OpenLoopVerdict, SeedReplay
+from .robot_trajectory import OpenLoopVerdict, SeedReplay, export_candidates
 
 TRAJECTORY_CSV_FILE = "trajectory_panda.csv"
 TRAJECTORY_JSON_FILE = "trajectory_panda.json"
@@ -57,7 +57,8 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
     ros2_checks = ros2_trajectory.check_message(message, limits)
     broken = [c for c in ros2_checks if not c.passed and c.severity == "error"]
     if broken:
-        raise RobotFilesError(f"the ROS 2 trajectory breaks {', '.join(c.name for c in broken)}: not written")
+        raise RobotFilesError(f"the ROS 2 trajectory of seed {chosen.seed} breaks "
+                              f"{', '.join(c.name for c in broken)}")
     events = ros2_trajectory.gripper_events(plan)
     placement = object_placement(chosen.object_pose)
     section = {
@@ -103,6 +104,19 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
         ros2_trajectory.ROS2_TRAJECTORY_FILE: ros2_trajectory.to_yaml(message),
         FRANKY_SCRIPT_FILE: FRANKY_SCRIPT_SOURCE.read_text(),
     })
+
+
+def first_writable(replays: list[SeedReplay], verdict: OpenLoopVerdict, run, step_s: float,
+                   ) -> tuple[RobotFiles | None, str | None]:
+    """The robot files of the first export candidate whose files pass their checks (its ROS 2 file
+    within every limit), or None and why the last one failed (None, None: no trajectory was planned)."""
+    reason = None
+    for candidate in export_candidates(replays):
+        try:
+            return build_robot_files(replays, candidate, verdict, run, step_s), None
+        except RobotFilesError as exc:
+            reason = str(exc)
+    return None, reason
 
 
 def franky_waypoints(plan: trajectory.JointTrajectory) -> dict:

@@ -5,10 +5,11 @@ targets are timed by `fab.trajectory.plan` (jerk-limited, within the Franka limi
 loop on the exported part at their own timing, a joint target every physics step, as the robot's
 1 kHz controller follows a file. Open-loop success is the fraction of all verification seeds whose
 trajectory succeeds so; the verdict compares it with the exported part's closed-loop success
-(`TRAJECTORY_FRACTION`). The exported trajectory is the first seed's that succeeds (else the first
-seed's planned). The Barrett hand is driven floating, without joints: it has no trajectory and no
-open-loop verdict. Frame: the Panda's base frame is the world's (the environment loads the arm at the
-origin, unrotated); metres, radians, seconds.
+(`TRAJECTORY_FRACTION`). The exported trajectory is tried in `export_candidates` order (successes
+first); `fab.robot_handoff.first_writable` takes the first whose files pass their checks. The
+Barrett hand is driven floating, without joints: it has no trajectory and no open-loop verdict.
+Frame: the Panda's base frame is the world's (the environment loads the arm at the origin,
+unrotated); metres, radians, seconds.
 """
 
 from __future__ import annotations
@@ -52,16 +53,21 @@ class OpenLoopVerdict:
     closed_success: float
     fraction: float
     reason_unmeasured: str | None = None
+    no_file: str | None = None  # why no trajectory could be written for the robot (then it fails)
 
     @property
     def passed(self) -> bool | None:
         """None: not part of the verdict (no trajectory, or the exported part solves nothing)."""
+        if self.no_file is not None:
+            return False
         if self.success is None:
             return None
         return self.success >= self.fraction * self.closed_success - 1e-12
 
     @property
     def reason(self) -> str:
+        if self.no_file is not None:
+            return f"no trajectory file for the robot: {self.no_file}"
         if self.success is None:
             return f"open-loop trajectory not judged: {self.reason_unmeasured}"
         side = ">=" if self.passed else "<"
@@ -96,10 +102,10 @@ def plan_and_replay(folder: Path, run, seed: int, outcome) -> SeedReplay:
     return SeedReplay(seed, plan, tuple(checks), success, pose, int(outcome.steps))
 
 
-def chosen_replay(replays: list[SeedReplay]) -> SeedReplay | None:
-    """The replay whose trajectory is exported: the first that succeeds, else the first planned."""
+def export_candidates(replays: list[SeedReplay]) -> list[SeedReplay]:
+    """The planned replays in the order their trajectory is tried for export: successes first."""
     planned = [r for r in replays if r.plan is not None]
-    return next((r for r in planned if r.success), planned[0] if planned else None)
+    return [r for r in planned if r.success] + [r for r in planned if not r.success]
 
 
 def open_loop_verdict(hand: str, parity: Parity, replays: list[SeedReplay], fraction: float) -> OpenLoopVerdict:
@@ -153,4 +159,5 @@ def _matrix(position, orientation_xyzw) -> np.ndarray:
 
 
 __all__ = ["TRAJECTORY_FRACTION", "SeedReplay", "OpenLoopVerdict", "replay_solved_seeds", "open_loop_verdict",
+           "export_candidates",
            "replay_in_sim"]

@@ -4,15 +4,21 @@ Barrett hand) or one whose trajectory no longer plans the same gets a one-line e
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import shutil
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
 
 from fab import ros2_trajectory as ros2
 from fab import trajectory
+from fab.robot_handoff import first_writable
+from fab.robot_trajectory import OpenLoopVerdict, SeedReplay
 
 REPO = Path(__file__).resolve().parent.parent
 ROBOT_FILES = ("trajectory_panda_ros2.yaml", "run_on_franka.py")
@@ -80,3 +86,21 @@ def test_a_report_naming_no_seed_for_its_trajectory_is_refused(tmp_path):
     done = fab("robot-files", folder, cwd=tmp_path)
     assert done.returncode == 1 and "names no seed" in done.stderr and "Traceback" not in done.stderr
     assert _snapshot(folder) == before
+
+
+def test_a_trajectory_whose_ros2_file_breaks_a_limit_is_passed_over_and_without_another_the_verdict_fails():
+    waypoints = np.tile([0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8], (9, 1))
+    waypoints[:, 1] += np.linspace(0.0, 0.6, 9)
+    plan, _ = trajectory.plan(waypoints, np.full(9, 0.08), np.arange(8) >= 4, 0.125)
+    too_fast = plan.qd_rad_s.copy()
+    too_fast[len(too_fast) // 20 * 10, 1] = 5.0  # one of the 10 ms points at 2.3x joint 2's velocity limit
+    bad = dataclasses.replace(plan, qd_rad_s=too_fast)
+    run = SimpleNamespace(config=SimpleNamespace(env=SimpleNamespace(task="drawer", init_noise_m=0.02)))
+    replays = [SeedReplay(1, bad, (), True, np.eye(4), 8), SeedReplay(2, plan, (), True, np.eye(4), 8)]
+    verdict = OpenLoopVerdict(1.0, 1.0, 0.8)
+    files, why = first_writable(replays, verdict, run, 0.125)
+    assert why is None and files.trajectory["source"]["seed"] == 2
+    files, why = first_writable(replays[:1], verdict, run, 0.125)
+    assert files is None and "seed 1 breaks" in why and "joint2_velocity" in why
+    failed = dataclasses.replace(verdict, no_file=why)
+    assert failed.passed is False and failed.reason.startswith("no trajectory file for the robot: ")

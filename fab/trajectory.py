@@ -80,6 +80,8 @@ class JointTrajectory:
     gripper_closed: np.ndarray
     time_scale: float
     segment_s: np.ndarray  # (T,) duration of each segment
+    waypoints_rad: np.ndarray | None = None  # (T + 1, 7) the states each segment joins (at rest in
+    waypoint_velocities_rad_s: np.ndarray | None = None  # acceleration); None for a resampled trajectory
 
     @property
     def duration_s(self) -> float:
@@ -144,7 +146,7 @@ def _plan_at(waypoints, widths, closed, step_s, scale, options: TrajectoryOption
     fraction_in = np.clip((t - starts[index]) / durations[index], 0.0, 1.0)
     width = widths[index] + fraction_in * (widths[index + 1] - widths[index])
     return JointTrajectory(t, q, qd, qdd, np.diff(qdd, axis=0) * options.rate_hz, width, closed[index], scale,
-                           durations)
+                           durations, waypoints, velocities)
 
 
 def waypoint_velocities(waypoints: np.ndarray, step_s: float, v_max: np.ndarray, limits: JointLimits,
@@ -162,13 +164,15 @@ def waypoint_velocities(waypoints: np.ndarray, step_s: float, v_max: np.ndarray,
     return velocities
 
 
-def check_limits(trajectory: JointTrajectory, limits: JointLimits) -> list[Check]:
-    """One check per limit and joint: position range, |velocity|, |acceleration|, |jerk| (sampled)."""
+def check_limits(trajectory: JointTrajectory, limits: JointLimits, position_tolerance_rad: float = 0.0) -> list[Check]:
+    """One check per limit and joint: position range (to within `position_tolerance_rad` of the URDF's),
+    |velocity|, |acceleration|, |jerk| (sampled)."""
     checks = []
     q = trajectory.q_rad
     for j in range(7):
         low, high = float(q[:, j].min()), float(q[:, j].max())
-        ok = limits.q_min_rad[j] <= low and high <= limits.q_max_rad[j]
+        ok = (limits.q_min_rad[j] - position_tolerance_rad <= low
+              and high <= limits.q_max_rad[j] + position_tolerance_rad)
         checks.append(Check(f"joint{j + 1}_position", [round(low, 4), round(high, 4)],
                             [limits.q_min_rad[j], limits.q_max_rad[j]], "rad", "within", ok,
                             where="" if ok else f"joint {j + 1} leaves its URDF range"))

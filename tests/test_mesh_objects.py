@@ -22,7 +22,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import link_surface_points
 from learn.folder_files import check_urdf_meshes, is_inside
 from learn.geometry import build_mesh, collision_parts
-from learn.objects import TASKS, ObjectError, ObjectSpec, Site, TaskState, load_object, pose_matrix
+from learn.objects import TASKS, ObjectError, ObjectSpec, load_object, pose_matrix
 from learn.sim import Sim
 
 REPO = Path(__file__).resolve().parent.parent
@@ -221,8 +221,9 @@ def test_a_mesh_urdf_goes_through_init_check_train_eval_and_export_from_the_comm
     from learn.cli import main as learn_main
 
     folder = tmp_path / "cabinet"
-    made = CliRunner().invoke(learn_main, ["object", "init", str(CABINET / "mesh_cabinet.urdf"), "--out", str(folder),
-                                           "--link", "door", "--face", "-x", "--joint", "door_hinge", "--target", "1.0"])
+    init = ["object", "init", str(CABINET / "mesh_cabinet.urdf"), "--out", str(folder), "--link", "door",
+            "--face", "-x", "--joint", "door_hinge", "--target", "1.0"]
+    made = CliRunner().invoke(learn_main, init)
     assert made.exit_code == 0, made.output
     assert len(list((folder / "meshes").iterdir())) == 6  # the URDF's meshes travel with the folder
     checked = CliRunner().invoke(learn_main, ["object", "check", str(folder)])

@@ -26,16 +26,22 @@ from scipy.spatial.transform import Rotation
 
 from learn.folder_files import path_inside
 
-OBJECTS_DIR = Path(__file__).resolve().parent.parent / "objects"
+# Naming and finding an object's folder needs no scipy, so it lives in learn.object_folders (the command
+# line's choices and messages import it); its names stay importable from here.
+from learn.object_folders import (  # noqa: F401 (re-exported)
+    OBJECT_FILE,
+    OBJECTS_DIR,
+    ObjectError,
+    is_builtin,
+    object_folder,
+    object_names,
+    task_name,
+)
+
 TASKS = ("bucket", "drawer", "box")  # the paper's three objects (its campaign and figures)
-OBJECT_FILE = "object.json"
 SITE_KINDS = ("face", "rod")
 STATE_KINDS = ("joint", "point_height")
 NAME = re.compile(r"[A-Za-z0-9_]+")
-
-
-class ObjectError(ValueError):
-    """An unknown object or a broken object description."""
 
 
 @dataclass(frozen=True)
@@ -128,41 +134,6 @@ _S = math.sqrt(0.5)
 DOWN_FINGERS_X = frame_quaternion((0, 1, 0), (1, 0, 0), (0, 0, -1))
 DOWN_FINGERS_Y = frame_quaternion((-1, 0, 0), (0, 1, 0), (0, 0, -1))
 PITCHED_45 = frame_quaternion((0, -1, 0), (-_S, 0, -_S), (_S, 0, -_S))
-
-
-def object_names() -> tuple[str, ...]:
-    """The built-in objects: the folders under `objects/` that hold an object.json."""
-    return tuple(sorted(p.parent.name for p in OBJECTS_DIR.glob(f"*/{OBJECT_FILE}")))
-
-
-def object_folder(task: str) -> Path:
-    """The folder of a built-in object's name or of an object folder's path."""
-    task = str(task)
-    if task in object_names():
-        return OBJECTS_DIR / task
-    folder = Path(task).expanduser()
-    if folder.is_dir() and (folder / OBJECT_FILE).is_file():
-        return folder
-    if folder.is_dir():
-        raise ObjectError(f"{folder} is not an object folder: it has no {OBJECT_FILE} (make one with "
-                          "`learn object init`)")
-    if "/" in task or folder.exists():
-        raise ObjectError(f"no object folder {task}: it does not exist")
-    raise ObjectError(f"unknown object/task {task!r}: choose one of {list(object_names())} or give an object "
-                      "folder's path")
-
-
-def task_name(folder: str | Path) -> str:
-    """How a run names the object of `folder`: a built-in object's name, else the folder's absolute path
-    (so that a run's config finds it from wherever a later command runs)."""
-    path = Path(folder).expanduser().resolve()
-    if path.parent == OBJECTS_DIR.resolve() and path.name in object_names():
-        return path.name
-    return str(path)
-
-
-def is_builtin(task: str) -> bool:
-    return str(task) in object_names()
 
 
 def task_label(task: str) -> str:

@@ -13,11 +13,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from learn import bullet_records as bullet
+from learn.names import HANDS
 from learn.sim import Sim
 from objects.build_barrett import FINGERS, PALM_HEIGHT_M
 from objects.build_objects import OBJECTS_DIR
 
-HANDS = ("panda", "barrett")
 FINGER_FRICTION = 1.0  # PyBullet multiplies the two bodies' coefficients; the adaptation sets the product
 
 

@@ -25,8 +25,9 @@ import numpy as np
 import yourdfpy
 
 from learn.atomic_files import write_json_atomic
+from learn.names import FACES
 from learn.object_layout import default_layout, lowest_point_m, site_poses_m
-from learn.object_site import FACES, face_site, link_collision_meshes, rod_site
+from learn.object_site import face_site, link_collision_meshes, rod_site
 from learn.objects import OBJECT_FILE, ObjectError
 
 TOLERANCE_FRACTION = 0.05

@@ -22,7 +22,6 @@ from learn.mountability import MIN_WALL_M, mount_problem
 from learn.objects import ObjectError, Site
 from learn.urdf_geometry import collision_pieces
 
-FACES = ("+x", "-x", "+y", "-y", "+z", "-z")
 FACE_MARGIN_M = 0.005
 """kept free along each edge of a face: the usable extent is the face's less twice this"""
 ON_FACE_M = 0.001

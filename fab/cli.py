@@ -2,6 +2,9 @@
 
 Exit codes: 0 success, 1 a check failed or the input is unusable (the message names the problem,
 as `Error: ...` on stderr, the form click and `learn` use), 2 a usage error (click).
+
+The options need no CAD, mesh or simulator library (each command imports what it runs), so `fab --help`
+and every command's `--help` start without trimesh, manifold3d, scipy, pybullet or torch.
 """
 
 from __future__ import annotations
@@ -15,16 +18,16 @@ from typing import NoReturn
 import click
 
 from learn.design_params import DesignError
-from learn.objects import ObjectError
+from learn.object_folders import ObjectError
 from learn.package_version import package_version
 
-from . import orient, printability
 from .errors import FabError, MeshFileError, PrintabilityError
-from .options import PRINTERS, FabOptions, get_printer
+from .printer_profiles import builtin_names
 
 
 def _printer_names() -> list[str]:
-    return sorted(PRINTERS)
+    """`fab.options.PRINTERS`' names (one printer per built-in profile), without its imports."""
+    return builtin_names()
 
 
 def _fail(message: str) -> NoReturn:
@@ -55,7 +58,10 @@ def _check_rows(checks) -> list[str]:
     return rows
 
 
-def _options(printer: str, clearance_mm: float, nozzle_mm: float) -> FabOptions:
+def _options(printer: str, clearance_mm: float, nozzle_mm: float):
+    """The checked `fab.options.FabOptions` of the command's options."""
+    from .options import FabOptions, get_printer
+
     options = FabOptions(printer=get_printer(printer), clearance_mm=clearance_mm, nozzle_mm=nozzle_mm)
     options.validate()
     return options
@@ -78,7 +84,7 @@ def main(verbose: bool) -> None:
 @click.option(
     "--out", "out_root", required=True, type=click.Path(path_type=Path), help="Where <run name>/ is written."
 )
-@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True,
+@click.option("--printer", type=click.Choice(_printer_names()), default="ender3", show_default=True,
               help="Its build volume bounds the part; `fab slice --help` lists the Ender models of each.")
 @click.option(
     "--clearance-mm",
@@ -288,13 +294,14 @@ def _print_parity(result) -> None:
 
 @main.command()
 @click.argument("stl", type=click.Path(path_type=Path))
-@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option("--printer", type=click.Choice(_printer_names()), default="ender3", show_default=True)
 @click.option("--nozzle-mm", type=float, default=0.4, show_default=True)
 @click.option("--json", "as_json", is_flag=True,
               help="Print the report as JSON (file, triangles, size_mm, orientation, checks, passed); errors stay "
                    "'Error: ...' on stderr.")
 def check(stl: Path, printer: str, nozzle_mm: float, as_json: bool) -> None:
     """Check any STL (mm) for printability in its best orientation; writes nothing."""
+    from . import orient, printability
     from .export import read_stl
     from .stl_file import looks_like_metres
 
@@ -402,7 +409,7 @@ def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> N
               help="Where <task>-<hand>/ and README.md are written, e.g. printouts/.")
 @click.option("--min-success", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.8, show_default=True,
               help="Least evaluation success of a run whose part is printed.")
-@click.option("--printer", type=click.Choice(sorted(PRINTERS)), default="ender3", show_default=True)
+@click.option("--printer", type=click.Choice(_printer_names()), default="ender3", show_default=True)
 @click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
 @click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
               help="Least parity ratio that passes.")

@@ -2,7 +2,8 @@
 `train` and `eval` come from `learn.train_cli`).
 
 Exit codes, as in `fab`: 0 success, 1 unusable input (a library error: unknown names, a bad design
-vector; the message names the problem), 2 a usage error (click). This module imports no torch.
+vector; the message names the problem), 2 a usage error (click). This module and the commands' options
+import no torch, pybullet, trimesh or scipy (each command imports what it runs), so `--help` is quick.
 """
 
 from __future__ import annotations
@@ -16,8 +17,8 @@ import numpy as np
 from learn.atomic_files import replace_into
 from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES
-from learn.hands import HANDS, HandError
-from learn.objects import ObjectError, task_label
+from learn.names import HANDS
+from learn.object_folders import ObjectError
 from learn.package_version import package_version
 from learn.task_options import object_option, task_option, task_or_object
 
@@ -64,6 +65,7 @@ def render(task, object_dir, hand, design_space, params_text, out):
     """Render the scene with an adaptation to a PNG (headless TinyRenderer)."""
     task = task_or_object(task, object_dir) or "box"
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.hands import HandError
     from learn.print_cost import PAPER
 
     try:
@@ -103,6 +105,7 @@ def demo(task, object_dir, hand, no_adaptation, run_dir, episodes, out):
     task = task_or_object(task, object_dir)
     from learn.demos import DemoError, run_demo
     from learn.envs import AdaptationEnv, EnvConfig
+    from learn.hands import HandError
     from learn.print_cost import PAPER
 
     space_name, action, task, hand = _demo_design(task, hand, no_adaptation, run_dir)
@@ -138,6 +141,7 @@ def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
     from learn.demos import DEMO_DESIGNS
     from learn.design_file import DesignFileError, load_design
     from learn.design_spaces import get_design_space
+    from learn.objects import task_label
 
     if run_dir is None:
         task, hand = task or "drawer", hand or "panda"

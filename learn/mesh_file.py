@@ -8,12 +8,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import trimesh
 
 from learn.json_files import read_json
-from learn.objects import pose_matrix
+
+if TYPE_CHECKING:
+    import trimesh
+
+# trimesh and learn.objects (scipy) are imported by the functions that load a mesh or use a frame:
+# `fab.errors` subclasses MeshFileError, and every `fab` command imports it, `fab --help` included.
 
 MAX_MESH_EXTENT_M = 0.5  # an adaptation larger than this is almost surely a millimetre file
 
@@ -33,6 +38,8 @@ class Frame:
     rpy_rad: tuple[float, float, float]
 
     def transform(self) -> np.ndarray:
+        from learn.objects import pose_matrix
+
         return pose_matrix(self.xyz_m, self.rpy_rad)
 
 
@@ -53,6 +60,8 @@ def load_frame(path: Path) -> Frame:
 
 def load_adaptation_mesh(path: Path) -> trimesh.Trimesh:
     """A closed triangle mesh in metres; refuses files that look like millimetres."""
+    import trimesh
+
     try:
         mesh = trimesh.load(str(path), force="mesh", process=True)
     except Exception as exc:  # trimesh raises many types for unreadable files

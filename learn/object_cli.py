@@ -9,8 +9,8 @@ from pathlib import Path
 
 import click
 
-from learn.object_site import FACES
-from learn.objects import ObjectError
+from learn.names import FACES
+from learn.object_folders import ObjectError
 
 
 @click.group("object")

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from learn.objects import object_names, task_name
+from learn.object_folders import object_names, task_name
 
 
 def task_option(help_text: str = "built-in object/task", default: str | None = None):

@@ -7,8 +7,9 @@
 
 The project's typed errors (an unusable run folder, design, mesh or configuration) become a
 one-line message and exit code 1, as in `fab`; bad options are click's usage errors, exit code 2.
-Any other exception is a bug and keeps its traceback. The training stack (torch) is imported by
-these commands only, so `learn render` and `learn demo` start without it.
+Any other exception is a bug and keeps its traceback. The training stack (torch) and the simulator
+(pybullet) are imported by the commands' bodies only, so `learn render` and `learn demo` start without
+torch and every `--help` without either.
 `python -m learn.train_cli train ...` runs the same commands without the `learn` group.
 """
 
@@ -26,17 +27,18 @@ import click
 
 from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES, get_design_space
-from learn.hands import HANDS, HandError
-from learn.objects import ObjectError
+from learn.names import HANDS
+from learn.object_folders import ObjectError
 from learn.task_options import object_option, task_option, task_or_object
-from learn.train_config import ConfigError
 
 
 def library_errors() -> tuple[type[Exception], ...]:
     """The typed errors a user's input can cause, shown as one line (exit code 1)."""
+    from learn.hands import HandError
     from learn.mesh_file import MeshFileError
     from learn.rollouts import RolloutError  # with torch: only the commands that train or evaluate
     from learn.runs import RunError
+    from learn.train_config import ConfigError
 
     return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 

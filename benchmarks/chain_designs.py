@@ -2,7 +2,7 @@
 
     python benchmarks/chain_designs.py [--designs 300] [--seed 0] [--tasks box drawer bucket]
 
-For each task, `--designs` uniform actions of the chain space (issue 12): the environment's design
+For each task, `--designs` uniform actions of the chain space: the environment's design
 step (decode, build, load, settle the object; a DesignError there is a refusal, which training turns
 into the invalid-design return), then the CAD stage and every printability check of `fab export`
 (`build_and_check`, default options). Prints how many were refused, passed, or failed (by check or

@@ -1,4 +1,4 @@
-"""Side views of chain designs (issue 12): the start, the space's centre, random samples, learned ones.
+"""Side views of chain designs: the start, the space's centre, random samples, learned ones.
 
     python benchmarks/chain_gallery.py [--runs RUN ...] [--random 8] [--seed 0]
                                        [--out docs/notes/figures/chain-designs.png]

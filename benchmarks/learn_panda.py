@@ -1,4 +1,4 @@
-"""Train and evaluate the Panda runs of issue 3: three adapted tasks and their no-adaptation baselines.
+"""Train and evaluate the Panda's seed-0 benchmark runs: three adapted tasks and their no-adaptation baselines.
 
     python benchmarks/learn_panda.py [--steps 160000] [--out runs/learn_panda] [--episodes 50]
 

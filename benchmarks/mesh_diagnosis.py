@@ -1,4 +1,4 @@
-"""Why a learned design does or does not work (issue 12): its design over training and where episodes fail.
+"""Why a learned design does or does not work: its design over training and where episodes fail.
 
     python benchmarks/mesh_diagnosis.py RUN [RUN ...] [--out DIR] [--episodes 20]
 

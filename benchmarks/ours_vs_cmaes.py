@@ -1,4 +1,4 @@
-"""Sample efficiency, ours against CMA-ES, per Panda environment (issue 8 section 6), from a results folder.
+"""Sample efficiency (the paper's claim), ours against CMA-ES, per Panda environment, from a results folder.
 
     python benchmarks/ours_vs_cmaes.py [results/campaign]
 

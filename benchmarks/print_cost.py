@@ -11,8 +11,9 @@ and prints one row per run: the design, PrusaSlicer's grams and print time, the 
 parity ratio, robust success and the strength margin (the smallest safety factor of fab's strength
 checks under the verification rollouts' load, required 3). A finished run kept without its policy
 (as results/ keeps them in git) is exported and sliced, but cannot be verified: no parity, no strength.
-Targets (issue 10): the priced designs print in <= 90 min and <= 20 g with evaluation success >= 0.95
-and parity unchanged. A run that is not finished is listed as skipped.
+Targets of the print-aware design (docs/notes/print-budget.md says where they stand): the priced designs
+print in <= 90 min and <= 20 g with evaluation success >= 0.95 and parity unchanged. A run that is not
+finished is listed as skipped.
 """
 
 from __future__ import annotations

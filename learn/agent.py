@@ -190,7 +190,7 @@ class Agent(nn.Module):
         self.design = None
         if self.learns_design:
             space = get_design_space(cfg.env.design_space)
-            if cfg.ppo.design_init_centre:  # run folders from before issue 12
+            if cfg.ppo.design_init_centre:  # mesh run folders from before the mesh space had its own start
                 self.design = DesignPolicy(dim, cfg.ppo.design_init_std)
             else:
                 self.design = DesignPolicy(dim, cfg.ppo.design_init_std * space.initial_spread(),

@@ -1,10 +1,11 @@
 """A demonstration-seeded start: PPO's control actor cloned from scripted demonstrations.
 
-Some (task, hand) pairs never find a first success by exploration: the Barrett hand on the bucket
-closes early, arrives with closed fingers and never moves the bail (issue 8). The scripts of
-`learn.demos` solve them, so the actor starts as their clone (behaviour cloning, a mean-squared
-regression of the actor's mean onto the script's actions) and the critic starts from the
-demonstrations' discounted returns; then PPO trains as usual, design included.
+Some (task, hand) pairs never find a first success by exploration: the Barrett hand on the bucket closes
+early, arrives with closed fingers and never moves the bail
+(docs/notes/barrett-bucket-demonstrations.md). The scripts of `learn.demos` solve them, so the actor
+starts as their clone (behaviour cloning, a mean-squared regression of the actor's mean onto the
+script's actions) and the critic starts from the demonstrations' discounted returns; then PPO trains as
+usual, design included.
 
 The demonstrations are executed with noise on the arm (`DemoStartConfig.noise`) while the script's
 clean action is recorded: the clone then knows how to come back from the states its own errors lead

@@ -131,13 +131,14 @@ class HandleSpace(DesignSpace):
 class MeshSpace(DesignSpace):
     """a[0:36] are the 12 x 3 vertex deltas (row-major), a[36] the scale.
 
-    A learned mesh starts as the undeformed icosphere INITIAL_WIDTH_M across, not at the centre of
-    the scale's range: that one is 64 mm across, too wide for the Panda's 80 mm opening to close on
-    reliably, and a policy that cannot grasp it never tells the design which way to go (issue 12).
-    Its spread starts smaller than the simple spaces': with one spread for all 37 entries the
-    sampled part's size varies by 29 % (a unit of the scale entry is 22.5 mm on a 23.5 mm start)
-    and every vertex by 10 % of the radius, episode to episode; the spread factors make it 14 % and
-    3 %, about the 15-20 % by which the primitive's and the handle's sizes vary at their start.
+    A learned mesh starts as the undeformed icosphere INITIAL_WIDTH_M across, not at the centre of the
+    scale's range: that one is 64 mm across, too wide for the Panda's 80 mm opening to close on
+    reliably, and a policy that cannot grasp it never tells the design which way to go
+    (docs/notes/mesh-designs.md). Its spread starts smaller than the simple spaces': with one spread for
+    all 37 entries the sampled part's size varies by 29 % (a unit of the scale entry is 22.5 mm on a
+    23.5 mm start) and every vertex by 10 % of the radius, episode to episode; the spread factors make
+    it 14 % and 3 %, about the 15-20 % by which the primitive's and the handle's sizes vary at their
+    start.
     """
 
     name = "mesh"

@@ -129,8 +129,9 @@ def load_config(run_dir: Path):
         env["refuse_unmountable"] = env.get("design_space") in ("none", "primitive", "handle")
     ppo = data.get("ppo")
     if isinstance(ppo, dict) and "design_init_centre" not in ppo:
-        # Before issue 12 every design started at the centre; only the mesh space starts elsewhere now,
-        # so the other spaces' folders load as today's configs (a sweep compares them).
+        # Written before the mesh space had a start of its own, when every design started at the centre:
+        # only the mesh space starts elsewhere now, so the other spaces' folders load as today's configs
+        # (a sweep compares them).
         ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
     if isinstance(env, dict) and "cost" not in env:
         env["cost"] = to_jsonable(PAPER)  # written before the design step priced a print: free

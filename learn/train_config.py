@@ -36,7 +36,7 @@ class PPOConfig:
     design_init_centre: bool = False
     """start the design Gaussian at the centre of [-1, 1]^d with `design_init_std` on every entry,
     instead of at the design space's `initial_action` and `initial_spread` (they differ for meshes
-    only); run folders written before issue 12 start so"""
+    only); mesh run folders written before the mesh space had a start of its own load with it on"""
     design_start_in_budget: bool = True
     """under a print-time budget, start the design Gaussian at the design nearest to its usual start
     that is estimated to fit well inside the budget (`learn.print_cost.start_within_budget`); run

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The experiment campaign (issue 8): the core grid, the print-aware runs (issue 10), the other
-# baselines, figure 4's low friction and figure 3's other design spaces, all into results/campaign,
+# The experiment campaign: the core grid, the print-aware runs, the other baselines, figure 4's low
+# friction and figure 3's other design spaces, all into results/campaign,
 # resumable (run it again after a stop; finished runs are skipped, a killed one resumes from its
 # checkpoint); last the Barrett bucket's lower-learning-rate runs, then the figures and docs/RESULTS.md.
 set -euo pipefail

@@ -1,4 +1,4 @@
-"""The chain design space (issue 12): a non-convex part, where its parameters put it, on both site kinds."""
+"""The chain design space: a non-convex part, where its parameters put it, on both site kinds."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """The architecture the folders show: fab imports learn, never the reverse; no import circles; the command
-lines' help without the training stack or the simulator."""
+lines' help without the training stack or the simulator; no tracker numbers in the tracked files."""
 
 from __future__ import annotations
 
@@ -7,6 +7,8 @@ import re
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -22,6 +24,40 @@ def test_run_folders_and_configs_load_without_the_training_code():
               "assert 'learn.ppo' not in sys.modules, 'learn.ppo was imported'")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+# The word "issue" and a number (with a space, "#", "_" or "-" between, or none): a tracker's number,
+# which a reader of the code, the specs or the results cannot follow. The changelog is history and keeps
+# its mentions.
+ISSUE_NUMBER = re.compile(r"(?<![a-z])issues?[\s_#-]*\d+", re.IGNORECASE)
+
+
+def test_no_issue_numbers_outside_the_changelog():
+    listed = subprocess.run(["git", "ls-files", "-z"], cwd=REPO, capture_output=True)
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout: no list of tracked files")
+    offenders = []
+    for name in filter(None, listed.stdout.decode().split("\0")):
+        if name == "CHANGELOG.md":
+            continue
+        if ISSUE_NUMBER.search(name):
+            offenders.append(name)
+        offenders += [f"{name}:{line}" for line in _issue_number_lines(REPO / name)]
+    assert offenders == [], "name the work instead of its issue number"
+
+
+def _issue_number_lines(path: Path) -> list[int]:
+    """The numbers of the lines of a text file that carry an issue number (none for a binary file)."""
+    try:
+        data = path.read_bytes()
+    except OSError:  # listed by git but deleted in the work tree
+        return []
+    if b"\0" in data[:8192]:
+        return []
+    text = data.decode("utf-8", errors="replace")
+    if not ISSUE_NUMBER.search(text):
+        return []
+    return [n for n, line in enumerate(text.splitlines(), 1) if ISSUE_NUMBER.search(line)]
 
 
 # Runs every command's --help in one process, then names the heavy libraries that were imported.

@@ -105,7 +105,7 @@ def test_mesh_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp
     assert runs.load_config(Path(__file__).parent / "data" / "runs" / "drawer_primitive").env.refuse_unmountable
 
 
-def test_runs_written_before_issue_12_start_their_design_at_the_centre(tiny_run, tmp_path):  # noqa: F811
+def test_runs_from_before_the_mesh_start_keep_their_old_start(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert not cfg.ppo.design_init_centre and runs.load_config(run_dir) == cfg
     data = json.loads((run_dir / "config.json").read_text())

@@ -24,7 +24,8 @@ TOOLBOX = BoxDims(width_m=0.36, depth_m=0.18, height_m=0.14, lid_m=0.012, lid_ma
 # starting above and in front of it, gripper down, fingers closing across the knob's long side.
 EXAMPLES = {
     "wide_drawer": (lambda: build_drawer(WIDE_DRAWER), ((0.75, 0.0, 0.0), (0.49, 0.0, 0.34), DOWN_FINGERS_Y)),
-    "toolbox": (lambda: build_box(TOOLBOX), ((0.64, 0.0, 0.0), (0.50, 0.0, 0.46), DOWN_FINGERS_X)),
+    # 0.1 m nearer than the box: the lid's far swing puts its site 0.2 m back at the target, out of reach at 0.64
+    "toolbox": (lambda: build_box(TOOLBOX), ((0.54, 0.0, 0.0), (0.40, 0.0, 0.46), DOWN_FINGERS_X)),
 }
 
 

@@ -301,3 +301,11 @@ def test_check_refuses_a_folder_edited_into_an_unusable_one(drawer_folder, tmp_p
     message = result.output.strip().splitlines()[-1]
     for phrase in phrases:
         assert phrase in message, message
+
+
+@pytest.mark.parametrize("name", ["drawer", "box", "wide_drawer", "toolbox"])
+def test_every_committed_joint_object_passes_its_own_check(name):
+    """The example objects are what a user copies: their layout must let the Panda reach the site at the
+    start and at the target (the toolbox's first layout left the opened lid's site out of reach)."""
+    found = check_object(REPO / "objects" / name)
+    assert not found.failures, [(r.check, r.value) for r in found.failures]

@@ -9,6 +9,7 @@ episodes for every checkpoint) and writes `eval_curve.json` and `eval_curve.png`
 
 from __future__ import annotations
 
+import contextlib
 import time
 from pathlib import Path
 
@@ -19,6 +20,7 @@ from learn.agent import Agent
 from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluation_jobs
 from learn.metrics import read_metrics
+from learn.progress import episode_bar
 from learn.rollouts import ConfigEnvFactory, EpisodePool
 
 CURVE_FORMAT = "robot-adaptations/eval-curve@1"
@@ -27,10 +29,11 @@ CURVE_PNG = "eval_curve.png"
 
 
 def evaluate_checkpoints(run_dir: Path, episodes: int = 20, num_envs: int | None = None, processes: bool = True,
-                         report=None) -> dict:
+                         report=None, progress: bool = False) -> dict:
     """Success rate and mean return of each checkpoint (deterministic design mean and control);
     `report(point)` is called after each. Raises runs.RunError for a run without checkpoints or a
-    CMA-ES run (its checkpoints hold a search state, not a policy)."""
+    CMA-ES run (its checkpoints hold a search state, not a policy). `progress`: a bar of finished
+    episodes over all checkpoints on stderr."""
     if episodes < 1:
         raise ValueError("episodes must be positive")
     run_dir = Path(run_dir)
@@ -45,16 +48,19 @@ def evaluate_checkpoints(run_dir: Path, episodes: int = 20, num_envs: int | None
     agent = Agent(cfg, probe.obs_dim)
     probe.close()
     points, t0 = [], time.time()
-    with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
+    bar = episode_bar(episodes * len(found), progress, desc=f"eval {len(found)} checkpoints")
+    with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool, contextlib.closing(bar):
         for steps, path in found:
             runs.load_weights(path, agent)
-            records = pool.run(agent.control, evaluation_jobs(cfg, agent.design_mean(), episodes))
+            records = pool.run(agent.control, evaluation_jobs(cfg, agent.design_mean(), episodes),
+                               on_episode=bar.tick)
             point = {"env_steps": steps, "success_rate": float(np.mean([r.success for r in records])),
                      "mean_return": float(np.mean([r.rewards.sum() for r in records])),
                      "refused": int(sum(r.design_error is not None for r in records))}
             points.append(point)
             if report is not None:
-                report(point)
+                with bar.paused():
+                    report(point)
     result = {"format": CURVE_FORMAT, "run": run_dir.name, "episodes": episodes, "deterministic": True,
               "points": points, "wall_s": round(time.time() - t0, 2)}
     write_json_atomic(run_dir / CURVE_FILE, result)

@@ -24,6 +24,7 @@ from learn.envs import AdaptationEnv, EnvConfig
 from learn.geometry import decompose_convex
 from learn.mesh_file import Frame, load_adaptation_mesh
 from learn.objects import load_object
+from learn.progress import episode_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
 from learn.seeds import STREAM_EVAL, derive_seed
 from learn.train_config import TrainConfig
@@ -78,11 +79,12 @@ def evaluation_jobs(cfg: TrainConfig, action: np.ndarray, episodes: int) -> list
 
 
 def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame: Frame | None = None,
-             num_envs: int | None = None, processes: bool = True) -> dict:
+             num_envs: int | None = None, processes: bool = True, progress: bool = False) -> dict:
     """Success rate and mean return of the deterministic policy, and each episode's success and return
     (episode i starts from seed derive_seed(run seed, STREAM_EVAL, i)).
 
-    Writes eval.json, or eval_mesh_<stem>.json for an external mesh.
+    Writes eval.json, or eval_mesh_<stem>.json for an external mesh. `progress`: a bar of finished
+    episodes on stderr.
     """
     if episodes < 1:
         raise ValueError("episodes must be positive")
@@ -100,7 +102,11 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
     action = learned_design_action(run_dir, cfg)
     t0 = time.time()
     with EpisodePool(factory, agent.spec, num_envs or cfg.num_envs, processes) as pool:
-        records = pool.run(agent.control, evaluation_jobs(cfg, action, episodes))
+        bar = episode_bar(episodes, progress, desc="eval")
+        try:
+            records = pool.run(agent.control, evaluation_jobs(cfg, action, episodes), on_episode=bar.tick)
+        finally:
+            bar.close()
     returns = np.array([r.rewards.sum() for r in records], dtype=float)
     successes = [bool(r.success) for r in records]
     result = {

@@ -9,6 +9,7 @@ refused design) make iterations shorter and move that point, and the bar's total
 
 from __future__ import annotations
 
+import contextlib
 import sys
 
 
@@ -61,3 +62,37 @@ def progress_bar(target: int, initial: int, enabled: bool, iteration_steps: int 
               f"stops at the first to end at or past {target} steps: at {total} steps (episodes that end "
               "early move it)", file=sys.stderr)
     return _Bar(total, initial, target)
+
+
+class _NoEpisodeBar:
+    def tick(self) -> None:
+        return None
+
+    def paused(self):
+        return contextlib.nullcontext()
+
+    def close(self) -> None:
+        return None
+
+
+class _EpisodeBar(_NoEpisodeBar):
+    def __init__(self, total: int, desc: str):
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, desc=desc, unit="episode", dynamic_ncols=True, file=sys.stderr)
+
+    def tick(self) -> None:
+        self.bar.update(1)
+
+    def paused(self):
+        """Clears the bar while a line is printed (to stdout or stderr) so the two do not mix."""
+        return self.bar.external_write_mode(file=sys.stdout)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def episode_bar(total: int, enabled: bool, desc: str = ""):
+    """A tqdm bar on stderr counting finished evaluation episodes (or nothing): stdout stays the
+    commands' results, which tests and scripts parse. `tick()` once per episode, then `close()`."""
+    return _EpisodeBar(total, desc) if enabled else _NoEpisodeBar()

@@ -17,6 +17,8 @@ import signal
 import threading
 import traceback
 from dataclasses import dataclass
+from collections.abc import Callable
+from multiprocessing.connection import wait
 from typing import NamedTuple, Protocol
 
 import numpy as np
@@ -138,9 +140,14 @@ def _worker_main(conn, factory: EnvFactory, spec: NetSpec) -> None:
         while True:
             command, payload = conn.recv()
             if command == "run":
-                weights, jobs = payload
+                weights, jobs, tick = payload
                 _load_weights(policy, weights)
-                conn.send(("ok", [run_episode(env, policy, job) for job in jobs]))
+                records = []
+                for job in jobs:
+                    records.append(run_episode(env, policy, job))
+                    if tick:  # the parent counts finished episodes (a progress bar)
+                        conn.send(("episode", None))
+                conn.send(("ok", records))
             elif command == "rebuild":
                 env.close()
                 env = factory.make()
@@ -197,23 +204,46 @@ class EpisodePool:
             self._envs = [factory.make() for _ in range(n)]
             self._policy = spec.build()
 
-    def run(self, policy: ControlPolicy, jobs: list[EpisodeJob]) -> list[EpisodeRecord]:
-        """Run `jobs` (job j on env j % n, in order) and return their records in job order."""
+    def run(self, policy: ControlPolicy, jobs: list[EpisodeJob],
+            on_episode: Callable[[], None] | None = None) -> list[EpisodeRecord]:
+        """Run `jobs` (job j on env j % n, in order) and return their records in job order;
+        `on_episode()` is called in this process as each episode ends (in whatever order they end)."""
         weights = _numpy_weights(policy)
         shares = [jobs[w::self.n] for w in range(self.n)]
         if self.processes:
             for conn, share in zip(self._conns, shares, strict=True):
-                conn.send(("run", (weights, share)))
-            results = [self._receive(conn) for conn in self._conns]
+                conn.send(("run", (weights, share, on_episode is not None)))
+            results = self._gather(on_episode)
         else:
             _load_weights(self._policy, weights)
-            results = [[run_episode(env, self._policy, job) for job in share]
-                       for env, share in zip(self._envs, shares, strict=True)]
+            results = []
+            for env, share in zip(self._envs, shares, strict=True):
+                result = []
+                for job in share:
+                    result.append(run_episode(env, self._policy, job))
+                    if on_episode is not None:
+                        on_episode()
+                results.append(result)
         records: list[EpisodeRecord | None] = [None] * len(jobs)
         for w, result in enumerate(results):
             for k, record in enumerate(result):
                 records[w + k * self.n] = record
         return records
+
+    def _gather(self, on_episode: Callable[[], None] | None) -> list:
+        """Each worker's records, reading whichever worker has a message so that episode ticks
+        arrive as the episodes end rather than one worker at a time."""
+        results: list = [None] * self.n
+        pending = {conn: w for w, conn in enumerate(self._conns)}
+        while pending:
+            for conn in wait(list(pending)):
+                status, payload = self._receive_message(conn)
+                if status == "episode":
+                    if on_episode is not None:
+                        on_episode()
+                    continue
+                results[pending.pop(conn)] = payload
+        return results
 
     def rebuild(self) -> None:
         """Give every worker a fresh environment (no simulator history)."""
@@ -253,6 +283,12 @@ class EpisodePool:
 
     @staticmethod
     def _receive(conn):
+        status, payload = EpisodePool._receive_message(conn)
+        return payload
+
+    @staticmethod
+    def _receive_message(conn):
+        """(status, payload) of the worker's next message; a dead or failed worker raises."""
         try:
             status, payload = conn.recv()
         except (EOFError, OSError):
@@ -260,4 +296,4 @@ class EpisodePool:
                                "`if __name__ == '__main__':` guard)") from None
         if status == "error":
             raise RolloutError(f"a rollout worker failed:\n{payload}")
-        return payload
+        return status, payload

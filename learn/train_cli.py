@@ -241,14 +241,14 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
             click.echo(f"{point['env_steps']:>8} steps: success {point['success_rate']:.2f}, "
                        f"mean return {point['mean_return']:.1f}")
         try:
-            evaluate_checkpoints(run_dir, episodes, num_envs=num_envs, report=report)
+            evaluate_checkpoints(run_dir, episodes, num_envs=num_envs, report=report, progress=True)
         except errors as exc:
             raise click.ClickException(str(exc)) from None
         click.echo(f"{run_dir / 'eval_curve.json'}, {run_dir / 'eval_curve.png'}")
         return
     try:
         frame = load_frame(frame_json) if frame_json is not None else None
-        result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs)
+        result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs, progress=True)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
     click.echo(json.dumps({k: result[k] for k in ("run", "episodes", "success_rate", "mean_return")}))

@@ -45,3 +45,14 @@ def test_a_run_without_checkpoints_is_a_clear_error(tiny_run, tmp_path):  # noqa
                            "--episodes", "2"], capture_output=True, text=True)
     assert done.returncode == 1 and "no checkpoints" in done.stderr and "Traceback" not in done.stderr
     assert not (run_dir / "eval_curve.json").exists()
+
+
+def test_the_progress_bar_counts_each_episode_and_changes_no_result(tiny_run, capsys):  # noqa: F811
+    # worker processes send a tick per episode: the bar reaches the episode count, results unchanged
+    run_dir, _ = tiny_run
+    quiet = evaluate(run_dir, episodes=3, num_envs=2)
+    capsys.readouterr()
+    shown = evaluate(run_dir, episodes=3, num_envs=2, progress=True)
+    captured = capsys.readouterr()
+    assert shown["episode_returns"] == quiet["episode_returns"]
+    assert "3/3" in captured.err and captured.out == ""

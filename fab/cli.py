@@ -142,7 +142,7 @@ def export(
 
         if not no_verify:
             checks = VerifyOptions(episodes=episodes, threshold=threshold, trajectory_fraction=trajectory_fraction)
-            verified["result"] = verify_export(folder, run_dir, checks, report=report)
+            verified["result"] = verify_export(folder, run_dir, checks, report=report, progress=True)
         if then_slice:
             verified["sliced"] = slice_folder(folder, report, profile)
 
@@ -237,7 +237,7 @@ def verify(folder: Path, run_dir: Path | None, episodes: int, threshold: float, 
                 click.echo(f"note: {folder / 'report.json'} holds a verification from {committed} episodes per "
                            f"condition; this one, from {episodes}, is shown and not written (--overwrite replaces "
                            "it, --out DIR writes a copy of the folder with it)")
-        result = verify_export(target, run_dir, options, write=not keep)
+        result = verify_export(target, run_dir, options, write=not keep, progress=True)
     except (FabError, DesignError, ObjectError) as exc:
         if copied:  # the copy without its verification would pass for one
             remove_copy(out_dir)

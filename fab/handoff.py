@@ -88,19 +88,21 @@ def resolve_run(report: dict, run_dir: Path | None, folder: Path | None = None) 
 
 
 def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOptions | None = None,
-                  report: dict | None = None, gif: bool = True, write: bool = True) -> VerifyResult:
+                  report: dict | None = None, gif: bool = True, write: bool = True,
+                  progress: bool = False) -> VerifyResult:
     """Measure parity, plan the trajectory, write the pictures and the report sections.
 
     `report` (the export's, not yet on disk) is updated in place and not written when given: `fab
     export` writes it after this returns. With `write=False` everything is measured and returned, and
-    nothing in `folder` changes (its committed verification is kept: `committed_episodes`)."""
+    nothing in `folder` changes (its committed verification is kept: `committed_episodes`). `progress`:
+    a bar of finished episodes on stderr."""
     folder = Path(folder)
     options = VerifyOptions() if options is None else options
     on_disk = report is None
     report = read_report(folder) if on_disk else report
     check_unchanged(folder, report)
     run = load_run(resolve_run(report, run_dir, folder), report)
-    parity = measure_parity(folder, report, run, options)
+    parity = measure_parity(folder, report, run, options, progress)
     replays = replay_solved_seeds(folder, run, parity) if report["hand"] == "panda" and parity.exported > 0 else []
     verdict = open_loop_verdict(report["hand"], parity, replays, options.trajectory_fraction)
     step_s = run.config.env.episode_s / run.config.env.control_steps

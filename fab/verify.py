@@ -23,9 +23,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
@@ -271,11 +272,33 @@ def run_condition(job: ConditionJob) -> ConditionResult:
     return ConditionResult(job.condition, tuple(outcomes))
 
 
-def run_jobs(jobs: list[ConditionJob], workers: int) -> list[ConditionResult]:
+def run_jobs(jobs: list[ConditionJob], workers: int, on_done=None) -> list[ConditionResult]:
+    """The jobs' results in job order; `on_done(result)` is called as each condition finishes (in
+    whatever order the workers finish them)."""
     if workers == 0:
-        return [run_condition(job) for job in jobs]
+        results = []
+        for job in jobs:
+            results.append(run_condition(job))
+            if on_done is not None:
+                on_done(results[-1])
+        return results
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
-        return list(pool.map(run_condition, jobs))
+        futures = [pool.submit(run_condition, job) for job in jobs]
+        for future in as_completed(futures):
+            if on_done is not None:
+                on_done(future.result())
+        return [future.result() for future in futures]
+
+
+def _condition_bar(total_episodes: int, enabled: bool):
+    """A tqdm bar on stderr of finished episodes, moved a whole condition at a time (a condition's
+    episodes run inside one worker process) and labelled with the condition just finished; stdout
+    and report.json are untouched."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total_episodes, desc="verify", unit="episode", dynamic_ncols=True, file=sys.stderr)
 
 
 # ---------------------------------------------------------------------------------------- inputs
@@ -450,8 +473,10 @@ class Parity:
         }
 
 
-def measure_parity(folder: Path, report: dict, run: VerifiedRun, options: VerifyOptions) -> Parity:
-    """Every condition's episodes; the files of the export folder are only read."""
+def measure_parity(folder: Path, report: dict, run: VerifiedRun, options: VerifyOptions,
+                   progress: bool = False) -> Parity:
+    """Every condition's episodes; the files of the export folder are only read. `progress`: a bar of
+    finished episodes on stderr."""
     options.validate()
     t0 = time.perf_counter()
     exported = exported_adaptation(folder)
@@ -464,8 +489,19 @@ def measure_parity(folder: Path, report: dict, run: VerifiedRun, options: Verify
     with tempfile.TemporaryDirectory(prefix="fab-verify-") as scratch:
         errors = error_conditions(report, run, exported, Path(scratch), options)
         closed = [Condition("ideal", "closed", None), Condition("exported", "closed", exported), *errors]
-        closed_results = run_jobs([job(c) for c in closed], options.workers)
-        replay = tuple(o.commands for o in closed_results[0].outcomes)
         open_conditions = [dataclasses.replace(c, loop="open") for c in closed[1:]]
-        open_results = run_jobs([job(c, replay) for c in open_conditions], options.workers)
+        bar = _condition_bar((len(closed) + len(open_conditions)) * options.episodes, progress)
+
+        def done(result: ConditionResult) -> None:
+            bar.set_postfix_str(f"{result.condition.name} ({result.condition.loop} loop) done", refresh=False)
+            bar.update(len(result.outcomes))
+
+        try:
+            closed_results = run_jobs([job(c) for c in closed], options.workers, done if bar else None)
+            replay = tuple(o.commands for o in closed_results[0].outcomes)  # open loop replays the ideal run
+            open_results = run_jobs([job(c, replay) for c in open_conditions], options.workers,
+                                    done if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
     return Parity(tuple(closed_results + open_results), seeds, options, time.perf_counter() - t0)

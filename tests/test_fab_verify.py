@@ -432,3 +432,15 @@ def test_verify_refuses_an_export_whose_print_stl_or_urdf_was_edited_after_expor
     done = fab("verify", folder, "--episodes", 1, cwd=tmp_path)
     assert done.returncode == 1 and "changed after export" in done.stderr and "Traceback" not in done.stderr
     assert (folder / "report.json").read_bytes() == before
+
+
+def test_the_verify_progress_bar_counts_every_condition_episode_and_changes_no_result(export, run_copy, verified,
+                                                                                     tmp_path, capfd):
+    # the bar is on stderr only, reaches conditions x episodes, and the measured parity is the same
+    capfd.readouterr()
+    folder = _copy(export, tmp_path)
+    shown = verify_export(folder, run_copy, QUICK, progress=True)
+    captured = capfd.readouterr()
+    total = len(shown.parity.results) * QUICK.episodes
+    assert f"{total}/{total}" in captured.err and "loop) done" in captured.err and captured.out == ""
+    assert [r.success_rate for r in shown.parity.results] == [r.success_rate for r in verified.parity.results]

@@ -159,6 +159,12 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                                                        **{COST_OPTIONS[k]: v for k, v in given.items()
                                                           if k in COST_OPTIONS}))
             run_dir = out
+            # a budget below what any committed run of this cell needed rarely solves anything: say so
+            from learn.steps_advice import steps_warning
+
+            advice = steps_warning(cfg.env.task, cfg.env.hand, cfg.env.design_space, cfg.total_steps)
+            if advice is not None:
+                click.echo(advice, err=True)
             if checkpoint_every is not None:
                 cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
             if starts_in_budget(cfg) and cfg.method == "ours":  # a budget no design meets: say so before any folder

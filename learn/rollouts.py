@@ -16,8 +16,8 @@ import multiprocessing as mp
 import signal
 import threading
 import traceback
-from dataclasses import dataclass
 from collections.abc import Callable
+from dataclasses import dataclass
 from multiprocessing.connection import wait
 from typing import NamedTuple, Protocol
 

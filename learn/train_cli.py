@@ -159,6 +159,12 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                                                        **{COST_OPTIONS[k]: v for k, v in given.items()
                                                           if k in COST_OPTIONS}))
             run_dir = out
+            # a budget below what any committed run of this cell needed rarely solves anything: say so
+            from learn.steps_advice import steps_warning
+
+            advice = steps_warning(cfg.env.task, cfg.env.hand, cfg.env.design_space, cfg.total_steps)
+            if advice is not None:
+                click.echo(advice, err=True)
             if checkpoint_every is not None:
                 cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
             if starts_in_budget(cfg) and cfg.method == "ours":  # a budget no design meets: say so before any folder
@@ -241,14 +247,14 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
             click.echo(f"{point['env_steps']:>8} steps: success {point['success_rate']:.2f}, "
                        f"mean return {point['mean_return']:.1f}")
         try:
-            evaluate_checkpoints(run_dir, episodes, num_envs=num_envs, report=report)
+            evaluate_checkpoints(run_dir, episodes, num_envs=num_envs, report=report, progress=True)
         except errors as exc:
             raise click.ClickException(str(exc)) from None
         click.echo(f"{run_dir / 'eval_curve.json'}, {run_dir / 'eval_curve.png'}")
         return
     try:
         frame = load_frame(frame_json) if frame_json is not None else None
-        result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs)
+        result = evaluate(run_dir, episodes, mesh=mesh, frame=frame, num_envs=num_envs, progress=True)
     except errors as exc:
         raise click.ClickException(str(exc)) from None
     click.echo(json.dumps({k: result[k] for k in ("run", "episodes", "success_rate", "mean_return")}))

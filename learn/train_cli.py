@@ -18,6 +18,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import math
 import shlex
 import signal
 import sys
@@ -180,10 +181,27 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
     design = {k.removeprefix("design/"): v for k, v in final.items()
               if k.startswith("design/") and k not in ("design/action", "design/std", "design/refused")}
     click.echo(f"{run_dir}: {final.get('env_steps', 0)} steps, success rate "
-               f"{float(final.get('charts/success_rate', 0.0)):.2f}, "
-               f"design {json.dumps(design) if design else 'none'}")
+               f"{float(final.get('charts/success_rate', 0.0)):.2f}, design {_design_text(design)}")
     if like is not None:
         click.echo(_curve_match_text(run_dir, like))
+
+
+def _design_text(design: dict) -> str:
+    """The learned design as a user reads it: lengths in mm to 0.1, angles labelled, names as they are
+    ("shape cylinder, width 19.3 mm, length 45.6 mm"); the run's design.json keeps the exact values."""
+    if not design:
+        return "none"
+    words = []
+    for key, value in design.items():
+        if isinstance(value, str) or not isinstance(value, int | float):
+            words.append(f"{key} {value}")
+        elif key.endswith("_m"):
+            words.append(f"{key.removesuffix('_m').replace('_', ' ')} {value * 1000:.1f} mm")
+        elif key.endswith("_rad"):
+            words.append(f"{key.removesuffix('_rad').replace('_', ' ')} {math.degrees(value):.1f} deg")
+        else:
+            words.append(f"{key.replace('_', ' ')} {value:.3g}")
+    return ", ".join(words)
 
 
 def _stopped_text(run_dir: Path, stopped) -> str:

@@ -413,6 +413,36 @@ def _print_sliced(sliced, folder: Path) -> None:
         click.echo(f"warning: {warning}", err=True)
 
 
+@main.command()
+@click.argument("folder", type=click.Path(path_type=Path))
+def template(folder: Path) -> None:
+    """(Re)write a face-mount export's 1:1 drilling template (template.pdf, template.png, A4) and its
+    report.json section `mount.template`. Print it at 100 %; a rod (split-sleeve) mount has none."""
+    from learn.atomic_files import write_json_atomic
+
+    from .export import REPORT_FILE, export_report_path
+    from .options import MountDims
+    from .template import write_template
+
+    try:
+        path = export_report_path(folder, FabError)
+        try:
+            report = json.loads(path.read_text())
+        except (OSError, ValueError) as exc:
+            raise FabError(f"cannot read {path}: {exc}") from None
+        section = write_template(folder, report, MountDims().screw_hole_mm)
+    except FabError as exc:
+        _fail(f"{exc}; nothing was written")
+    report["mount"]["template"] = section
+    if isinstance(report.get("files_sha256"), dict):
+        from .export import sha256_of
+
+        for name in (section["pdf"], section["png"]):
+            report["files_sha256"][name] = sha256_of(folder / name)
+    write_json_atomic(folder / REPORT_FILE, report)
+    click.echo(f"wrote {folder / section['pdf']} and {section['png']} (A4; print at 100 %): {section['up']}")
+
+
 @main.command(name="slice", epilog=_printer_epilog())
 @click.argument("folder", type=click.Path(path_type=Path))
 @click.option("--printer", type=click.Choice(_printer_names()), default=None,

@@ -8,6 +8,7 @@ half-written folder. Layout of the folder:
     <run>_<piece>.stl            binary STL, mm, print orientation, on z = 0 and centred (one per piece):
                                  every STL at the top of the folder is print-ready
     part.png                     the printed pieces in print orientation
+    template.pdf, template.png   a face mount's 1:1 drilling and placement template (A4, `fab.template`)
     report.json                  parameters, units, every check, orientations, hashes, versions
     sim/object_adapted.urdf      the object with the part on a fixed joint; sim/meshes/ holds its OBJs
     sim/adaptation_attach_frame_m.stl  the assembled part in the attachment frame, metres (simulation)
@@ -39,7 +40,7 @@ from learn.design_params import params_to_json
 from learn.machine_seal import seal
 from learn.objects import ObjectSpec
 
-from . import orient, pictures, printability, solids, urdf
+from . import orient, pictures, printability, solids, template, urdf
 from .cad import Part, build_part
 from .errors import CadError, ExportError, FabError, PrintabilityError
 from .options import FabOptions
@@ -186,7 +187,9 @@ def export_run(
         pictures.render_pieces(
             [(p.name, p.mesh_mm) for p in checked.pieces], tmp / PART_PICTURE_FILE, title=f"{name}: print orientation"
         )
+        mount = _mount_section(tmp, name, design, checked, options)
         report = _report(tmp, name, run_dir, design, checked, sim, options)
+        report["mount"] = mount
         timings["total_s"] = time.perf_counter() - t_start
         report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
         if finish is not None:
@@ -200,6 +203,21 @@ def export_run(
             out_root.rmdir()  # a failed export leaves no trace, not even the --out folder it made
         raise
     return ExportResult(out_dir=final, report=report, timings_s=timings)
+
+
+def _mount_section(folder: Path, name: str, design: Design, checked: CheckedPart, options: FabOptions) -> dict:
+    """report.json's `mount`: a face mount writes its drilling template (`fab.template`) into
+    `folder` and records it; a split sleeve records its assembly steps instead."""
+    mount = dict(checked.part.mount_info)
+    if checked.part.site_kind == "face":
+        page = {"mount": mount, "attach_frame": {"rpy_rad": list(design.spec.attach_rpy_rad)}, "run": name}
+        try:
+            mount["template"] = template.write_template(folder, page, options.mount.screw_hole_mm)
+        except template.TemplateError as exc:  # a flange larger than A4: the part is still printable
+            mount["template"] = {"skipped": str(exc)}
+    else:
+        mount["assembly_steps"] = template.rod_assembly_steps(mount)
+    return mount
 
 
 def recorded_run_dir(run_dir: Path, folder: Path) -> str:

@@ -93,3 +93,23 @@ def test_fab_template_rewrites_a_face_export_and_refuses_a_rod_mount(tmp_path):
     assert run.returncode == 1
     assert run.stderr.startswith("Error: ") and len(run.stderr.strip().splitlines()) == 1
     assert sorted(p.name for p in rod.iterdir()) == before  # nothing written
+
+
+@pytest.mark.parametrize("task", ["drawer", "bucket"])
+def test_export_writes_the_template_of_a_face_mount_and_the_steps_of_a_sleeve(tmp_path, task):
+    from fab_helpers import params
+
+    from fab.export import export_run
+    from learn.design_file import write_design
+
+    run = tmp_path / "runs" / f"{task}_handle"
+    write_design(run, task, "panda", params("handle", "start"))
+    out = export_run(run, tmp_path / "out").out_dir
+    mount = _report(out)["mount"]
+    if task == "drawer":
+        assert mount["template"]["page_mm"] == [210.0, 297.0]
+        assert mount["template"]["holes_mm"] == mount["screw_holes_mm"]
+        assert {"template.pdf", "template.png"} <= set(_report(out)["files_sha256"])
+    else:
+        assert "template" not in mount and len(mount["assembly_steps"]) == 4
+        assert not (out / "template.pdf").exists()

@@ -78,7 +78,10 @@ def describe_up(up_face: np.ndarray | None, rpy_rad) -> str:
     if up_face is None:
         normal_z = float((rotation_from_rpy(rpy_rad).T @ np.array([0.0, 0.0, 1.0]))[2])
         side = "upward" if normal_z > 0 else "downward"
-        return f"the face is level ({side}-facing): no edge is up; align the axes with the part's arrows"
+        x_link = rotation_from_rpy(rpy_rad)[:, 0]
+        i = int(np.argmax(np.abs(x_link)))
+        axis = f"{'+' if x_link[i] > 0 else '-'}{'xyz'[i]}"
+        return f"the face is level ({side}-facing), no edge is up: +x here points along the object's {axis} axis"
     angle = float(np.degrees(np.arctan2(up_face[1], up_face[0])))
     edges = {90.0: "the top edge of this page", -90.0: "the bottom edge of this page",
              0.0: "the right edge of this page", 180.0: "the left edge of this page",

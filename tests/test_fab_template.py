@@ -113,3 +113,9 @@ def test_export_writes_the_template_of_a_face_mount_and_the_steps_of_a_sleeve(tm
     else:
         assert "template" not in mount and len(mount["assembly_steps"]) == 4
         assert not (out / "template.pdf").exists()
+
+
+def test_a_level_face_names_the_object_axis_instead_of_an_up_edge():
+    report = json.loads((PRINTOUTS / "box-panda" / "report.json").read_text())
+    layout = layout_template(report["mount"], report["attach_frame"]["rpy_rad"])  # yaw 90 deg, z up
+    assert layout.up_face is None and "object's +y axis" in layout.up_words

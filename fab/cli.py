@@ -430,7 +430,8 @@ def template(folder: Path) -> None:
             report = json.loads(path.read_text())
         except (OSError, ValueError) as exc:
             raise FabError(f"cannot read {path}: {exc}") from None
-        section = write_template(folder, report, MountDims().screw_hole_mm)
+        dims = MountDims()  # the export's defaults: report.json does not record the mount's dimensions
+        section = write_template(folder, report, dims.screw_hole_mm, dims.flange_corner_radius_mm)
     except FabError as exc:
         _fail(f"{exc}; nothing was written")
     report["mount"]["template"] = section

@@ -212,7 +212,9 @@ def _mount_section(folder: Path, name: str, design: Design, checked: CheckedPart
     if checked.part.site_kind == "face":
         page = {"mount": mount, "attach_frame": {"rpy_rad": list(design.spec.attach_rpy_rad)}, "run": name}
         try:
-            mount["template"] = template.write_template(folder, page, options.mount.screw_hole_mm)
+            mount["template"] = template.write_template(
+                folder, page, options.mount.screw_hole_mm, options.mount.flange_corner_radius_mm
+            )
         except template.TemplateError as exc:  # a flange larger than A4: the part is still printable
             mount["template"] = {"skipped": str(exc)}
     else:

@@ -135,9 +135,9 @@ def rod_assembly_steps(mount: dict) -> list[str]:
     ]
 
 
-def _draw(layout: TemplateLayout, run: str, hole_diameter_mm: float, page_mm):
+def _draw(layout: TemplateLayout, run: str, hole_diameter_mm: float, corner_mm: float, page_mm):
     from matplotlib.figure import Figure
-    from matplotlib.patches import Circle, FancyArrow, Rectangle
+    from matplotlib.patches import Circle, FancyArrow, FancyBboxPatch, Rectangle
 
     w, h = page_mm
     fig = Figure(figsize=(w / MM_PER_INCH, h / MM_PER_INCH))
@@ -156,7 +156,9 @@ def _draw(layout: TemplateLayout, run: str, hole_diameter_mm: float, page_mm):
         ax.add_patch(Rectangle((fx0, fy0), fx1 - fx0, fy1 - fy0, fill=False, lw=lw, ls="--", color="0.4"))
         ax.text(fx0 + 1, fy1 - 1, "usable face (site extent)", fontsize=6, color="0.4", va="top")
     (x0, y0), (x1, y1) = layout.flange_lo_page_mm, layout.flange_hi_page_mm
-    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, lw=2 * lw, color="black"))
+    corner_mm = min(corner_mm, 0.49 * min(x1 - x0, y1 - y0))  # as `fab.solids.rounded_rect_prism` rounds the pad
+    ax.add_patch(FancyBboxPatch((x0, y0), x1 - x0, y1 - y0, boxstyle=f"round,pad=0,rounding_size={corner_mm}",
+                                fill=False, lw=2 * lw, color="black"))
     ax.text(x0, y0 - 2, f"flange outline {x1 - x0:.1f} x {y1 - y0:.1f} mm (glue area inside)", fontsize=6, va="top")
     r = 0.5 * hole_diameter_mm
     arm = r + CROSSHAIR_MM
@@ -192,11 +194,14 @@ def _draw(layout: TemplateLayout, run: str, hole_diameter_mm: float, page_mm):
     return fig
 
 
-def write_template(folder: Path, report: dict, hole_diameter_mm: float, page_mm=PAGE_MM) -> dict:
+def write_template(
+    folder: Path, report: dict, hole_diameter_mm: float, corner_mm: float = 0.0, page_mm=PAGE_MM
+) -> dict:
     """Write `folder/template.pdf` and `folder/template.png` (both or neither) for the export whose
-    report is `report`; returns report.json's `mount.template` section. Raises TemplateError."""
+    report is `report` (holes of `hole_diameter_mm`, the pad's corners rounded by `corner_mm`);
+    returns report.json's `mount.template` section. Raises TemplateError."""
     layout = layout_template(report["mount"], report["attach_frame"]["rpy_rad"], page_mm)
-    fig = _draw(layout, report["run"], hole_diameter_mm, page_mm)
+    fig = _draw(layout, report["run"], hole_diameter_mm, corner_mm, page_mm)
     folder = Path(folder)
     with replacing_all([folder / PDF_FILE, folder / PNG_FILE]) as (pdf, png):
         fig.savefig(pdf, format="pdf")

@@ -156,7 +156,8 @@ def test_the_verdict_fails_an_open_loop_replay_below_its_fraction(verified, run_
     folder = _copy(verified.folder, tmp_path)
     done = fab("verify", folder, "--run", run_copy, "--episodes", 3, cwd=tmp_path)
     assert done.returncode == 1, done.stdout + done.stderr
-    assert done.stderr.strip().count("\n") == 0 and "Traceback" not in done.stderr
+    said = [line for line in done.stderr.splitlines() if line.strip() and not line.startswith("verify:")]
+    assert len(said) == 1 and "Traceback" not in done.stderr, said  # one line beside the progress bar
     assert "open-loop replay fails" in done.stderr and "0.67 < 0.8 x closed-loop success 1.00" in done.stderr
     report = json.loads((folder / "report.json").read_text())
     assert report["parity"]["verdict"] == "pass" and report["verdict"]["result"] == "fail"

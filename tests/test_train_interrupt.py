@@ -5,6 +5,7 @@ iterations is announced and counted by the progress bar."""
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -40,13 +41,16 @@ def test_ctrl_c_checkpoints_names_the_resume_command_and_the_resumed_run_is_the_
     while rows(tmp_path / "stopped") < 1 and proc.poll() is None and time.time() < deadline:
         time.sleep(0.2)
     assert proc.poll() is None, proc.communicate()[1][-2000:]
-    proc.send_signal(signal.SIGINT)  # during the second iteration: it finishes, then the checkpoint
+    proc.send_signal(signal.SIGINT)  # usually during the second iteration: it finishes, then the checkpoint
     out, err = proc.communicate(timeout=300)
     assert proc.returncode == 130, err[-2000:]
-    assert "stopped at 1280 steps with a checkpoint" in err and "continue with: learn train --resume stopped" in err
+    # On a loaded machine the signal can land between the first iteration's metrics row and its stop
+    # check: the run then stops at 640 steps, as correctly. Either way the checkpoint is where it says.
+    at = re.search(r"stopped at (\d+) steps with a checkpoint", err)
+    assert at and int(at[1]) in (640, 1280) and "continue with: learn train --resume stopped" in err, err[-2000:]
     assert "Traceback" not in err
     stopped = tmp_path / "stopped"
-    assert (stopped / "ckpt_000001280.pt").is_file() and not (stopped / "policy.pt").exists()
+    assert (stopped / f"ckpt_{int(at[1]):09d}.pt").is_file() and not (stopped / "policy.pt").exists()
 
     resumed = learn("train", "--resume", "stopped", cwd=tmp_path)
     assert resumed.returncode == 0, resumed.stderr[-2000:]

@@ -303,7 +303,7 @@ def test_check_refuses_a_folder_edited_into_an_unusable_one(drawer_folder, tmp_p
         assert phrase in message, message
 
 
-@pytest.mark.parametrize("name", ["drawer", "box", "wide_drawer", "toolbox"])
+@pytest.mark.parametrize("name", ["drawer", "box", "wide_drawer", "toolbox", "lever"])
 def test_every_committed_joint_object_passes_its_own_check(name):
     """The example objects are what a user copies: their layout must let the Panda reach the site at the
     start and at the target (the toolbox's first layout left the opened lid's site out of reach)."""

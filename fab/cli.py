@@ -492,11 +492,14 @@ def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> N
 @click.option("--max-print-min", type=click.FloatRange(min=0.0, min_open=True), default=120.0, show_default=True,
               help="A part estimated to print longer ranks after every part within it (README marks it).")
 @click.option("--no-slice", is_flag=True, help="Skip PrusaSlicer (README then gives the simulated mass only).")
+@click.option("--env", "only", multiple=True, metavar="TASK-HAND",
+              help="Remake only this environment's part (repeatable, e.g. --env lever-panda); the others keep "
+                   "their folders.")
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (within --max-print-min, "
                    "evaluation success, estimated print time, steps to 80 %); export nothing.")
 def printouts(results, out, min_success, printer, episodes, threshold, trajectory_fraction, workers, min_strength,
-              allow_weak, tries, max_print_min, no_slice, list_only):
+              allow_weak, tries, max_print_min, no_slice, only, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
@@ -510,7 +513,7 @@ def printouts(results, out, min_success, printer, episodes, threshold, trajector
             _fail(str(exc))
         return
     try:
-        made = make_printouts(list(results), out, options, progress=click.echo)
+        made = make_printouts(list(results), out, options, progress=click.echo, only=tuple(only))
     except (FabError, DesignError, ObjectError, OSError) as exc:
         _fail(f"{exc}\nnothing was written")
     for p in made:

@@ -1,6 +1,11 @@
 """`fab printouts results/<sweep> --out printouts/`: the proven part of each environment, from a sweep.
 
-Per environment (task x hand) the candidates are the finished runs (`learn.results_data`) with a
+The environments are the six built-in ones (task x hand), then every other (object, hand) that a
+results folder has runs of or `out` already holds a part of (the example objects, a user's own).
+`--env NAME` remakes only the named environments: the others keep their folders, and README.md
+lists them from their own report.json and `printout.json`.
+
+Per environment the candidates are the finished runs (`learn.results_data`) with a
 design of their own: a design space other than `none`, a method other than Control UP (it learns no
 design: it is evaluated on a new uniform design per episode), the final policy on disk, and evaluation
 success >= `min_success`, under the paper's free design step or a print budget alike. A part estimated
@@ -22,6 +27,7 @@ environment keeps its part unless a better run with a policy is there.
     <out>/README.md                    the parts: eval success, parity, print time and grams
     <out>/<task>-<hand>/               `fab export` of the chosen run, verified (parity, trajectory, GIF)
                                        and sliced (report.json gains PrusaSlicer's time and grams)
+    <out>/<task>-<hand>/printout.json  the run chosen and the better-ranked runs turned down, and why
     <out>/<task>-<hand>/<run name>/    the run's config.json, design.json, metrics.csv, eval.json and
                                        policy.pt, so `fab verify <out>/<task>-<hand>` and
                                        `fab export --run <out>/<task>-<hand>/<run name>` need no training
@@ -62,8 +68,10 @@ MAX_PRINT_MIN = 120.0
 log = logging.getLogger(__name__)
 
 README_FILE = "README.md"
+PRINTOUT_FILE = "printout.json"
 RUN_FILES = ("config.json", "design.json", "metrics.csv", "eval.json", "policy.pt")
 NO_DESIGN_METHODS = ("control-up",)
+_ENV_NAMES = frozenset(f"{task}-{hand}" for task, hand in ENVS)
 
 
 class PrintoutError(FabError):
@@ -170,11 +178,18 @@ def load_runs(results: list[Path]) -> list[RunRecord]:
     return runs
 
 
+def environments(runs: list[RunRecord]) -> list[tuple[str, str]]:
+    """(task, hand) of every environment: the six built-in ones first, then the other objects' that
+    `runs` (with the carried ones) have, by name."""
+    others = {(r.cell.task, r.cell.hand) for r in runs} - set(ENVS)
+    return list(ENVS) + sorted(others)
+
+
 def carried_runs(out: Path) -> list[RunRecord]:
     """The runs that earlier printouts carry in `out/<task>-<hand>/<run name>/` (with their policy)."""
     found = []
-    for task, hand in ENVS:
-        for folder in sorted(p for p in (Path(out) / f"{task}-{hand}").glob("*") if (p / EVAL_FILE).is_file()):
+    for env_dir in sorted(p for p in Path(out).glob("*") if (p / REPORT_FILE).is_file() or p.name in _ENV_NAMES):
+        for folder in sorted(p for p in env_dir.glob("*") if (p / EVAL_FILE).is_file()):
             try:
                 found.append(read_run(folder))
             except ResultsError as exc:
@@ -198,7 +213,7 @@ def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | Non
     options = PrintoutOptions() if options is None else options
     runs = with_carried(load_runs(results), carried_runs(out))
     lines = []
-    for task, hand in ENVS:
+    for task, hand in environments(runs):
         ranked = with_design(runs, task, hand, options.max_print_min)
         tried = {r.name for r in candidates(runs, task, hand, options.min_success, options.max_print_min)}
         lines.append(f"{task}-{hand}: {len(tried)} candidate(s) of {len(ranked)} run(s) with a design")
@@ -214,8 +229,9 @@ def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | Non
 
 
 def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | None = None,
-                   progress=lambda line: None) -> list[Printout]:
-    """Choose, export, verify and slice every environment's part into `out` (see the module docstring)."""
+                   progress=lambda line: None, only: tuple[str, ...] = ()) -> list[Printout]:
+    """Choose, export, verify and slice every environment's part into `out` (see the module docstring);
+    with `only` (environment names), those environments' parts, the others kept as they are."""
     options = PrintoutOptions() if options is None else options
     runs = load_runs(results)
     out = Path(out)
@@ -223,6 +239,11 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
         raise PrintoutError(f"--out {out} is a file; give a folder")
     carried = carried_runs(out)
     runs = with_carried(runs, carried)
+    envs = environments(runs)
+    unknown = sorted(set(only) - {f"{task}-{hand}" for task, hand in envs})
+    if unknown:
+        known = ", ".join(f"{task}-{hand}" for task, hand in envs)
+        raise PrintoutError(f"--env {unknown[0]}: no runs of it here (environments: {known})")
     if options.slice:
         from .slice import find_slicer
 
@@ -232,10 +253,16 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     staging = Path(tempfile.mkdtemp(prefix=".printouts.tmp-", dir=out))
     try:
         carried_names = frozenset(r.name for r in carried)
-        printouts = [_choose(runs, task, hand, staging, options, progress, carried_names) for task, hand in ENVS]
+        printouts = [_choose(runs, task, hand, staging, options, progress, carried_names)
+                     if not only or f"{task}-{hand}" in only else _kept(out, task, hand, runs)
+                     for task, hand in envs]
         for p in printouts:
             final = out / p.env
+            if only and p.env not in only:
+                continue
             if p.run is not None:
+                write_text_atomic(staging / p.run.name / PRINTOUT_FILE, json.dumps(
+                    {"run": p.run.name, "turned_down": [list(r) for r in p.rejected]}, indent=2) + "\n")
                 replace_dir(staging / p.run.name, final)
             elif (final / REPORT_FILE).is_file():
                 shutil.rmtree(final)  # an earlier part of this environment that no longer qualifies
@@ -247,6 +274,27 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     finally:
         shutil.rmtree(staging, ignore_errors=True)
     return printouts
+
+
+def _kept(out: Path, task: str, hand: str, runs: list[RunRecord]) -> Printout:
+    """An environment left as `out` holds it (not named by `--env`): its part as its report says."""
+    folder = out / f"{task}-{hand}"
+    ranked = with_design(runs, task, hand)
+    best = ranked[0] if ranked else None
+    try:
+        report = json.loads((folder / REPORT_FILE).read_text())
+        chosen = json.loads((folder / PRINTOUT_FILE).read_text()) if (folder / PRINTOUT_FILE).is_file() else {}
+    except FileNotFoundError:
+        return Printout(task, hand, None, None, (), best)
+    except (OSError, ValueError) as exc:
+        raise PrintoutError(f"{folder}: its report cannot be read ({exc}); "
+                            f"remake it with --env {task}-{hand}") from None
+    name = chosen.get("run") or Path(report.get("run_dir", "")).name
+    try:
+        run = read_run(folder / name)
+    except ResultsError as exc:
+        raise PrintoutError(f"{folder}: {exc}; remake it with --env {task}-{hand}") from None
+    return Printout(task, hand, run, report, tuple(tuple(r) for r in chosen.get("turned_down", ())), best)
 
 
 def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress, carried: frozenset[str]) -> Printout:

@@ -13,6 +13,7 @@ import pytest
 from results_helpers import FLAT, RISING, write_run
 
 from fab.printouts import (
+    PrintoutError,
     PrintoutOptions,
     candidates,
     carried_runs,
@@ -109,11 +110,14 @@ def _fake_export(weakest: dict):
         folder.mkdir()
         factor = weakest[run.cell.seed]
         check = "strength_layers_part" if factor >= 0.4 else "strength_joint_part"
-        return {"strength": {"checks": [{"name": check, "value": factor}, {"name": "strength_x", "value": None}]},
+        report = {"run_dir": run.name, "strength": {"checks": [{"name": check, "value": factor}, {"name": "strength_x", "value": None}]},
                 "parity": {"ratio": 1.0, "exported_success": 1.0, "ideal_success": 1.0, "robust_success": 1.0,
                            "open_loop_success": 1.0},
                 "params": {}, "design_space": "primitive", "pieces": [{"size_mm": [20, 30, 40]}],
                 "simulation": {"mass_kg": 0.02}}
+        (folder / "report.json").write_text(json.dumps(report))
+        shutil.copytree(run.run_dir, folder / run.name)  # the run carried along
+        return report
     return export
 
 
@@ -213,3 +217,33 @@ def test_printouts_export_verify_and_carry_the_run(tmp_path):
     # and it names that copy, not the folder it came from: nothing in the report is this machine's path
     assert report["run_dir"] == report["parity"]["run_dir"] == run.name
     assert str(tmp_path) not in (folder / "report.json").read_text()
+
+
+def test_an_example_objects_runs_get_an_environment_after_the_built_in_six(tmp_path):
+    _with_policy(write_run(tmp_path, "lever", "panda", "primitive", "ours", 0, 0.95, RISING, action=-0.6))
+    lines = ranking_lines([tmp_path], tmp_path / "printouts")
+    headers = [line for line in lines if not line.startswith(" ")]
+    assert len(headers) == 7 and headers[-1] == "lever-panda: 1 candidate(s) of 1 run(s) with a design"
+
+
+def test_env_remakes_only_the_named_environment_and_keeps_the_others(tmp_path, monkeypatch):
+    """The lever's part is made; the drawer's folder, made earlier, stays byte for byte and README.md
+    still lists it, with the run it turned down then."""
+    results = tmp_path / "results"
+    _four_drawer_runs(results)
+    monkeypatch.setattr("fab.printouts.export_verified", _fake_export({0: 0.09, 1: 4.0, 2: 0.5, 3: 5.0, 4: 5.0}))
+    out = tmp_path / "printouts"
+    make_printouts([results], out, PrintoutOptions(slice=False))
+    before = {p.name: p.read_bytes() for p in (out / "drawer-panda").rglob("*") if p.is_file()}
+    _with_policy(write_run(results, "lever", "panda", "primitive", "ours", 3, 0.95, RISING, action=-0.6))
+    _with_policy(write_run(results, "drawer", "panda", "primitive", "ours", 4, 1.0, RISING))  # would rank first
+
+    made = make_printouts([results], out, PrintoutOptions(slice=False), only=("lever-panda",))
+    assert {p.env: p.run.name for p in made if p.run} == {"drawer-panda": "drawer-panda-primitive-ours-s1-f1",
+                                                         "lever-panda": "lever-panda-primitive-ours-s3-f1"}
+    assert {p.name: p.read_bytes() for p in (out / "drawer-panda").rglob("*") if p.is_file()} == before
+    readme = (out / "README.md").read_text()
+    assert "| lever-panda | [lever-panda/](lever-panda/) |" in readme
+    assert "- drawer-panda: `drawer-panda-primitive-ours-s0-f1`: predicted to break" in readme
+    with pytest.raises(PrintoutError, match="--env kettle-panda: no runs of it here"):
+        make_printouts([results], out, PrintoutOptions(slice=False), only=("kettle-panda",))

@@ -160,6 +160,7 @@ def load_config(run_dir: Path):
         demo["critic_warmup_steps"] = 0  # written before the setting: the actor learned from the start
     if isinstance(demo, dict) and "hold_design_steps" not in demo:
         demo["hold_design_steps"] = 0  # written before the setting: the design learned from the start
+    data.setdefault("wandb", False)  # written before the setting: no W&B run
     try:
         cfg = from_jsonable(TrainConfig, data)
         cfg.validate()

@@ -200,6 +200,10 @@ class TrainConfig:
     """method "cmaes" only"""
     demo: DemoStartConfig = field(default_factory=DemoStartConfig)
     """methods trained by PPO with a fixed or learned design: a demonstration-seeded control actor"""
+    wandb: bool = False
+    """log the metrics rows and this config to Weights & Biases too (`learn.wandb_board`, the wandb
+    package), as TensorBoard's event files are written when its package is installed; changes nothing
+    in training. Run folders written before the setting load with it off"""
 
     def validate(self) -> None:
         """Raises ConfigError (or the DesignError / ObjectError / HandError of an unknown name)."""
@@ -280,7 +284,7 @@ def _as_kind(value, kind: str):
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
                 friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,
-                gripper_deadband: float = 0.0, demo: DemoStartConfig | None = None,
+                gripper_deadband: float = 0.0, demo: DemoStartConfig | None = None, wandb: bool = False,
                 **ppo_overrides) -> TrainConfig:
     ppo = ppo_config(preset, ppo_overrides)
     env = EnvConfig(task=task, hand=hand, design_space=design, friction=friction,
@@ -288,6 +292,6 @@ def make_config(task: str, hand: str, design: str, method: str = "ours", seed: i
     cfg = TrainConfig(env=env,
                       method=method, seed=seed, total_steps=steps, num_envs=num_envs, preset=preset, ppo=ppo,
                       cmaes=CmaesConfig() if cmaes is None else cmaes,
-                      demo=DemoStartConfig() if demo is None else demo)
+                      demo=DemoStartConfig() if demo is None else demo, wandb=wandb)
     cfg.validate()
     return cfg

@@ -37,7 +37,7 @@ from learn.envs import AdaptationEnv
 from learn.interrupt import TrainingStopped
 from learn.machine_seal import is_sealed, seal
 from learn.metrics import design_columns, plot_curve
-from learn.metrics_board import metrics_board
+from learn.metrics_board import check_boards, metrics_board
 from learn.ppo import TrainState  # its counters: a generation is an iteration
 from learn.progress import progress_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool, episode_return
@@ -105,6 +105,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     """Run (or continue) the search in `run_dir`; returns the final metrics row. `on_checkpoint` and
     `stop` as for learn.ppo.train."""
     cfg.validate()
+    check_boards(cfg)  # a missing wandb package is said before any folder is written
     run_dir = Path(run_dir)
     runs.prepare_run_dir(run_dir, cfg, resume)
     space = get_design_space(cfg.env.design_space)
@@ -122,7 +123,7 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     episodes = es.popsize * cfg.cmaes.episodes_per_candidate
     bar = progress_bar(total, state.env_steps, progress, episodes * steps,
                        f"generations of {es.popsize} candidates x {cfg.cmaes.episodes_per_candidate} episodes")
-    board = metrics_board(run_dir, state.env_steps if resume else None)
+    board = metrics_board(run_dir, cfg, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board), \
             closing(bar):

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import io
+import numbers
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,6 +43,13 @@ def design_columns(params: Params) -> dict:
         else:
             columns[f"design/{key}"] = value if isinstance(value, str) else float(value)
     return columns
+
+
+def scalar_columns(row: dict) -> dict[str, float]:
+    """A row's numeric columns but `env_steps`, the x-axis: the scalars TensorBoard and W&B show
+    (`learn.metrics_board`); text columns (`design/action`, `design/shape`) are left out."""
+    return {name: float(value) for name, value in row.items()
+            if name != "env_steps" and isinstance(value, numbers.Real) and not isinstance(value, bool)}
 
 
 def write_metrics(run_dir: Path, rows: list[dict]) -> Path:

@@ -12,16 +12,23 @@ Written with torch's SummaryWriter when the `tensorboard` package is installed (
 extra); without it a run writes no tb/ and says nothing, the feature being optional. A resumed run
 appends a new event file and purges, in TensorBoard's view, the rows the interrupted run logged after
 the checkpoint it resumes from, which the resumed run logs again.
+
+A run whose config says `wandb` (`learn train --wandb`) logs the same scalars to Weights & Biases too
+(`learn.wandb_board`); `metrics_board` returns one board that writes to both.
 """
 
 from __future__ import annotations
 
 import logging
-import numbers
+from contextlib import ExitStack
 from pathlib import Path
 
+from learn.metrics import scalar_columns
+from learn.runs import last_logged_steps, to_jsonable
+from learn.train_config import TrainConfig
+from learn.wandb_board import import_wandb, wandb_board
+
 TB_DIR = "tb"
-STEP_COLUMN = "env_steps"  # the x-axis, not a scalar of its own
 
 log = logging.getLogger(__name__)
 
@@ -39,22 +46,51 @@ class _Board(_NoBoard):
         self.writer = writer
 
     def add(self, row: dict) -> None:
-        step = int(row[STEP_COLUMN])
-        for name, value in row.items():
-            if name != STEP_COLUMN and isinstance(value, numbers.Real) and not isinstance(value, bool):
-                self.writer.add_scalar(name, float(value), global_step=step)
+        step = int(row["env_steps"])
+        for name, value in scalar_columns(row).items():
+            self.writer.add_scalar(name, value, global_step=step)
         self.writer.flush()  # one flush per iteration: an interrupted run's board ends where metrics.csv does
 
     def close(self) -> None:
         self.writer.close()
 
 
-def metrics_board(run_dir: Path, resumed_at_steps: int | None = None):
-    """The writer of `<run_dir>/tb/` (or one that writes nothing, without the tensorboard package).
+class _Boards(_NoBoard):
+    def __init__(self, boards: list):
+        self.boards = boards
+
+    def add(self, row: dict) -> None:
+        for board in self.boards:
+            board.add(row)
+
+    def close(self) -> None:
+        with ExitStack() as stack:  # every board closes, even after another one's error
+            for board in self.boards:
+                stack.callback(board.close)
+
+
+def check_boards(cfg: TrainConfig) -> None:
+    """ConfigError when `cfg` asks for a board whose package is missing: training calls it before it
+    writes the run folder (TensorBoard is optional, W&B asked for)."""
+    if cfg.wandb:
+        import_wandb()
+
+
+def metrics_board(run_dir: Path, cfg: TrainConfig, resumed_at_steps: int | None = None):
+    """The board a run adds its metrics rows to: TensorBoard's `<run_dir>/tb/` and, with `cfg.wandb`,
+    the folder's W&B run (`learn.wandb_board`; ConfigError when W&B does not start).
 
     `resumed_at_steps`: the checkpoint's step count when resuming (later rows of an earlier event file
     are purged); None for a run that starts, whose earlier attempts' rows (a run killed before its
     first checkpoint starts again in its folder) are all purged."""
+    boards = []
+    if cfg.wandb:  # first: it may refuse to start, and then no event file is left open
+        boards.append(wandb_board(run_dir, to_jsonable(cfg), last_logged_steps(run_dir)))
+    return _Boards([*boards, tensorboard_board(run_dir, resumed_at_steps)])
+
+
+def tensorboard_board(run_dir: Path, resumed_at_steps: int | None):
+    """The writer of `<run_dir>/tb/` (or one that writes nothing, without the tensorboard package)."""
     try:
         from torch.utils.tensorboard import SummaryWriter
     except ImportError:  # torch says "TensorBoard logging requires TensorBoard ..." when the package is missing

@@ -52,7 +52,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.interrupt import TrainingStopped
 from learn.metrics import design_columns, plot_curve, write_metrics
-from learn.metrics_board import metrics_board
+from learn.metrics_board import check_boards, metrics_board
 from learn.objects import load_object
 from learn.print_cost import annealed_budget_min, estimate, start_within_objective
 from learn.progress import progress_bar
@@ -217,8 +217,8 @@ class TrainState:
     metrics: list[dict] = field(default_factory=list)
 
     def log(self, run_dir: Path, row: dict, steps: int, bar, board) -> None:
-        """Append an iteration's metrics row, rewrite metrics.csv, add the row to the TensorBoard
-        `board` (`learn.metrics_board`) and move the progress bar on."""
+        """Append an iteration's metrics row, rewrite metrics.csv, add the row to the `board`
+        (TensorBoard, W&B: `learn.metrics_board`) and move the progress bar on."""
         self.metrics.append(row)
         write_metrics(run_dir, self.metrics)
         board.add(row)
@@ -297,6 +297,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
     stopped and resumed is the run that was never stopped.
     """
     cfg.validate()
+    check_boards(cfg)  # a missing wandb package is said before any folder is written
     torch.set_num_threads(1)  # the workers use the cores; one thread also keeps updates reproducible
     run_dir = Path(run_dir)
     probe = AdaptationEnv(cfg.env)
@@ -326,7 +327,7 @@ def train(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: bool 
         state = TrainState(**runs.load_checkpoint(runs.latest_checkpoint(run_dir), agent, optimizer))
     bar = progress_bar(cfg.total_steps, state.env_steps, progress, cfg.ppo.episodes_per_iter * horizon,
                        f"{cfg.ppo.episodes_per_iter} episodes")
-    board = metrics_board(run_dir, state.env_steps if resume else None)
+    board = metrics_board(run_dir, cfg, state.env_steps if resume else None)
     t_start = time.time() - (state.metrics[-1]["time/wall_s"] if state.metrics else 0.0)
     with EpisodePool(ConfigEnvFactory(cfg.env), agent.spec, cfg.num_envs, processes) as pool, closing(board), \
             closing(bar):

@@ -44,10 +44,10 @@ def library_errors() -> tuple[type[Exception], ...]:
     return (RunError, DesignError, HandError, ObjectError, RolloutError, MeshFileError, ConfigError)
 
 
-RUN_OPTIONS = ("task", "object_dir", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction", "up_run",
-               "material_weight", "max_print_min", "max_grams", "min_safety_factor", "refusal_at_budget",
+RUN_OPTIONS = ("task", "object_dir", "hand", "design", "method", "seed", "steps", "preset", "num_envs", "friction",
+               "up_run", "material_weight", "max_print_min", "max_grams", "min_safety_factor", "refusal_at_budget",
                "budget_anneal_steps", "no_print_budget", "gripper_deadband", "demo_episodes", "demo_noise",
-               "demo_control_std", "demo_design_std", "checkpoint_every")
+               "demo_control_std", "demo_design_std", "checkpoint_every", "wandb")
 COST_OPTIONS = {"material_weight": "material_weight_per_g", "max_print_min": "max_print_min", "max_grams": "max_grams",
                 "min_safety_factor": "min_safety_factor", "refusal_at_budget": "refusal_at_budget",
                 "budget_anneal_steps": "budget_anneal_steps"}
@@ -119,10 +119,15 @@ def _finite(ctx, param, value):
 @click.option("--checkpoint-every", type=click.IntRange(min=1),
               help="environment steps between checkpoints; Ctrl-C also writes one, at the end of the iteration "
                    "it lands in  [default: 20000]")
-def train_command(task, object_dir, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction, up_run,
-                  no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor, refusal_at_budget,
-                  budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std, demo_design_std,
-                  checkpoint_every):
+@click.option("--wandb", is_flag=True,
+              help="log the metrics rows and the config to Weights & Biases too, in <run>/wandb/ (the wandb "
+                   "package: pip install wandb); offline, unless WANDB_MODE says otherwise (WANDB_MODE=online "
+                   "after `wandb login`; `wandb sync <run>/wandb/offline-run-*` later); kept in config.json, so "
+                   "--resume continues the same W&B run; with --like, the reproduced run logs too")
+def train_command(task, object_dir, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction,
+                  up_run, no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor,
+                  refusal_at_budget, budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std,
+                  demo_design_std, checkpoint_every, wandb):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn import runs
     from learn.interrupt import StopRequest, TrainingStopped
@@ -141,9 +146,11 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                 raise click.UsageError("--resume takes the run from its config.json; pass no other options")
             cfg, run_dir = runs.load_config(resume), resume
         elif like is not None:
-            if out is None or given:
-                raise click.UsageError("--like takes the run from its config.json; give --out and no other options")
+            if out is None or set(given) - {"wandb"}:  # W&B changes nothing in training: the curve stays comparable
+                raise click.UsageError("--like takes the run from its config.json; give --out and no other options "
+                                       "but --wandb")
             cfg, run_dir = runs.load_config(like), out
+            cfg = dataclasses.replace(cfg, wandb=cfg.wandb or wandb)
         else:
             if out is None:
                 raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
@@ -154,6 +161,7 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                               preset=preset or "default", num_envs=num_envs or 2,
                               friction=1.0 if friction is None else friction,
                               gripper_deadband=gripper_deadband or 0.0,
+                              wandb=wandb,
                               demo=dataclasses.replace(DemoStartConfig(episodes=demo_episodes or 0), **demo_given),
                               cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
                               cost=dataclasses.replace(PAPER if no_print_budget or preset == "paper" else PRACTICAL,

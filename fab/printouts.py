@@ -50,6 +50,7 @@ from learn.objects import ObjectError
 from learn.print_cost import estimate as estimate_print_cost
 from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
 
+from .durations import format_duration
 from .errors import FabError
 from .export import REPORT_FILE, export_run, recorded_run_dir, replace_dir
 from .options import FabOptions, get_printer
@@ -208,7 +209,8 @@ def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | Non
             why = ("" if run.name in tried else "  (below the least success)"
                    if run.eval_success < options.min_success else "  (no policy.pt here)")
             where = "  [carried]" if run.run_dir.parent.parent == Path(out) else ""
-            lines.append(f"  {run.eval_success:.2f}  {_duration(minutes * 60) if math.isfinite(minutes) else '?':>12}"
+            time_text = format_duration(minutes * 60) if math.isfinite(minutes) else "?"
+            lines.append(f"  {run.eval_success:.2f}  {time_text:>12}"
                          f"  80 % at {steps:>5}  {run.name}{where}{why}")
     return lines
 
@@ -384,7 +386,7 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
             continue
         r, parity = p.report, p.report["parity"]
         slicing = (r.get("slicing") or {}).get(options.printer)
-        time_text = _duration(slicing["print_time_s"]) if slicing else "not sliced"
+        time_text = format_duration(slicing["print_time_s"]) if slicing else "not sliced"
         if slicing and slicing["print_time_s"] > options.max_print_min * 60:
             time_text += f" (over {options.max_print_min:g} min)"
         grams = f"{slicing['filament_g']:.1f} g" if slicing else f"{r['simulation']['mass_kg'] * 1000:.1f} g (model)"
@@ -430,8 +432,3 @@ def _design_text(report: dict) -> str:
     shape = params.get("shape")
     pieces = ", ".join(" x ".join(f"{v:.0f}" for v in piece["size_mm"]) for piece in report["pieces"])
     return f"{report['design_space']}{f' ({shape})' if shape else ''}: {len(report['pieces'])} piece(s), {pieces} mm"
-
-
-def _duration(seconds: float) -> str:
-    minutes = int(round(seconds / 60))
-    return f"{minutes // 60} h {minutes % 60:02d} min"

@@ -420,28 +420,60 @@ def template(folder: Path) -> None:
     report.json section `mount.template`. Print it at 100 %; a rod (split-sleeve) mount has none."""
     from learn.atomic_files import write_json_atomic
 
-    from .export import REPORT_FILE, export_report_path
+    from .assembly import PDF_FILE, PNG_FILE, write_assembly
+    from .export import REPORT_FILE, record_hashes
     from .options import MountDims
     from .template import write_template
 
     try:
-        path = export_report_path(folder, FabError)
-        try:
-            report = json.loads(path.read_text())
-        except (OSError, ValueError) as exc:
-            raise FabError(f"cannot read {path}: {exc}") from None
+        report = _export_report(folder)
         dims = MountDims()  # the export's defaults: report.json does not record the mount's dimensions
         section = write_template(folder, report, dims.screw_hole_mm, dims.flange_corner_radius_mm)
     except FabError as exc:
         _fail(f"{exc}; nothing was written")
     report["mount"]["template"] = section
-    if isinstance(report.get("files_sha256"), dict):
-        from .export import sha256_of
-
-        for name in (section["pdf"], section["png"]):
-            report["files_sha256"][name] = sha256_of(folder / name)
+    write_assembly(folder, report)  # its mounting steps name the template now
+    record_hashes(folder, report, (section["pdf"], section["png"], PDF_FILE, PNG_FILE))
     write_json_atomic(folder / REPORT_FILE, report)
     click.echo(f"wrote {folder / section['pdf']} and {section['png']} (A4; print at 100 %): {section['up']}")
+
+
+@main.command()
+@click.argument("folder", type=click.Path(path_type=Path))
+def assembly(folder: Path) -> None:
+    """(Re)draw an export's assembly page (assembly.pdf, assembly.png, A4): the part and its print
+    settings, time and grams, the mounting steps, the robot's placement and files, and the verdict,
+    from FOLDER's report.json; and name it in report.json's `assembly` section."""
+    from learn.atomic_files import write_json_atomic
+
+    from .assembly import PDF_FILE, PNG_FILE, write_assembly
+    from .export import REPORT_FILE, record_hashes
+
+    try:
+        report = _export_report(folder)
+        try:
+            write_assembly(folder, report)
+        except (KeyError, TypeError, AttributeError, ValueError) as exc:  # a report.json of the wrong shape
+            raise FabError(f"{folder / REPORT_FILE} is not an export report fab can draw a page from "
+                           f"({type(exc).__name__}: {exc})") from None
+    except FabError as exc:
+        _fail(f"{exc}; nothing was written")
+    record_hashes(folder, report, (PDF_FILE, PNG_FILE))
+    write_json_atomic(folder / REPORT_FILE, report)
+    click.echo(f"wrote {folder / PDF_FILE} and {PNG_FILE} (A4)")
+
+
+def _export_report(folder: Path) -> dict:
+    """FOLDER's report.json as a dict, or FabError naming what FOLDER or the file is instead."""
+    from learn.json_files import read_json
+
+    from .export import export_report_path
+
+    path = export_report_path(folder, FabError)
+    report = read_json(path, FabError, "a readable report (JSON)")
+    if not isinstance(report, dict):
+        raise FabError(f"{path} is not an export report: it holds a JSON {type(report).__name__}, not an object")
+    return report
 
 
 @main.command(name="slice", epilog=_printer_epilog())

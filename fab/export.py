@@ -9,6 +9,8 @@ half-written folder. Layout of the folder:
                                  every STL at the top of the folder is print-ready
     part.png                     the printed pieces in print orientation
     template.pdf, template.png   a face mount's 1:1 drilling and placement template (A4, `fab.template`)
+    assembly.pdf, assembly.png   the one page to print the part, mount it and place the robot by (A4,
+                                 `fab.assembly`), drawn last, from the finished report
     report.json                  parameters, units, every check, orientations, hashes, versions
     sim/object_adapted.urdf      the object with the part on a fixed joint; sim/meshes/ holds its OBJs
     sim/adaptation_attach_frame_m.stl  the assembled part in the attachment frame, metres (simulation)
@@ -40,7 +42,7 @@ from learn.design_params import params_to_json
 from learn.machine_seal import seal
 from learn.objects import ObjectSpec
 
-from . import orient, pictures, printability, solids, template, urdf
+from . import assembly, orient, pictures, printability, solids, template, urdf
 from .cad import Part, build_part
 from .errors import CadError, ExportError, FabError, PrintabilityError
 from .options import FabOptions
@@ -194,7 +196,8 @@ def export_run(
         report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
         if finish is not None:
             finish(tmp, report)
-            report["files_sha256"] = file_hashes(tmp)
+        assembly.write_assembly(tmp, report)  # last: the page shows the verdict and slicer figures finish added
+        report["files_sha256"] = file_hashes(tmp)
         write_json_atomic(tmp / REPORT_FILE, report)
         replace_dir(tmp, final)
     except BaseException:
@@ -313,6 +316,13 @@ def _report(
         "files_sha256": file_hashes(folder),
         "versions": _versions(),
     }
+
+
+def record_hashes(folder: Path, report: dict, names) -> None:
+    """Put the sha256 of the files `names` (in `folder`) into `report`'s files_sha256, when it keeps one."""
+    if isinstance(report.get("files_sha256"), dict):
+        for name in names:
+            report["files_sha256"][name] = sha256_of(Path(folder) / name)
 
 
 def file_hashes(folder: Path) -> dict:

@@ -7,6 +7,7 @@ Writes into the export folder, each file atomically and only once everything is 
                                the Panda's joint trajectory, jerk-limited, limit-checked, replayed open
                                loop in simulation at its own timing, and a franky script that runs it
                                (Panda runs only; `fab.robot_handoff`)
+    assembly.pdf, assembly.png the assembly page, drawn again with the new verdict (`fab.assembly`)
     report.json                gains `parity`, `trajectory`, `robot` and `strength` sections (written last)
 
 The verdict: parity (`fab.verify`) and, for the Panda, the open-loop success of the timed trajectories
@@ -26,7 +27,7 @@ from learn.atomic_files import write_json_atomic
 from learn.folder_files import is_inside, path_inside
 from learn.machine_seal import is_sealed
 
-from . import pictures, strength
+from . import assembly, pictures, strength
 from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir, sha256_of
 from .robot_handoff import first_writable, write_robot_files
 from .robot_trajectory import (
@@ -133,7 +134,8 @@ def verify_export(folder: Path, run_dir: Path | None = None, options: VerifyOpti
     parity_reason = f"parity {parity.verdict} (ratio {ratio}, threshold {parity.options.threshold:g})"
     report["verdict"] = {"result": result.verdict, "parity": parity.verdict, "open_loop": verdict.to_json()["verdict"],
                          "reason": f"{parity_reason}; {verdict.reason}"}
-    if on_disk:
+    if on_disk:  # `fab export` draws its page itself, once it has sliced too
+        assembly.write_assembly(folder, report)  # the page shows the verdict just measured
         report["files_sha256"] = file_hashes(folder)
         write_json_atomic(folder / REPORT_FILE, report)
     return result

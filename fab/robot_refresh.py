@@ -16,6 +16,7 @@ import torch
 
 from learn.atomic_files import write_json_atomic
 
+from . import assembly
 from .export import REPORT_FILE, file_hashes
 from .handoff import check_unchanged, resolve_run
 from .robot_handoff import TRAJECTORY_CSV_FILE, RobotFiles, RobotFilesError, build_robot_files, write_robot_files
@@ -61,6 +62,7 @@ def refresh_robot_files(folder: Path, run_dir: Path | None = None) -> RobotFiles
                               step_s, seeds_tried=tried)
     write_robot_files(folder, files)
     report["trajectory"], report["robot"] = files.trajectory, files.robot
+    assembly.write_assembly(folder, report)  # the page shows the placement and start angles
     report["files_sha256"] = file_hashes(folder)
     write_json_atomic(folder / REPORT_FILE, report)
     return files

@@ -11,7 +11,8 @@ and the G-code are the same print. Support is on for a job with a piece whose re
 Each G-code's header is checked against the profile and its toolpath against the bed
 (`fab.slice_checks`); the part's grams (support and skirt left out) are compared with the
 simulation's mass model (a warning). G-code and projects are written under temporary names and
-renamed when every job has sliced and passed; then the report's slice section is written atomically.
+renamed when every job has sliced and passed; then the report's slice section is written atomically,
+after the assembly page (`fab.assembly`) is drawn again with the slicer's figures.
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ import numpy as np
 from learn.atomic_files import replacing_all, write_json_atomic
 from learn.json_files import read_json
 
-from . import gcode_file, project_3mf, slice_checks
+from . import assembly, gcode_file, project_3mf, slice_checks
 from .errors import SlicerError
-from .export import REPORT_FILE, export_report_path
+from .export import REPORT_FILE, export_report_path, record_hashes
 from .printer_profiles import PrinterProfile, load_profile
 
 SLICER_NAMES = ("prusa-slicer", "prusa-slicer-console", "PrusaSlicer")
@@ -96,6 +97,8 @@ def slice_export(folder: Path, printer: str = "ender3", profile_file: Path | Non
     report_path = export_report_path(folder, SlicerError)
     report = read_json(report_path, SlicerError, "a readable report")
     sliced = slice_folder(folder, report, load_profile(printer, profile_file))
+    assembly.write_assembly(folder, report)  # the page shows the slicer's time, grams and settings
+    record_hashes(folder, report, (assembly.PDF_FILE, assembly.PNG_FILE))
     write_json_atomic(report_path, report)
     return sliced
 

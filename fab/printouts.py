@@ -419,7 +419,9 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
         "the part carried here if it does, else the strongest tried)"
         f"{', then sliced by PrusaSlicer' if options.slice else ''}. "
         "Each folder holds the print-ready STLs (mm, print orientation), `part.png`, `report.json` (checks, "
-        "parity, strength, slicing), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
+        "parity, strength, slicing), `assembly.pdf` (one page: print, mount, robot, verdict), the drilling "
+        "template of a face mount (`template.pdf`), the Panda's trajectories (`trajectory_panda*`, "
+        "`run_on_franka.py`), `parity.png`, `rollout.gif`, the simulation files (`sim/`) and the run "
         "itself (`<run name>/`: config, design, metrics, evaluation and the final policy)"
         f"{', and `part.3mf` (the PrusaSlicer project: pieces on the bed, print settings)' if options.slice else ''}. "
         "G-code is not kept; "
@@ -439,7 +441,7 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
             time_text += f" (over {options.max_print_min:g} min)"
         grams = f"{slicing['filament_g']:.1f} g" if slicing else f"{r['simulation']['mass_kg'] * 1000:.1f} g (model)"
         lines.append(
-            f"| {p.env} | [{p.env}/]({p.env}/) | `{p.run.name}` | {setting_text(p.run)} | {_design_text(r)} | "
+            f"| {p.env} | [{p.env}/]({p.env}/){_page_link(out, p.env)} | `{p.run.name}` | {setting_text(p.run)} | {_design_text(r)} | "
             f"{p.run.eval_success:.2f} ({p.run.eval_episodes} episodes) | {parity['ratio']:.2f} "
             f"({parity['exported_success']:.2f} / {parity['ideal_success']:.2f}) | {parity['robust_success']:.2f} | "
             f"{parity['open_loop_success']:.2f} | {_strength_text(r['strength'], options)} | {time_text} | {grams} |")
@@ -453,6 +455,11 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
               "fab slice printouts/<environment>                    # G-code for the printer (not kept here)",
               "```", ""]
     return "\n".join(lines)
+
+
+def _page_link(out: Path, env: str) -> str:
+    """The assembly page's link, for a part exported since export folders have one."""
+    return f", [assembly page]({env}/assembly.pdf)" if (Path(out) / env / "assembly.pdf").is_file() else ""
 
 
 def _why_none(p: Printout, options: PrintoutOptions) -> str:

@@ -441,7 +441,8 @@ def render_readme(printouts: list[Printout], results: list[Path], out: Path, opt
             time_text += f" (over {options.max_print_min:g} min)"
         grams = f"{slicing['filament_g']:.1f} g" if slicing else f"{r['simulation']['mass_kg'] * 1000:.1f} g (model)"
         lines.append(
-            f"| {p.env} | [{p.env}/]({p.env}/){_page_link(out, p.env)} | `{p.run.name}` | {setting_text(p.run)} | {_design_text(r)} | "
+            f"| {p.env} | [{p.env}/]({p.env}/){_page_link(out, p.env)} | `{p.run.name}` | {setting_text(p.run)} | "
+            f"{_design_text(r)} | "
             f"{p.run.eval_success:.2f} ({p.run.eval_episodes} episodes) | {parity['ratio']:.2f} "
             f"({parity['exported_success']:.2f} / {parity['ideal_success']:.2f}) | {parity['robust_success']:.2f} | "
             f"{parity['open_loop_success']:.2f} | {_strength_text(r['strength'], options)} | {time_text} | {grams} |")

@@ -2,8 +2,8 @@
 
 The learning side speaks metres in the attachment frame (`learn.design_params`, `learn.geometry`);
 the CAD stage, the printability checks and every STL written for a printer speak millimetres. The
-dataclasses below are the design parameters and the site converted once, at the boundary, so that no
-other module multiplies by 1000. STL files carry no units: files meant for a printer are in mm, the
+site (below) and the design parameters (`fab.bodies`, with `m_to_mm`) are converted once, at the
+boundary, so that no other module multiplies by 1000. STL files carry no units: files meant for a printer are in mm, the
 simulation mesh is in m and its name says so.
 """
 
@@ -13,8 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_params import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
-from learn.geometry import ConvexPart, mesh_hull_points
+from learn.geometry import ConvexPart
 from learn.objects import Site
 
 from .errors import CadError
@@ -41,32 +40,6 @@ class SiteMM:
     rod_radius_mm: float | None = None
 
 
-@dataclass(frozen=True)
-class PrimitiveMM:
-    shape: str  # "cylinder" | "cuboid"
-    width_mm: float  # cylinder diameter or cuboid side
-    length_mm: float  # along +z on a face, along the rod (x) on a rod
-
-
-@dataclass(frozen=True)
-class HandleMM:
-    r_major_mm: float
-    r_minor_mm: float
-
-
-@dataclass(frozen=True)
-class MeshMM:
-    points_mm: np.ndarray  # (n, 3) hull points placed on the site, attachment frame (n = 12 for "mesh")
-
-
-@dataclass(frozen=True)
-class ChainMM:
-    spheres_xzr_mm: np.ndarray  # (n, 3) x, z, r per sphere, as `ChainParams.spheres_xzr_m` (placed by `learn.geometry`)
-
-
-BodyMM = PrimitiveMM | HandleMM | MeshMM | ChainMM
-
-
 def convex_part_m(
     kind: str, size_mm=(), xyz_mm=(0.0, 0.0, 0.0), rpy_rad=(0.0, 0.0, 0.0), vertices_mm=None
 ) -> ConvexPart:
@@ -88,18 +61,3 @@ def site_to_mm(site: Site) -> SiteMM:
     if site.kind == "rod":
         return SiteMM(kind="rod", rod_radius_mm=float(m_to_mm(site.rod_radius_m)))
     raise CadError(f"unknown site kind {site.kind!r}")
-
-
-def params_to_mm(params: Params, site_kind: str) -> BodyMM:
-    """The design parameters in mm; mesh designs become their hull points placed on the site."""
-    if isinstance(params, NoneParams):
-        raise CadError("the 'none' design space has nothing to print")
-    if isinstance(params, PrimitiveParams):
-        return PrimitiveMM(params.shape, m_to_mm(params.width_m), m_to_mm(params.length_m))
-    if isinstance(params, HandleParams):
-        return HandleMM(m_to_mm(params.r_major_m), m_to_mm(params.r_minor_m))
-    if isinstance(params, HullParams):
-        return MeshMM(points_mm=m_to_mm(mesh_hull_points(params, site_kind)))
-    if isinstance(params, ChainParams):
-        return ChainMM(spheres_xzr_mm=m_to_mm(np.asarray(params.spheres_xzr_m, dtype=float)))
-    raise CadError(f"unknown parameter type {type(params).__name__}")

@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn.design_params import ChainParams, HandleParams, HullParams, NoneParams, Params, PrimitiveParams
+from learn.design_params import HandleParams, Params, PrimitiveParams
+from learn.design_spaces import space_of
 from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv, EnvConfig
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
@@ -93,17 +94,9 @@ def trained_conditions(run_dir: Path, config: EnvConfig) -> EnvConfig:
 
 
 def grasp_offset_m(params: Params, site_kind: str) -> float:
-    """How far along the site normal to hold the adaptation (metres): near its outer end."""
-    if isinstance(params, PrimitiveParams):
-        return max(params.length_m - 0.015, 0.0) if site_kind == "face" else 0.0
-    if isinstance(params, HandleParams):
-        return params.r_major_m
-    if isinstance(params, HullParams):
-        return 0.5 * params.axis_scales_m()[2] if site_kind == "face" else 0.0
-    if isinstance(params, ChainParams):  # the chain's highest sphere
-        return max(z for _, z, _ in params.spheres_xzr_m)
-    assert isinstance(params, NoneParams)
-    return 0.0
+    """How far along the site normal to hold the adaptation (metres): near its outer end, as its
+    design space says."""
+    return space_of(params).grasp_offset_m(params, site_kind)
 
 
 def action_toward(env: AdaptationEnv, position_m, rotation: Rotation | None, close: bool) -> np.ndarray:

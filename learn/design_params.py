@@ -119,6 +119,7 @@ class MeshParams:
     DELTA: ClassVar[Bounds] = Bounds(-0.3, 0.3)
     SCALE_M: ClassVar[Bounds] = Bounds(0.015, 0.060)
     N_VERTICES: ClassVar[int] = 12
+    SET_IN_FRACTION: ClassVar[float] = 0.0  # on a face the hull stands on its lowest point (`MeshAxesParams`)
 
     deltas: tuple[tuple[float, float, float], ...]
     scale_m: float

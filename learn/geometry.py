@@ -24,16 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from learn.design_params import (
-    ChainParams,
-    HandleParams,
-    HullParams,
-    MeshAxesParams,
-    NoneParams,
-    Params,
-    PrimitiveParams,
-)
-from learn.objects import pose_matrix
+from learn.design_params import HullParams, Params
 
 SITE_KINDS = ("face", "rod")
 CHORD_TOL_M = 5e-5
@@ -111,34 +102,20 @@ def icosphere_vertices() -> np.ndarray:
 
 def build_mesh(params: Params, site_kind: str) -> trimesh.Trimesh | None:
     """The adaptation as a watertight triangle mesh (metres), or None for no adaptation."""
-    _check_site(site_kind)
-    if isinstance(params, NoneParams):
-        return None
-    if isinstance(params, PrimitiveParams):
-        return _primitive_mesh(params, site_kind)
-    if isinstance(params, HandleParams):
-        return half_torus_mesh(params.r_major_m, params.r_minor_m)
-    if isinstance(params, HullParams):
-        return trimesh.Trimesh(vertices=mesh_hull_points(params, site_kind)).convex_hull
-    if isinstance(params, ChainParams):
-        return chain_mesh(chain_piece_points(params.spheres_xzr_m, site_kind))
-    raise TypeError(f"unknown parameter type {type(params).__name__}")
+    check_site(site_kind)
+    return _space_of(params).build_mesh(params, site_kind)
 
 
 def collision_parts(params: Params, site_kind: str) -> list[ConvexPart]:
     """Convex pieces whose union is the adaptation (empty for no adaptation)."""
-    _check_site(site_kind)
-    if isinstance(params, NoneParams):
-        return []
-    if isinstance(params, PrimitiveParams):
-        return [_primitive_part(params, site_kind)]
-    if isinstance(params, HandleParams):
-        return half_torus_parts(params.r_major_m, params.r_minor_m)
-    if isinstance(params, HullParams):
-        return [ConvexPart(kind="mesh", vertices_m=mesh_hull_points(params, site_kind))]
-    if isinstance(params, ChainParams):
-        return chain_parts(chain_piece_points(params.spheres_xzr_m, site_kind))
-    raise TypeError(f"unknown parameter type {type(params).__name__}")
+    check_site(site_kind)
+    return _space_of(params).collision_parts(params, site_kind)
+
+
+def _space_of(params: Params):
+    from learn.design_spaces import space_of  # the spaces build on this module's shapes
+
+    return space_of(params)
 
 
 def mesh_hull_points(params: HullParams, site_kind: str) -> np.ndarray:
@@ -158,8 +135,8 @@ def _mesh_hull_points(params: HullParams, site_kind: str) -> np.ndarray:
     points = np.asarray(params.axis_scales_m()) * (icosphere_vertices() + np.asarray(params.deltas, dtype=float))
     if site_kind == "face":
         points[:, 2] -= points[:, 2].min()
-        if isinstance(params, MeshAxesParams):
-            points = _set_into_face(points, MeshAxesParams.SET_IN_FRACTION)
+        if params.SET_IN_FRACTION > 0.0:
+            points = _set_into_face(points, params.SET_IN_FRACTION)
     points.setflags(write=False)
     return points
 
@@ -176,7 +153,7 @@ def _set_into_face(points_m: np.ndarray, fraction: float) -> np.ndarray:
 
 def chain_base_m(site_kind: str) -> float:
     """Height of the plane the chain's spheres after the first stand on: the face, or ROD_BASE_M."""
-    _check_site(site_kind)
+    check_site(site_kind)
     return 0.0 if site_kind == "face" else ROD_BASE_M
 
 
@@ -314,28 +291,6 @@ def half_torus_parts(r_major_m: float, r_minor_m: float) -> list[ConvexPart]:
     ]
 
 
-def _primitive_mesh(params: PrimitiveParams, site_kind: str) -> trimesh.Trimesh:
-    part = _primitive_part(params, site_kind)
-    transform = pose_matrix(part.xyz_m, part.rpy_rad)
-    if part.kind == "box":
-        return trimesh.creation.box(extents=part.size_m, transform=transform)
-    radius, length = part.size_m
-    return trimesh.creation.cylinder(radius=radius, height=length, sections=CYLINDER_SEGMENTS, transform=transform)
-
-
-def _primitive_part(params: PrimitiveParams, site_kind: str) -> ConvexPart:
-    w, length = params.width_m, params.length_m
-    if site_kind == "face":
-        xyz, rpy = (0.0, 0.0, length / 2), (0.0, 0.0, 0.0)
-        box_size = (w, w, length)
-    else:  # a sleeve along the rod (x)
-        xyz, rpy = (0.0, 0.0, 0.0), (0.0, np.pi / 2, 0.0)
-        box_size = (length, w, w)
-    if params.shape == "cuboid":
-        return ConvexPart(kind="box", size_m=box_size, xyz_m=(0.0, 0.0, xyz[2]))
-    return ConvexPart(kind="cylinder", size_m=(w / 2, length), xyz_m=xyz, rpy_rad=rpy)
-
-
-def _check_site(site_kind: str) -> None:
+def check_site(site_kind: str) -> None:
     if site_kind not in SITE_KINDS:
         raise ValueError(f"site kind must be one of {SITE_KINDS}, got {site_kind!r}")

@@ -36,17 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from learn.design_params import (
-    ChainParams,
-    DesignError,
-    HandleParams,
-    MeshAxesParams,
-    MeshParams,
-    NoneParams,
-    Params,
-    PrimitiveParams,
-)
-from learn.geometry import chain_piece_points, mesh_hull_points
+from learn.design_params import DesignError, Params
 from learn.objects import Site
 
 MIN_WEDGE_DEG = 30.0
@@ -184,21 +174,17 @@ def _section_points(points_m: np.ndarray, z_m: float) -> np.ndarray:
 
 def face_footprint(params: Params, dims: FaceMountDims = FACE_MOUNT) -> Footprint:
     """The footprint of the body that the fabrication stage stands on a face (hull designs: with the
-    neck), as `fab.mounts` measures it on the solid."""
-    if isinstance(params, PrimitiveParams):
-        half = np.full(2, 0.5 * params.width_m)
-        return Footprint(((-half, half),), -half, half)
-    if isinstance(params, HandleParams):
-        # The feet's sections lie within the tube's circles on the face (the arch leans inward above it).
-        r_major, r_minor = params.r_major_m, params.r_minor_m
-        feet = tuple((np.array([x - r_minor, -r_minor]), np.array([x + r_minor, r_minor])) for x in (-r_major, r_major))
-        reach = np.array([r_major + r_minor, r_minor])
-        return Footprint(feet, -reach, reach)
-    if isinstance(params, (MeshParams, MeshAxesParams)):
-        return hull_footprint(_hull_vertices(mesh_hull_points(params, "face")), dims)
-    if isinstance(params, ChainParams):
-        return chain_footprint(chain_piece_points(params.spheres_xzr_m, "face"), dims)
-    raise MountabilityError(f"no footprint for {type(params).__name__} on a face")
+    neck), as `fab.mounts` measures it on the solid: the parameters' space says it."""
+    return _space_of(params).face_footprint(params, dims)
+
+
+def handle_footprint(r_major_m: float, r_minor_m: float) -> Footprint:
+    """The footprint of a half-torus's two feet: their sections lie within the tube's circles on the
+    face (the arch leans inward above it)."""
+    feet = tuple((np.array([x - r_minor_m, -r_minor_m]), np.array([x + r_minor_m, r_minor_m]))
+                 for x in (-r_major_m, r_major_m))
+    reach = np.array([r_major_m + r_minor_m, r_minor_m])
+    return Footprint(feet, -reach, reach)
 
 
 def chain_footprint(pieces_m: list[np.ndarray], dims: FaceMountDims = FACE_MOUNT) -> Footprint:
@@ -313,24 +299,32 @@ def sharpest_neck_fin_deg(hull: ConvexHull, neck_m: np.ndarray, dims: FaceMountD
 
 
 def mount_problem(params: Params, site: Site, dims: FaceMountDims = FACE_MOUNT) -> str | None:
-    """Why the fabrication stage could not mount or print `params` at `site`, or None if it can."""
-    if isinstance(params, NoneParams):
+    """Why the fabrication stage could not mount or print `params` at `site`, or None if it can (the
+    parameters' space applies the rules that concern it)."""
+    return _space_of(params).mount_problem(params, site, dims)
+
+
+def flange_problem(footprint: Footprint, site: Site, dims: FaceMountDims = FACE_MOUNT) -> str | None:
+    """Why the flange under `footprint` does not lie on the face of `site`, or None if it does."""
+    layout = layout_flange(footprint, site.face_size_m, dims)
+    if layout.fits_site:
         return None
-    is_hull = isinstance(params, (MeshParams, MeshAxesParams))
-    if is_hull:
-        hull = ConvexHull(mesh_hull_points(params, site.kind))
-        points = hull.points[hull.vertices]
+    size_mm = 1e3 * (layout.pad_hi_m - layout.pad_lo_m)
+    face_mm = 1e3 * np.asarray(site.face_size_m)
+    return (f"its flange ({size_mm[0]:.0f} x {size_mm[1]:.0f} mm) does not lie on the "
+            f"{face_mm[0]:.0f} x {face_mm[1]:.0f} mm face it is fixed to")
+
+
+def hull_mount_problem(hull_points_m: np.ndarray, site: Site, dims: FaceMountDims = FACE_MOUNT) -> str | None:
+    """`mount_problem` of a convex body, the hull of `hull_points_m` (n, 3) placed on the site: the
+    flange under it and its neck on a face, and its three kinds of wedge (see the module docstring)."""
+    hull = ConvexHull(hull_points_m)
+    points = hull.points[hull.vertices]
     if site.kind == "face":
-        neck = neck_points_m(points, dims) if is_hull else None
-        footprint = hull_footprint(points, dims, neck) if is_hull else face_footprint(params, dims)
-        layout = layout_flange(footprint, site.face_size_m, dims)
-        if not layout.fits_site:
-            size_mm = 1e3 * (layout.pad_hi_m - layout.pad_lo_m)
-            face_mm = 1e3 * np.asarray(site.face_size_m)
-            return (f"its flange ({size_mm[0]:.0f} x {size_mm[1]:.0f} mm) does not lie on the "
-                    f"{face_mm[0]:.0f} x {face_mm[1]:.0f} mm face it is fixed to")
-    if not is_hull:
-        return None
+        neck = neck_points_m(points, dims)
+        problem = flange_problem(hull_footprint(points, dims, neck), site, dims)
+        if problem is not None:
+            return problem
     edge_deg = sharpest_edge_deg(hull)
     if edge_deg < MIN_WEDGE_DEG:
         return f"the hull has a {edge_deg:.1f} deg edge, thinner than a wall (edges of at least {MIN_WEDGE_DEG:g} deg)"
@@ -347,6 +341,12 @@ def mount_problem(params: Params, site: Site, dims: FaceMountDims = FACE_MOUNT) 
     return None
 
 
+def _space_of(params: Params):
+    from learn.design_spaces import space_of  # the spaces build on this module's rules
+
+    return space_of(params)
+
+
 def check_mountable(params: Params, site: Site, dims: FaceMountDims = FACE_MOUNT) -> None:
     """Raise MountabilityError (a DesignError) naming why `params` cannot be mounted at `site`."""
     problem = mount_problem(params, site, dims)
@@ -359,6 +359,6 @@ def is_mountable(params: Params, site: Site, dims: FaceMountDims = FACE_MOUNT) -
 
 
 __all__ = ["MIN_WEDGE_DEG", "MIN_WALL_M", "FaceMountDims", "FACE_MOUNT", "Footprint", "FlangeLayout",
-           "MountabilityError", "layout_flange", "neck_points_m", "face_footprint", "hull_footprint", "chain_footprint",
-           "mount_problem",
+           "MountabilityError", "layout_flange", "neck_points_m", "face_footprint", "handle_footprint",
+           "hull_footprint", "chain_footprint", "mount_problem", "flange_problem", "hull_mount_problem",
            "check_mountable", "is_mountable", "sharpest_edge_deg", "sharpest_split_wedge_deg", "sharpest_neck_fin_deg"]

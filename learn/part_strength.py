@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 from manifold3d import Manifold, Mesh
 
-from learn.design_params import NoneParams, Params
+from learn.design_params import Params
 from learn.geometry import build_mesh
 from learn.mountability import FACE_MOUNT, FaceMountDims, face_footprint, layout_flange
 from learn.objects import Site
@@ -160,8 +160,8 @@ def estimate_safety_factor(params: Params, site: Site, hand: str, solid_fraction
     """The design's weakest safety factor under the hand's load limit at its tip (`CONE_DEG` cone)
     (`mesh`: the body, `build_mesh(params, site.kind)`, when the caller has built it)."""
     load = hand_load_limit_n(hand)
-    if mesh is None and not isinstance(params, NoneParams):
-        mesh = build_mesh(params, site.kind)
+    if mesh is None:
+        mesh = build_mesh(params, site.kind)  # None without an adaptation
     if mesh is None:
         return StrengthEstimate(float("inf"), "none", load)
     vertices_mm = np.asarray(mesh.vertices, float) * 1e3

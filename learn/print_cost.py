@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.design_params import DesignError, NoneParams, Params
+from learn.design_params import DesignError, Params
+from learn.design_spaces import get_design_space
 from learn.geometry import build_mesh
 from learn.part_strength import estimate_safety_factor
 
@@ -46,8 +47,9 @@ COEFFICIENTS: dict[str, dict[str, tuple[float, ...]]] = {
 
 
 def model_key(space: str, site_kind: str) -> str:
-    """Which fitted model prices a design: mesh_axes hulls are priced as mesh hulls (same mount)."""
-    return f"{site_kind}/{'mesh' if space == 'mesh_axes' else space}"
+    """Which fitted model prices a design of `space`: its own, or the one its space names (mesh_axes
+    hulls are priced as mesh hulls: same mount)."""
+    return f"{site_kind}/{get_design_space(space).print_cost_model or space}"
 
 
 @dataclass(frozen=True)
@@ -157,7 +159,7 @@ def check_design(params: Params, site, hand: str, cost: PrintCostConfig, budget_
     misses (print time against `budget_min`, then grams, then the strength floor for `hand`).
     `budget_min` is this episode's print-time budget: an annealed one loosens the filament budget
     in proportion. `mass` (a `learn.adapted_urdf.PrintedMass`) gives the print's solid fraction."""
-    mesh = None if isinstance(params, NoneParams) else build_mesh(params, site.kind)
+    mesh = build_mesh(params, site.kind)  # None without an adaptation
     found = estimate(params, site.kind, mesh=mesh)
     if budget_min > 0.0 and found.minutes > budget_min:
         raise PrintBudgetError(found.minutes, budget_min, cost.refusal_at_budget)
@@ -191,7 +193,8 @@ def features(params: Params, site_kind: str, mesh=None) -> dict[str, float]:
 
 def estimate(params: Params, site_kind: str, coefficients: dict | None = None, mesh=None) -> PrintCost:
     """Grams and minutes of `params` on a site of `site_kind` (`coefficients`: COEFFICIENTS by default)."""
-    if isinstance(params, NoneParams):
+    mesh = build_mesh(params, site_kind) if mesh is None else mesh
+    if mesh is None:  # no adaptation
         return PrintCost(0.0, 0.0)
     found = features(params, site_kind, mesh)
     f = np.array([found[k] for k in FEATURES])

@@ -14,9 +14,10 @@ import trimesh
 from fab_helpers import SPACES, params
 from manifold3d import Manifold, OpType
 
+from fab.bodies import params_to_mm
 from fab.cad import build_body
 from fab.solids import to_trimesh
-from fab.units import m_to_mm, params_to_mm
+from fab.units import m_to_mm
 from learn.design_spaces import get_design_space
 from learn.geometry import CHORD_TOL_M, SITE_KINDS, build_mesh, collision_parts
 

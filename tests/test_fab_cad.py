@@ -11,11 +11,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from fab import solids
+from fab.bodies import params_to_mm
 from fab.cad import build_part
 from fab.errors import CadError
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
-from fab.units import SiteMM, m_to_mm, mm_to_m, params_to_mm, site_to_mm
+from fab.units import SiteMM, m_to_mm, mm_to_m, site_to_mm
 from learn.design_file import Design
 from learn.design_params import ChainParams, NoneParams
 from learn.design_spaces import get_design_space

@@ -19,10 +19,10 @@ import numpy as np
 import pytest
 
 from fab import trajectory
+from fab.bodies import HandleMM, MeshMM, PrimitiveMM
 from fab.cad import offset_body
 from fab.export import export_run
 from fab.handoff import resolve_run, verify_export
-from fab.units import HandleMM, MeshMM, PrimitiveMM
 from fab.verify import (
     Condition,
     VerifyError,

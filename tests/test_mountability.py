@@ -7,10 +7,11 @@ import pytest
 from fab_helpers import SPACES, TASKS
 
 from fab import mounts
+from fab.bodies import params_to_mm
 from fab.cad import build_body, build_standing_body
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
-from fab.units import m_to_mm, params_to_mm, site_to_mm
+from fab.units import m_to_mm, site_to_mm
 from learn import mountability
 from learn.design_file import Design
 from learn.design_spaces import get_design_space
@@ -34,7 +35,7 @@ def _fab_standing_body(params):
     """The solid `fab` stands on a face's flange (body and neck, mm), as `fab export` builds it."""
     body_mm = params_to_mm(params, "face")
     body, _ = build_body(body_mm, "face")
-    return build_standing_body(body_mm, body, MountDims())[0]
+    return build_standing_body(get_design_space(params.space).mount, body, MountDims())[0]
 
 
 @pytest.mark.parametrize("space", SPACES)
@@ -77,7 +78,7 @@ def test_fab_and_the_design_step_lay_the_flange_out_alike():
                 site = site_to_mm(SITES[task])
                 body_mm = params_to_mm(params, site.kind)
                 body, _ = build_body(body_mm, site.kind)
-                standing, _ = build_standing_body(body_mm, body, MountDims())
+                standing, _ = build_standing_body(get_design_space(params.space).mount, body, MountDims())
                 fab_layout = mounts.layout_face_mount(standing, site, MountDims())
                 layout = mountability.layout_flange(mountability.face_footprint(params), SITES[task].face_size_m)
                 assert layout.fits_site == fab_layout.fits_site

@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from learn.atomic_files import write_json_atomic
-from learn.design_params import DesignError, Params, params_from_json, params_to_json
-from learn.design_spaces import get_design_space
+from learn.design_params import DesignError, Params, params_to_json
+from learn.design_spaces import get_design_space, params_from_json
 from learn.folder_files import path_inside
 from learn.json_files import read_json
 from learn.objects import ObjectError, ObjectSpec, load_object

@@ -8,7 +8,8 @@ geometry (`learn.geometry`) and the CAD stage (`fab.cad`). Every length is in me
 deltas are dimensionless.
 
 `params_to_json` turns parameters into a JSON-ready dict {"space": name, <field>: value, ...}
-(tables as lists of lists); `params_from_json` rebuilds and validates them from it, refusing
+(tables as lists of lists); `params_from_json` (`learn.design_spaces.params_from_json` for the
+registered spaces) rebuilds and validates them from it, refusing
 unknown or missing keys. That dict is the "params" entry of a run's design.json (`learn.design_file`).
 
 Frame convention (the *attachment frame* of an object's site, see `learn.objects`):
@@ -25,6 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -245,10 +247,6 @@ def _check_in(params: object, field: str, bounds: Bounds) -> None:
         raise DesignError(f"{field} = {value:.6g} is outside [{bounds.low}, {bounds.high}]")
 
 
-PARAMS_TYPES = {t.space: t for t in (NoneParams, PrimitiveParams, HandleParams, MeshParams, MeshAxesParams,
-                                     ChainParams)}
-
-
 ROW_FIELDS = frozenset({"deltas", "spheres_xzr_m"})
 """Parameters that are a table (a tuple of rows of numbers): lists of lists in JSON."""
 
@@ -263,14 +261,16 @@ def params_to_json(params: Params) -> dict:
     return {"space": params.space, **body}
 
 
-def params_from_json(data: dict) -> Params:
-    """Rebuild and validate parameters from `params_to_json` output; unknown keys are refused."""
+def params_from_json(data: dict, params_types: Mapping[str, type]) -> Params:
+    """Rebuild and validate parameters from `params_to_json` output, `params_types` naming each
+    space's dataclass (`learn.design_spaces.params_from_json` passes the registered spaces'); unknown
+    keys are refused."""
     if not isinstance(data, dict) or "space" not in data:
         raise DesignError("design parameters must be an object with a 'space' key")
     space = data["space"]
-    if space not in PARAMS_TYPES:
-        raise DesignError(f"unknown design space {space!r}; choose one of {sorted(PARAMS_TYPES)}")
-    cls = PARAMS_TYPES[space]
+    if space not in params_types:
+        raise DesignError(f"unknown design space {space!r}; choose one of {sorted(params_types)}")
+    cls = params_types[space]
     fields = {f.name for f in dataclasses.fields(cls)}
     given = set(data) - {"space"}
     if given != fields:

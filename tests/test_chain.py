@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from learn.design_params import ChainParams, DesignError, params_from_json, params_to_json
-from learn.design_spaces import get_design_space
+from learn.design_params import ChainParams, DesignError, params_to_json
+from learn.design_spaces import get_design_space, params_from_json
 from learn.geometry import ROD_BASE_M, SITE_KINDS, build_mesh, chain_base_m, collision_parts
 
 SPACE = get_design_space("chain")

@@ -9,10 +9,9 @@ from learn.design_params import (
     HandleParams,
     MeshAxesParams,
     PrimitiveParams,
-    params_from_json,
     params_to_json,
 )
-from learn.design_spaces import DESIGN_SPACES, get_design_space
+from learn.design_spaces import DESIGN_SPACES, get_design_space, params_from_json
 from learn.geometry import SITE_KINDS, build_mesh, collision_parts
 
 

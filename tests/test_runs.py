@@ -15,8 +15,7 @@ from learn import runs
 from learn.adapted_urdf import SOLID, PrintedMass
 from learn.agent import Agent
 from learn.design_file import design_from_json, design_to_json, load_design
-from learn.design_params import params_from_json
-from learn.design_spaces import get_design_space
+from learn.design_spaces import get_design_space, params_from_json
 from learn.envs import AdaptationEnv
 from learn.evaluate import evaluate
 from learn.geometry import build_mesh

@@ -13,6 +13,7 @@ per space; `DESIGN_SPACES` maps each name to its space, `get_design_space` looks
 
 from __future__ import annotations
 
+from learn import design_params
 from learn.design_params import DesignError, Params
 from learn.design_spaces.base import DecodeResult, DesignSpace, MountKind
 from learn.design_spaces.chain import ChainSpace
@@ -39,5 +40,11 @@ def space_of(params: Params) -> DesignSpace:
     return get_design_space(params.space)
 
 
+def params_from_json(data: dict) -> Params:
+    """Parameters of any registered space from their JSON form (`learn.design_params.params_to_json`,
+    the "params" of a design.json), validated; an unknown space or key is refused."""
+    return design_params.params_from_json(data, {name: space.params_type for name, space in DESIGN_SPACES.items()})
+
+
 __all__ = ["DESIGN_SPACES", "ChainSpace", "DecodeResult", "DesignSpace", "HandleSpace", "HullSpace", "MeshAxesSpace",
-           "MeshSpace", "MountKind", "NoneSpace", "PrimitiveSpace", "get_design_space", "space_of"]
+           "MeshSpace", "MountKind", "NoneSpace", "PrimitiveSpace", "get_design_space", "params_from_json", "space_of"]

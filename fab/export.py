@@ -37,6 +37,7 @@ from learn.adapted_urdf import PLA_DENSITY_KG_M3
 from learn.atomic_files import write_bytes_atomic, write_json_atomic
 from learn.design_file import Design, load_design
 from learn.design_params import params_to_json
+from learn.design_spaces import get_design_space
 from learn.machine_seal import seal
 from learn.objects import ObjectSpec
 
@@ -159,8 +160,9 @@ def export_run(
     options = FabOptions() if options is None else options
     run_dir, out_root = Path(run_dir), Path(out_root)
     design = load_design(run_dir)
-    if design.design_space == "none":
-        raise CadError(f"{run_dir} was trained without an adaptation (design space 'none'): nothing to print")
+    if not get_design_space(design.design_space).has_body:
+        raise CadError(f"{run_dir} was trained without an adaptation (design space {design.design_space!r}): "
+                       "nothing to print")
     if out_root.exists() and not out_root.is_dir():
         raise ExportError(f"--out {out_root} is a file; give a folder to write <run name>/ into")
     t_start = time.perf_counter()

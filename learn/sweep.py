@@ -69,11 +69,12 @@ from learn.atomic_files import write_text_atomic
 from learn.curve_measures import final_mean, steps_to_mark, steps_to_sustained_mark
 from learn.design_spaces import DESIGN_SPACES
 from learn.hands import HANDS
+from learn.methods import METHODS, WITHOUT_ADAPTATION
 from learn.metrics import compare_metrics, read_metrics
 from learn.objects import ObjectError, load_object, object_names, task_label, task_name
 from learn.print_cost import OBJECTIVES, PrintCostConfig
 from learn.run_lock import RunBusyError, hold_run
-from learn.train_config import METHODS, PRESETS, ConfigError, DemoStartConfig, ppo_config
+from learn.train_config import PRESETS, ConfigError, DemoStartConfig, ppo_config
 
 SPEC_KEYS = {"name", "tasks", "objects", "hands", "designs", "methods", "seeds", "frictions", "steps", "eval_episodes",
              "preset", "steps_per_env", "ppo", "cost", "gripper_deadband", "demo", "objective"}
@@ -217,26 +218,29 @@ class SweepSpec:
 
     def cells(self) -> list[Cell]:
         """The grid in its fixed order (module docstring); design "none" has no design to learn, so it
-        runs once, with method "ours"."""
+        runs once, with method WITHOUT_ADAPTATION ("ours"), in the place of that method or, when the
+        spec does not list it, of its first method."""
         out = []
+        once = WITHOUT_ADAPTATION if WITHOUT_ADAPTATION in self.methods else next(iter(self.methods), None)
         for seed, friction, method, task, hand in itertools.product(self.seeds, self.frictions, self.methods,
                                                                     self.tasks + self.objects, self.hands):
             label = task_label(task)
             steps = int(self.steps_per_env.get(f"{label}-{hand}", self.steps))
             for design in self.designs_of(label):
-                if design != "none" or method == "ours" or ("ours" not in self.methods and method == self.methods[0]):
-                    out.append(Cell(task, hand, design, "ours" if design == "none" else method, seed,
+                if design != "none" or method == once:
+                    out.append(Cell(task, hand, design, WITHOUT_ADAPTATION if design == "none" else method, seed,
                                     float(friction), steps, self.cost_tag, float(self.gripper_deadband),
                                     demo_tag(self.demo_config), ppo_tag(self.preset, self.ppo)))
         return out
 
     def waves(self) -> list[list[Cell]]:
-        """The cells in groups that may run in parallel: per seed, everything but Control UP + CMA-ES,
-        then those (each needs its Control UP run's policy)."""
+        """The cells in groups that may run in parallel: per seed, everything but the methods that build on
+        another run (Control UP + CMA-ES), then those (each needs its Control UP run's policy)."""
         waves = []
         for seed in self.seeds:
             cells = [c for c in self.cells() if c.seed == seed]
-            waves += [[c for c in cells if c.method != "up-cmaes"], [c for c in cells if c.method == "up-cmaes"]]
+            later = [c for c in cells if METHODS[c.method].starts_from]
+            waves += [[c for c in cells if c not in later], later]
         return [w for w in waves if w]
 
 
@@ -271,9 +275,10 @@ def load_spec(path: Path) -> SweepSpec:
         bad = [v for v in values if v not in allowed]
         if bad:
             raise SweepError(f"{path}: unknown {what} {bad}; choose from {list(allowed)}")
-    if "up-cmaes" in spec.methods and ("control-up" not in spec.methods
-                                       or spec.methods.index("control-up") > spec.methods.index("up-cmaes")):
-        raise SweepError(f"{path}: method up-cmaes needs control-up listed before it (it uses that run's policy)")
+    for i, method in enumerate(spec.methods):
+        base = METHODS[method].starts_from
+        if base and base not in spec.methods[:i]:
+            raise SweepError(f"{path}: method {method} needs {base} listed before it (it uses that run's policy)")
     try:
         spec.cost_config.validate()
     except (TypeError, ValueError) as exc:
@@ -309,8 +314,7 @@ def _run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     from learn.train_config import CmaesConfig, make_config
 
     # up-cmaes builds on the same cell's Control UP run (earlier in the grid's order).
-    up_run = str(run_dir.parent / _up_cell(cell).name) \
-        if cell.method == "up-cmaes" else ""
+    up_run = str(run_dir.parent / _up_cell(cell).name) if METHODS[cell.method].starts_from else ""
     try:
         cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
                           preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
@@ -506,20 +510,20 @@ def _trained_steps(cell: Cell, run_dir: Path) -> int:
     if not checkpoints:
         return 0
     start = 0
-    if cell.method == "up-cmaes":
+    if METHODS[cell.method].starts_from:
         start = runs.last_logged_steps(run_dir.parent / _up_cell(cell).name) or 0
     return max(checkpoints[-1][0] - start, 0)
 
 
 def _up_cell(cell: Cell) -> Cell:
-    """The Control UP run an up-cmaes cell starts from."""
-    return dataclasses.replace(cell, method="control-up")
+    """The run a cell of a method that builds on another starts from (an up-cmaes cell's Control UP run)."""
+    return dataclasses.replace(cell, method=METHODS[cell.method].starts_from)
 
 
 def _rebuild_steps(cell: Cell, out: Path) -> int:
     """An up-cmaes cell's Control UP run finished but kept without its policy is trained again before
     the cell starts (`restore_up_policy`): those steps, less a retraining's latest checkpoint."""
-    if cell.method != "up-cmaes":
+    if not METHODS[cell.method].starts_from:
         return 0
     up_cell = _up_cell(cell)
     up_dir = out / "runs" / up_cell.name

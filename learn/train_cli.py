@@ -28,6 +28,7 @@ import click
 
 from learn.design_params import DesignError
 from learn.design_spaces import DESIGN_SPACES, get_design_space
+from learn.methods import METHODS
 from learn.names import HANDS
 from learn.object_folders import ObjectError
 from learn.task_options import object_option, task_option, task_or_object
@@ -65,11 +66,8 @@ def _finite(ctx, param, value):
 @object_option()
 @click.option("--hand", type=click.Choice(HANDS), help="end effector  [default: panda]")
 @click.option("--design", type=click.Choice(sorted(DESIGN_SPACES)), help="design space  [default: primitive]")
-@click.option("--method", type=click.Choice(["ours", "random", "control-up", "cmaes", "up-cmaes"]),
-              help="ours: learn the design; random: one uniform design, fixed; control-up: a universal "
-                   "control policy over uniform designs, one per episode; cmaes: CMA-ES over the design and "
-                   "an open-loop action sequence; up-cmaes: CMA-ES over the design for the Control UP policy of "
-                   "--up-run  [default: ours]")
+@click.option("--method", type=click.Choice(list(METHODS)),
+              help="; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()) + "  [default: ours]")
 @click.option("--up-run", type=click.Path(path_type=Path, file_okay=False),
               help="up-cmaes: the trained Control UP run folder")
 @click.option("--no-print-budget", is_flag=True,
@@ -176,7 +174,8 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                 click.echo(advice, err=True)
             if checkpoint_every is not None:
                 cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
-            if starts_in_budget(cfg) and cfg.method == "ours":  # a budget no design meets: say so before any folder
+            # a budget no design meets: say so before any folder
+            if starts_in_budget(cfg) and METHODS[cfg.method].learns_design:
                 budget_start(cfg, get_design_space(cfg.env.design_space).initial_action())
         with StopRequest(lambda: click.echo("\nstopping at the end of this iteration to write a checkpoint "
                                             "(Ctrl-C again: stop now, without it)", err=True)) as stop:

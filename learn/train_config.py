@@ -12,10 +12,9 @@ from learn.demos import TASK_MOTIONS
 from learn.design_params import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
+from learn.methods import METHODS
 from learn.objects import ObjectError
 from learn.print_cost import PRACTICAL, PrintCostConfig
-
-METHODS = ("ours", "random", "control-up", "cmaes", "up-cmaes")
 
 
 class ConfigError(ValueError):
@@ -183,7 +182,7 @@ class TrainConfig:
 
     env: EnvConfig = field(default_factory=EnvConfig)
     method: str = "ours"
-    """ours | random | control-up | cmaes | up-cmaes"""
+    """a name of `learn.methods.METHODS`: ours | random | control-up | cmaes | up-cmaes"""
     random_draw: str = "environment"
     """method random: "environment" draws the fixed design from the seed and the environment (task,
     hand, design space, friction), among the designs the objective accepts (mountable, within the
@@ -214,15 +213,19 @@ class TrainConfig:
             raise ConfigError(f"random_draw must be 'environment' or 'shared', got {self.random_draw!r}")
         if self.preset not in PRESETS:
             raise ConfigError(f"unknown preset {self.preset!r}; choose one of {list(PRESETS)}")
-        if (self.method == "up-cmaes") != bool(self.cmaes.up_run):
-            raise ConfigError("method up-cmaes needs the Control UP run (--up-run), and only it takes one")
+        method = METHODS[self.method]
+        if method.starts_from and not self.cmaes.up_run:
+            raise ConfigError(f"method {method.name} needs the {METHODS[method.starts_from].label} run (--up-run)")
+        if self.cmaes.up_run and not method.starts_from:
+            raise ConfigError(f"method {method.name} builds on no other run: it takes no --up-run")
         if not (1 <= self.total_steps <= 10**12 and 1 <= self.num_envs <= 256):
             raise ConfigError(f"total_steps must be in [1, 1e12] and num_envs in [1, 256], got {self.total_steps}, "
                               f"{self.num_envs}")
         self.ppo.validate()
         self.demo.validate()
-        if self.demo.active and (self.method not in ("ours", "random") or self.env.design_space == "none"):
-            raise ConfigError("a demonstration-seeded start needs an adaptation and method ours or random "
+        if self.demo.active and (not method.demo_start or self.env.design_space == "none"):
+            starters = " or ".join(m.name for m in METHODS.values() if m.demo_start)
+            raise ConfigError(f"a demonstration-seeded start needs an adaptation and method {starters} "
                               "(the script holds the adaptation; other methods draw or search their designs)")
         if self.demo.active and self.env.task not in TASK_MOTIONS:
             raise ConfigError(f"a demonstration-seeded start needs a scripted demonstration, which only "

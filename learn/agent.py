@@ -26,6 +26,7 @@ from torch import nn
 from torch.distributions import Normal
 
 from learn.design_spaces import get_design_space
+from learn.methods import METHODS
 from learn.objects import load_object, task_label
 from learn.observations import TIME_INDEX
 from learn.print_cost import random_design_within
@@ -166,26 +167,28 @@ def random_fixed_design(cfg: TrainConfig) -> np.ndarray:
 
 
 class Agent(nn.Module):
-    """The control actor-critic and, for method "ours" with a design space, the design Gaussian.
+    """The control actor-critic and, for a method that learns the design (ours) in a design space, the
+    design Gaussian (the method's attributes, `learn.methods`, choose).
 
-    "random" keeps one uniform design drawn from the seed; "control-up" draws a new uniform design
-    for every episode (a universal control policy; its `design_mean` is the space's centre);
-    "cmaes" holds the design and the open-loop actions CMA-ES found, "up-cmaes" the design CMA-ES
-    found for a Control UP policy (`learn.cmaes`)."""
+    A random design (random) is one uniform design drawn from the seed; a universal method
+    (control-up) draws a new uniform design for every episode (its `design_mean` is the space's
+    centre); an open-loop method (cmaes) holds the design and the actions CMA-ES found, the other
+    search (up-cmaes) the design CMA-ES found for a Control UP policy (`learn.cmaes`)."""
 
     def __init__(self, cfg: TrainConfig, obs_dim: int):
         super().__init__()
         dim = get_design_space(cfg.env.design_space).dim
-        if cfg.method == "cmaes":  # CMA-ES searches a design and an open-loop action sequence
-            # ("up-cmaes" searches a design only, for a pre-trained Control UP policy: a NetSpec)
+        method = METHODS[cfg.method]
+        if method.open_loop:  # CMA-ES searches a design and an open-loop action sequence
+            # (up-cmaes searches a design only, for a pre-trained Control UP policy: a NetSpec)
             self.spec = OpenLoopSpec(cfg.env.control_steps)
         else:
             self.spec = NetSpec(obs_dim, tuple(cfg.ppo.policy_hidden), tuple(cfg.ppo.value_hidden),
                                 cfg.ppo.init_std)
         self.control = self.spec.build()
-        self.learns_design = cfg.method == "ours" and dim > 0
+        self.learns_design = method.learns_design and dim > 0
         # Control UP (the paper's universal policy): a new uniform design every episode, none learned.
-        self.universal = cfg.method == "control-up" and dim > 0
+        self.universal = method.universal and dim > 0
         self.design_dim = dim
         self.design = None
         if self.learns_design:
@@ -196,7 +199,7 @@ class Agent(nn.Module):
                 self.design = DesignPolicy(dim, cfg.ppo.design_init_std * space.initial_spread(),
                                            space.initial_action())
         fixed = np.zeros(max(dim, 1))
-        if cfg.method == "random" and dim > 0:
+        if method.random_design and dim > 0:
             fixed = random_fixed_design(cfg)
         self.register_buffer("fixed_design", torch.as_tensor(fixed, dtype=torch.float64))
 

@@ -36,6 +36,7 @@ from learn.design_spaces import get_design_space
 from learn.envs import AdaptationEnv
 from learn.interrupt import TrainingStopped
 from learn.machine_seal import is_sealed, seal
+from learn.methods import METHODS
 from learn.metrics import design_columns, plot_curve
 from learn.metrics_board import check_boards, metrics_board
 from learn.ppo import TrainState  # its counters: a generation is an iteration
@@ -84,8 +85,9 @@ def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
     """Put the Control UP run's control policy into `agent`; returns that run's environment steps."""
     up_dir = Path(cfg.cmaes.up_run)
     up_cfg = runs.load_config(up_dir)
-    if up_cfg.method != "control-up" or up_cfg.env != cfg.env:
-        raise runs.RunError(f"{up_dir} is not a Control UP run of this environment ({up_cfg.method}, "
+    base = METHODS[METHODS[cfg.method].starts_from]
+    if up_cfg.method != base.name or up_cfg.env != cfg.env:
+        raise runs.RunError(f"{up_dir} is not a {base.label} run of this environment ({up_cfg.method}, "
                             f"{up_cfg.env.task}/{up_cfg.env.hand}/{up_cfg.env.design_space})")
     up_agent = Agent(up_cfg, agent.spec.obs_dim)
     runs.load_policy(up_dir, up_agent)
@@ -113,12 +115,13 @@ def train_cmaes(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress:
     probe = AdaptationEnv(cfg.env)
     agent = Agent(cfg, probe.obs_dim)
     probe.close()
-    up_steps = load_up_policy(cfg, agent) if cfg.method == "up-cmaes" else 0
+    method = METHODS[cfg.method]
+    up_steps = load_up_policy(cfg, agent) if method.starts_from else 0
     state = TrainState(env_steps=up_steps, last_checkpoint_steps=up_steps)
     if resume:
         es, state = _resume(runs.latest_checkpoint(run_dir))
     else:
-        es = _new_optimizer(cfg, dim + (0 if cfg.method == "up-cmaes" else steps * CONTROL_DIM))
+        es = _new_optimizer(cfg, dim + (steps * CONTROL_DIM if method.open_loop else 0))
     total = runs.end_steps(cfg)
     episodes = es.popsize * cfg.cmaes.episodes_per_candidate
     bar = progress_bar(total, state.env_steps, progress, episodes * steps,

@@ -19,6 +19,7 @@ from learn import runs
 from learn.agent import Agent
 from learn.atomic_files import write_json_atomic
 from learn.evaluate import evaluation_jobs
+from learn.methods import METHODS
 from learn.metrics import read_metrics
 from learn.progress import episode_bar
 from learn.rollouts import ConfigEnvFactory, EpisodePool
@@ -38,7 +39,7 @@ def evaluate_checkpoints(run_dir: Path, episodes: int = 20, num_envs: int | None
         raise ValueError("episodes must be positive")
     run_dir = Path(run_dir)
     cfg = runs.load_config(run_dir)
-    if cfg.method in ("cmaes", "up-cmaes"):
+    if METHODS[cfg.method].searches:
         raise runs.RunError(f"{run_dir}: a CMA-ES run; its checkpoints hold a search state, not a policy")
     found = runs.list_checkpoints(run_dir)
     if not found:

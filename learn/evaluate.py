@@ -23,6 +23,7 @@ from learn.design_file import load_design
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.geometry import decompose_convex
 from learn.mesh_file import Frame, load_adaptation_mesh
+from learn.methods import METHODS
 from learn.objects import load_object
 from learn.progress import episode_bar
 from learn.rollouts import ConfigEnvFactory, EpisodeJob, EpisodePool
@@ -64,7 +65,7 @@ def learned_design_action(run_dir: Path, cfg: TrainConfig) -> np.ndarray:
 def evaluation_designs(cfg: TrainConfig, action: np.ndarray, episodes: int) -> np.ndarray:
     """(episodes, max(d, 1)) design actions: the learned one for every episode, or for a universal
     (control-up) policy a uniform design per episode from the evaluation stream, as it was trained."""
-    if cfg.method == "control-up" and action.size:
+    if METHODS[cfg.method].universal and action.size:
         rng = np.random.default_rng(derive_seed(cfg.seed, STREAM_EVAL, episodes, action.size))
         return rng.uniform(-1.0, 1.0, (episodes, action.size))
     return np.repeat((np.zeros(1) if action.size == 0 else action)[None], episodes, axis=0)
@@ -116,7 +117,7 @@ def evaluate(run_dir: Path, episodes: int = 50, mesh: Path | None = None, frame:
         "episode_successes": successes, "episode_returns": returns.tolist(),
         "mean_length": float(np.mean([len(r.rewards) for r in records])),
         "design_action": action.tolist(), "design": records[0].design,
-        "designs": "uniform per episode (control-up)" if cfg.method == "control-up" else "learned",
+        "designs": f"uniform per episode ({cfg.method})" if METHODS[cfg.method].universal else "learned",
         "adaptation": "learned" if mesh is None else {
             "mesh": str(mesh), "frame": None if frame is None else {"xyz_m": list(frame.xyz_m),
                                                                    "rpy_rad": list(frame.rpy_rad)}},

@@ -21,6 +21,7 @@ import numpy as np
 
 from learn.curve_measures import final_mean, steps_to_mark, steps_to_sustained_mark
 from learn.hands import HANDS
+from learn.methods import METHODS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
@@ -165,7 +166,8 @@ def read_run(run_dir: Path) -> RunRecord:
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
         wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
-        start = _up_run_steps(run_dir, config["cmaes"]["up_run"]) if config["method"] == "up-cmaes" else 0
+        method = METHODS.get(config["method"])
+        start = _up_run_steps(run_dir, config["cmaes"]["up_run"]) if method and method.starts_from else 0
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
     if steps.size == 0:

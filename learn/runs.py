@@ -30,6 +30,7 @@ from learn.adapted_urdf import SOLID
 from learn.atomic_files import write_json_atomic
 from learn.folder_files import path_inside
 from learn.json_files import read_json
+from learn.methods import METHODS
 from learn.metrics import read_metrics
 from learn.print_cost import PAPER
 from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
@@ -148,7 +149,8 @@ def load_config(run_dir: Path):
         # changes nothing, so those folders load as today's configs.
         ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
     if "random_draw" not in data:  # written before the per-environment draw: a random run drew one action
-        data["random_draw"] = "shared" if data.get("method") == "random" else "environment"  # (others: unused)
+        method = METHODS.get(data.get("method"))
+        data["random_draw"] = "shared" if method and method.random_design else "environment"  # (others: unused)
     demo = data.get("demo")
     if isinstance(demo, dict) and "control_std" not in demo:
         demo["control_std"] = 0.0  # written before the setting: the clone explored with the preset's std
@@ -228,9 +230,10 @@ def last_logged_steps(run_dir: Path) -> int | None:
 
 
 def start_steps(cfg) -> int:
-    """The step count a run of `cfg` starts from. Up-cmaes counts on from its Control UP run's steps;
-    without the UP run's metrics (a clone of results/ that lacks it) that offset is unknown: 0."""
-    if cfg.method != "up-cmaes":
+    """The step count a run of `cfg` starts from. A method that builds on another run (up-cmaes on its
+    Control UP run) counts on from that run's steps; without its metrics (a clone of results/ that lacks
+    it) that offset is unknown: 0."""
+    if not METHODS[cfg.method].starts_from:
         return 0
     return last_logged_steps(Path(cfg.cmaes.up_run)) or 0
 

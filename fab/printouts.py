@@ -52,6 +52,7 @@ from pathlib import Path
 from learn.atomic_files import write_text_atomic
 from learn.design_file import load_design
 from learn.design_params import DesignError
+from learn.methods import METHODS
 from learn.objects import ObjectError
 from learn.print_cost import estimate as estimate_print_cost
 from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
@@ -71,7 +72,6 @@ log = logging.getLogger(__name__)
 README_FILE = "README.md"
 PRINTOUT_FILE = "printout.json"
 RUN_FILES = ("config.json", "design.json", "metrics.csv", "eval.json", "policy.pt")
-NO_DESIGN_METHODS = ("control-up",)
 _ENV_NAMES = frozenset(f"{task}-{hand}" for task, hand in ENVS)
 
 
@@ -145,7 +145,7 @@ def _print_min_of(run_dir: Path) -> float:
 def with_design(runs: list[RunRecord], task: str, hand: str, max_print_min: float = MAX_PRINT_MIN) -> list[RunRecord]:
     """The runs of an environment with a printable design of their own, best first."""
     return sorted((r for r in runs if (r.cell.task, r.cell.hand) == (task, hand)
-                   and r.cell.design != "none" and r.cell.method not in NO_DESIGN_METHODS),
+                   and r.cell.design != "none" and not METHODS[r.cell.method].universal),
                   key=lambda r: rank_key(r, max_print_min))
 
 

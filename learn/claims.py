@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from learn.hands import HANDS
+from learn.methods import WITHOUT_ADAPTATION
 from learn.objects import TASKS
 from learn.results_data import ENVS, GroupKey, RunRecord
 from learn.seed_stats import ALPHA, WelchTest, holm_adjust, welch_test, wilson_interval
@@ -275,7 +276,7 @@ class _Groups:
         self.groups = {k: v for k, v in groups.items() if not k.variant}
 
     def get(self, task, hand, design, method="ours", friction=NOMINAL_FRICTION) -> list[RunRecord] | None:
-        return self.groups.get(GroupKey(task, hand, design, "ours" if design == "none" else method,
+        return self.groups.get(GroupKey(task, hand, design, WITHOUT_ADAPTATION if design == "none" else method,
                                         float(friction), ""))
 
     def eval(self, *args, **kwargs) -> Side | None:

@@ -37,6 +37,7 @@ from learn.claims import LOW_FRICTION, NOMINAL_FRICTION, PAPER_SPACES, SEEDS_PER
 from learn.design_gallery import GALLERY_SPACES, plot_gallery
 from learn.figure_files import pyplot, save_figure
 from learn.hands import HANDS
+from learn.methods import METHODS, Method
 from learn.objects import TASKS
 from learn.results_data import RunRecord, group_runs, load_results
 
@@ -48,10 +49,15 @@ Y_LABEL = "training success\n(16 episodes per iteration)"
 CMAES_Y_LABEL = "training success\n(a generation's episodes)"
 SPACE_COLOURS = {"primitive": "tab:blue", "handle": "tab:orange", "mesh": "tab:green", "mesh_axes": "tab:olive",
                  "chain": "tab:red"}
-BASELINE_COLOURS = {"none": "tab:gray", "cmaes": "tab:purple", "control-up": "tab:brown", "up-cmaes": "tab:pink"}
-METHOD_NAMES = {"ours": "ours", "random": "random design", "cmaes": "CMA-ES", "control-up": "Control UP",
-                "up-cmaes": "Control UP + CMA-ES", "none": "no adaptation"}
-RANDOM_LIGHTEN = 0.45  # random's shade of its space's hue: this far towards white
+# A method's colour, shade, line style, label and legend place are its `learn.methods.Method`'s; these
+# are the runs without an adaptation's, whichever method trained them.
+NO_ADAPTATION_COLOUR = "tab:gray"
+NO_ADAPTATION_LABEL = "no adaptation"
+NO_ADAPTATION_RANK = 2
+# The methods each paper figure shows (the figure's content, not the methods' behaviour).
+FIG3_METHODS = ("ours", "random", "cmaes")
+CHAIN_METHODS = ("ours", "random")
+FIG4_ROWS = (("ours", "random", "control-up"), ("up-cmaes",))
 NOT_DRAWN = {"fig3_success_chain.png": f"fewer than {SEEDS_PER_CELL} seeds in one of its groups, or no runs"}
 
 
@@ -119,19 +125,32 @@ def curve_colour(method: str, design: str) -> str:
     from matplotlib.colors import to_hex, to_rgb
 
     if design == "none":
-        return to_hex(BASELINE_COLOURS["none"])
-    if method in BASELINE_COLOURS:
-        return to_hex(BASELINE_COLOURS[method])
+        return to_hex(NO_ADAPTATION_COLOUR)
+    entry = METHODS.get(method)
+    if _has_one_colour(method):
+        return to_hex(entry.colour)
     hue = np.array(to_rgb(SPACE_COLOURS.get(design, "black")))
-    return to_hex(hue + (1.0 - hue) * RANDOM_LIGHTEN if method == "random" else hue)
+    return to_hex(hue + (1.0 - hue) * entry.lighten if entry is not None and entry.lighten else hue)
 
 
 def curve_label(method: str, design: str) -> str:
     if design == "none":
-        return METHOD_NAMES["none"]
-    if method in BASELINE_COLOURS:  # one colour whatever the space: the panel title names the space
-        return METHOD_NAMES[method]
-    return f"{METHOD_NAMES.get(method, method)} / {design}"
+        return NO_ADAPTATION_LABEL
+    if _has_one_colour(method):  # one colour whatever the space: the panel title names the space
+        return METHODS[method].label
+    entry = METHODS.get(method)
+    return f"{method if entry is None else entry.label} / {design}"
+
+
+def _has_one_colour(method: str) -> bool:
+    """Is `method` drawn in one colour whatever its design space (a baseline, with one legend entry)?"""
+    entry: Method | None = METHODS.get(method)
+    return entry is not None and bool(entry.colour)
+
+
+def _line_style(method: str) -> str:
+    entry = METHODS.get(method)
+    return "-" if entry is None else entry.line_style
 
 
 def _thousands(steps: float, _position=None) -> str:
@@ -158,10 +177,9 @@ def _groups(curves: list[RunRecord]) -> dict[tuple[str, str], list[RunRecord]]:
 
 def _legend_order(method: str, design: str) -> tuple[int, int]:
     spaces = list(SPACE_COLOURS)
-    methods = ["ours", "random", "none", "cmaes", "control-up", "up-cmaes"]
-    key_method = "none" if design == "none" else method
-    return (methods.index(key_method) if key_method in methods else len(methods),
-            spaces.index(design) if design in spaces else len(spaces))
+    entry = METHODS.get(method)
+    rank = NO_ADAPTATION_RANK if design == "none" else Method.legend_rank if entry is None else entry.legend_rank
+    return (rank, spaces.index(design) if design in spaces else len(spaces))
 
 
 def _style_axes(ax, title: str, xlabel: str = "environment steps") -> None:
@@ -185,7 +203,7 @@ class Legend:
     def add(self, key: tuple[str, str], line, n_seeds: int) -> None:
         # a baseline has one colour and one entry whatever the space it ran in (the panel titles say)
         method, design = key
-        key = (method, "any") if method in BASELINE_COLOURS and design != "none" else key
+        key = (method, "any") if _has_one_colour(method) and design != "none" else key
         self.lines.setdefault(key, line)
         self.seeds[key].add(n_seeds)
 
@@ -210,9 +228,11 @@ def _legend_below(fig, handles: list, labels: list[str], columns: int = 4) -> No
 
 # ---------------------------------------------------------------------------------------- figure 3
 def _space_title(curves: list[RunRecord]) -> str:
-    """A baseline drawn in one space per panel (CMA-ES) names that space in the panel's title."""
-    spaces = sorted({c.cell.design for c in curves if c.cell.method == "cmaes"})
-    return f" (CMA-ES: {', '.join(spaces)})" if spaces else ""
+    """A baseline drawn in one colour whatever its space (CMA-ES) names its spaces in the panel's title."""
+    methods = sorted({c.cell.method for c in curves if _has_one_colour(c.cell.method) and c.cell.design != "none"},
+                     key=lambda m: METHODS[m].legend_rank)
+    return "".join(f" ({METHODS[m].label}: "
+                   f"{', '.join(sorted({c.cell.design for c in curves if c.cell.method == m}))})" for m in methods)
 
 
 def curve_panel(ax, panel: list[RunRecord], title: str, xmax: float, legend: Legend) -> int:
@@ -220,7 +240,7 @@ def curve_panel(ax, panel: list[RunRecord], title: str, xmax: float, legend: Leg
     runs says so on the figure's step axis, 0..`xmax`. Returns the number of curves."""
     groups = _groups(panel)
     for key, members in groups.items():
-        legend.add(key, _draw(ax, members, "--" if key[0] == "random" else "-"), len(members))
+        legend.add(key, _draw(ax, members, _line_style(key[0])), len(members))
     _style_axes(ax, f"{title}{_space_title(panel)}")
     if not panel:
         _empty_panel(ax, xmax)
@@ -247,7 +267,7 @@ def plot_figure3(curves: list[RunRecord], path: Path) -> Path | None:
     """The paper's design spaces at friction 1 (see the module docstring); None without runs."""
     chosen = [c for c in curves if c.cell.friction == NOMINAL_FRICTION
               and (c.cell.design == "none" or c.cell.design in PAPER_SPACES)
-              and c.cell.method in ("ours", "random", "cmaes")]
+              and c.cell.method in FIG3_METHODS]
     if not chosen:
         return None
     return _success_grid(chosen, HANDS, "Figure 3: training success, mean over seeds of a 5-iteration moving "
@@ -263,7 +283,7 @@ def has_enough_seeds(curves: list[RunRecord]) -> bool:
 def plot_chain_figure(curves: list[RunRecord], path: Path) -> Path | None:
     """The chain design space's curves (ours, random), only once every group has enough seeds."""
     chosen = [c for c in curves if c.cell.friction == NOMINAL_FRICTION and c.cell.design == CHAIN_SPACE
-              and c.cell.method in ("ours", "random")]
+              and c.cell.method in CHAIN_METHODS]
     if not has_enough_seeds(chosen):
         return None
     hands = [h for h in HANDS if any(c.cell.hand == h for c in chosen)]
@@ -272,7 +292,6 @@ def plot_chain_figure(curves: list[RunRecord], path: Path) -> Path | None:
 
 
 # ---------------------------------------------------------------------------------------- figure 4
-FIG4_ROWS = (("ours", "random", "control-up"), ("up-cmaes",))
 
 
 def _low_friction_panel(ax, panel: list[RunRecord], references: list[RunRecord], legend: Legend) -> None:
@@ -300,11 +319,12 @@ def plot_figure4(curves: list[RunRecord], path: Path) -> Path | None:
             spaces = sorted({c.cell.design for c in panel})
             refs = [c for c in nominal if c.cell.task == task and c.cell.design in spaces and c.cell.method in methods]
             _low_friction_panel(ax, panel, refs, legend)
-            counted_before = methods == ("up-cmaes",)
+            bases = [METHODS[METHODS[m].starts_from].label for m in methods if METHODS[m].starts_from]
+            counted_before = bool(bases)  # a row of methods that build on another run
             title = f"panda / {task} ({', '.join(spaces) or 'no runs'}), friction {LOW_FRICTION:g}"
             if counted_before:
-                _style_axes(ax, f"{title}: {METHOD_NAMES['up-cmaes']}",
-                            "environment steps, the Control UP run's counted first")
+                _style_axes(ax, f"{title}: {', '.join(METHODS[m].label for m in methods)}",
+                            f"environment steps, the {bases[0]} run's counted first")
                 ax.set_ylabel(CMAES_Y_LABEL)
             else:
                 _style_axes(ax, title)

@@ -22,6 +22,7 @@ from pathlib import Path
 from learn.demos import run_demo, trained_conditions
 from learn.design_file import DesignFileError, load_design
 from learn.envs import AdaptationEnv, EnvConfig
+from learn.methods import METHODS
 from learn.results_data import ResultsError, read_run
 from learn.runs import RunError, folder_is_finished
 
@@ -47,7 +48,7 @@ def main() -> None:
         except (ResultsError, DesignFileError) as exc:
             print(f"{run_dir.name:<52} skipped: {exc}")
             continue
-        if record.cell.design == "none" or record.cell.method == "control-up":  # no one design to script
+        if record.cell.design == "none" or METHODS[record.cell.method].universal:  # no one design to script
             continue
         if not args.all and record.eval_success >= args.below:
             continue

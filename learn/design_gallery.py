@@ -21,6 +21,7 @@ import numpy as np
 from learn.claims import NOMINAL_FRICTION
 from learn.figure_files import pyplot, save_figure
 from learn.hands import HANDS
+from learn.methods import METHODS
 from learn.objects import TASKS
 from learn.results_data import RunRecord
 
@@ -34,11 +35,12 @@ FAILED_COLOUR = "tab:red"
 
 
 def best_runs(curves: list[RunRecord], space: str) -> dict[tuple[str, str], tuple[RunRecord, int]]:
-    """(hand, task) -> (the best seed's run of "ours" in `space` at friction 1 by evaluation success, the
-    number of seeds it was chosen from)."""
+    """(hand, task) -> (the best seed's run of a method that learns the design ("ours") in `space` at
+    friction 1 by evaluation success, the number of seeds it was chosen from)."""
     cells: dict[tuple[str, str], list[RunRecord]] = {}
     for c in curves:
-        if c.cell.design == space and c.cell.method == "ours" and c.cell.friction == NOMINAL_FRICTION:
+        if (c.cell.design == space and METHODS[c.cell.method].learns_design
+                and c.cell.friction == NOMINAL_FRICTION):
             cells.setdefault((c.cell.hand, c.cell.task), []).append(c)
     return {key: (min(runs, key=lambda r: (-r.eval_success, r.cell.seed)), len(runs)) for key, runs in cells.items()}
 

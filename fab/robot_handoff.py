@@ -53,12 +53,17 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
     open-loop verdict over `replays`, or (`fab robot-files`) the report section it was recorded as."""
     options = trajectory.TrajectoryOptions()
     plan, limits = chosen.plan, options.limits
+    try:
+        trajectory.refuse_outside_range(plan.q_rad, limits, f"the trajectory of seed {chosen.seed}")
+    except trajectory.TrajectoryError as exc:
+        raise RobotFilesError(str(exc)) from exc
     message = ros2_trajectory.to_message(plan)
     ros2_checks = ros2_trajectory.check_message(message, limits)
     broken = [c for c in ros2_checks if not c.passed and c.severity == "error"]
     if broken:
         raise RobotFilesError(f"the ROS 2 trajectory of seed {chosen.seed} breaks "
-                              f"{', '.join(c.name for c in broken)}")
+                              f"{', '.join(c.name for c in broken)}: {'; '.join(c.where for c in broken)}")
+    moved = plan.moved_into_range_rad
     events = ros2_trajectory.gripper_events(plan)
     placement = object_placement(chosen.object_pose)
     section = {
@@ -78,10 +83,13 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
         "generator": "ruckig (jerk-limited, one state-to-state segment per control step)",
         "planning_fraction": options.planning_fraction,
         "limits": {"q_min_rad": list(limits.q_min_rad), "q_max_rad": list(limits.q_max_rad),
-                   "q_source": "the simulated Panda's URDF (pybullet_data)",
+                   "q_source": limits.source,
                    "velocity_rad_s": list(limits.velocity_rad_s),
                    "acceleration_rad_s2": list(limits.acceleration_rad_s2), "jerk_rad_s3": list(limits.jerk_rad_s3),
-                   "source": "libfranka's published Franka Panda limits"},
+                   "source": limits.source},
+        "waypoints_moved_into_range_rad": None if moved is None else [round(float(v), 6) for v in moved],
+        "waypoints_moved_note": "per joint, the most a waypoint was moved into libfranka's position range (the "
+                                "simulated arm's is 0.0698 rad wider); the open-loop replay judged the moved motion",
         "checks": [c.to_json() for c in chosen.checks],
         "passed": all(c.passed for c in chosen.checks if c.severity == "error"),
         "open_loop_replay_success": chosen.success,

@@ -28,9 +28,10 @@ POINT_RATE_HZ = 100.0
 samples would only make the file ten times larger (about 2 MB for 5 s)"""
 CHECK_RATE_HZ = 1000.0
 """rate the interpolated motion is sampled at for the limit checks and the replay: the robot's 1 kHz"""
-POSITION_TOLERANCE_RAD = 1e-5
-"""how far past a URDF position limit the interpolated motion may pass: a quintic between 10 ms points
-strays a few microradians from the plan where that rides a limit (measured: 4e-6 rad on joint 7)"""
+POSITION_TOLERANCE_RAD = 0.0
+"""how far past libfranka's position limits the interpolated motion may pass: none. A quintic between
+10 ms points strays a few microradians from the plan where that rides a limit (measured: 4e-6 rad on
+joint 7); the plan keeps `fab.trajectory.POSITION_MARGIN_RAD` (1e-4 rad) inside them for that."""
 REST_TOLERANCE = 1e-9
 """|velocity| (rad/s) and |acceleration| (rad/s^2) below which an end point counts as at rest"""
 

@@ -8,27 +8,40 @@ central-difference velocity and zero acceleration, and lasting at least the segm
 planned within `planning_fraction` of every limit; if the sampled result still breaks one (Ruckig's
 segments can overshoot between waypoints), the whole timing is slowed by `SLOWDOWN` and planned
 again. Units: rad, rad/s, rad/s^2, rad/s^3, seconds, metres for the gripper.
+
+Joint positions are held to libfranka's range, not the simulation's. The simulated Panda
+(pybullet_data's panda.urdf) has hard limits 0.0698 rad (4 deg) wider than libfranka's on every joint
+(its <safety_controller> soft limits are libfranka's); the arm's IK targets are clipped to those hard
+limits, and contact can push a joint against its URDF stop even past its target (the committed
+drawer-panda run: joint 6 at 3.8227 rad, libfranka allows 3.7525). Clipping the simulation to
+libfranka's range instead changes the episodes of the committed runs (`benchmarks/return_check.py`:
+random-action Panda episodes up to 0.64 apart; the drawer-panda export's seed 124.6518 -> 124.6528),
+so the simulation stays as trained and the export commands the nearest joint angles within
+libfranka's range: `plan` moves every waypoint `POSITION_MARGIN_RAD` inside it (how far, per joint:
+`JointTrajectory.moved_into_range_rad`), the open-loop replay in simulation (`fab.robot_trajectory`)
+judges that motion, and `check_limits` refuses any sample outside the range, as an error.
 """
 
 from __future__ import annotations
 
 import io
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from .errors import FabError
 from .printability import Check
 
-# libfranka's published limits. The simulated Panda (pybullet_data's URDF) allows joints 1, 3, 5
-# and 7 to +-2.9671 rad, a little past libfranka's +-2.8973: positions are checked against the URDF
-# the policy was trained with, and against libfranka's range as a warning.
+# libfranka's published Franka Panda limits (Franka Control Interface documentation, "Robot and
+# interface specifications", the limits libfranka enforces; /work/shared/REFERENCE.md), joints 1-7.
 FRANKA_Q_MIN_RAD = (-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973)
 FRANKA_Q_MAX_RAD = (2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973)
 FRANKA_VELOCITY_RAD_S = (2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61)
 FRANKA_ACCELERATION_RAD_S2 = (15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0)
 FRANKA_JERK_RAD_S3 = (7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0)
+POSITION_MARGIN_RAD = 1e-4
+"""how far inside libfranka's position range the waypoints are moved: the ROS 2 file's interpolation
+strays a few microradians from the plan where that rides a limit (measured: 4e-6 rad on joint 7)"""
 SLOWDOWN = 1.25
 MAX_TIME_SCALE = 16.0
 
@@ -37,24 +50,16 @@ class TrajectoryError(FabError):
     """No trajectory within the limits could be planned from the rollout."""
 
 
-def panda_urdf_position_limits() -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """(lower, upper) of the 7 arm joints in the simulated Panda's URDF (rad)."""
-    import pybullet_data
-    import yourdfpy
-
-    path = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
-    robot = yourdfpy.URDF.load(str(path), build_scene_graph=False, load_meshes=False).robot
-    joints = [j for j in robot.joints if j.type == "revolute"][:7]
-    return tuple(float(j.limit.lower) for j in joints), tuple(float(j.limit.upper) for j in joints)
-
-
 @dataclass(frozen=True)
 class JointLimits:
-    q_min_rad: tuple[float, ...] = field(default_factory=lambda: panda_urdf_position_limits()[0])
-    q_max_rad: tuple[float, ...] = field(default_factory=lambda: panda_urdf_position_limits()[1])
+    """The limits a trajectory is planned within and checked against: libfranka's (joints 1-7)."""
+
+    q_min_rad: tuple[float, ...] = FRANKA_Q_MIN_RAD
+    q_max_rad: tuple[float, ...] = FRANKA_Q_MAX_RAD
     velocity_rad_s: tuple[float, ...] = FRANKA_VELOCITY_RAD_S
     acceleration_rad_s2: tuple[float, ...] = FRANKA_ACCELERATION_RAD_S2
     jerk_rad_s3: tuple[float, ...] = FRANKA_JERK_RAD_S3
+    source: str = "libfranka's published Franka Panda limits (Franka Control Interface documentation)"
 
 
 @dataclass(frozen=True)
@@ -82,6 +87,8 @@ class JointTrajectory:
     segment_s: np.ndarray  # (T,) duration of each segment
     waypoints_rad: np.ndarray | None = None  # (T + 1, 7) the states each segment joins (at rest in
     waypoint_velocities_rad_s: np.ndarray | None = None  # acceleration); None for a resampled trajectory
+    moved_into_range_rad: np.ndarray | None = None  # (7,) the most each joint's waypoints were moved
+    #                                                 into libfranka's range (0: none was outside it)
 
     @property
     def duration_s(self) -> float:
@@ -97,19 +104,21 @@ def plan(waypoints_rad: np.ndarray, widths_m: np.ndarray, closed: np.ndarray, st
     waypoints = np.asarray(waypoints_rad, dtype=float)
     if waypoints.ndim != 2 or waypoints.shape[1] != 7 or len(waypoints) < 2:
         raise TrajectoryError(f"need at least two 7-joint waypoints, got shape {waypoints.shape}")
-    # The simulated joints settle a hair past a limit their IK target is clipped to; the robot is
-    # commanded the limit itself.
-    waypoints = np.clip(waypoints, options.limits.q_min_rad, options.limits.q_max_rad)
+    # The simulation's range is wider than libfranka's (see the module docstring): the robot is
+    # commanded the nearest angles inside libfranka's, and the replay in simulation judges them.
+    inside = np.clip(waypoints, np.asarray(options.limits.q_min_rad) + POSITION_MARGIN_RAD,
+                     np.asarray(options.limits.q_max_rad) - POSITION_MARGIN_RAD)
+    moved = np.abs(inside - waypoints).max(axis=0)
+    waypoints = inside
     scale = 1.0
     while scale <= MAX_TIME_SCALE:
         trajectory = _plan_at(waypoints, np.asarray(widths_m, float), np.asarray(closed, bool), step_s * scale,
                               scale, options)
         checks = check_limits(trajectory, options.limits)
         if all(c.passed for c in checks if c.severity == "error"):
-            return trajectory, checks
+            return replace(trajectory, moved_into_range_rad=moved), checks
         scale *= SLOWDOWN
-    broken = ", ".join(f"{c.name} {c.value} (limit {c.limit})" for c in checks
-                       if not c.passed and c.severity == "error")
+    broken = "; ".join(c.where for c in checks if not c.passed and c.severity == "error")
     raise TrajectoryError(f"no timing up to {MAX_TIME_SCALE:g}x slower keeps the rollout within the limits: {broken}")
 
 
@@ -165,21 +174,10 @@ def waypoint_velocities(waypoints: np.ndarray, step_s: float, v_max: np.ndarray,
 
 
 def check_limits(trajectory: JointTrajectory, limits: JointLimits, position_tolerance_rad: float = 0.0) -> list[Check]:
-    """One check per limit and joint: position range (to within `position_tolerance_rad` of the URDF's),
-    |velocity|, |acceleration|, |jerk| (sampled)."""
-    checks = []
-    q = trajectory.q_rad
-    for j in range(7):
-        low, high = float(q[:, j].min()), float(q[:, j].max())
-        ok = (limits.q_min_rad[j] - position_tolerance_rad <= low
-              and high <= limits.q_max_rad[j] + position_tolerance_rad)
-        checks.append(Check(f"joint{j + 1}_position", [round(low, 4), round(high, 4)],
-                            [limits.q_min_rad[j], limits.q_max_rad[j]], "rad", "within", ok,
-                            where="" if ok else f"joint {j + 1} leaves its URDF range"))
-        real = FRANKA_Q_MIN_RAD[j] <= low and high <= FRANKA_Q_MAX_RAD[j]
-        checks.append(Check(f"joint{j + 1}_position_libfranka", [round(low, 4), round(high, 4)],
-                            [FRANKA_Q_MIN_RAD[j], FRANKA_Q_MAX_RAD[j]], "rad", "within", real, severity="warning",
-                            where="" if real else f"joint {j + 1} passes libfranka's range (the robot would stop)"))
+    """One check per limit and joint, each an error: position range (libfranka's, to within
+    `position_tolerance_rad`), |velocity|, |acceleration|, |jerk| (sampled). A failed check's `where`
+    names the joint, the value and the limit."""
+    checks = position_checks(trajectory.q_rad, limits, position_tolerance_rad)
     for name, values, bound, unit in (
         ("velocity", trajectory.qd_rad_s, limits.velocity_rad_s, "rad/s"),
         ("acceleration", trajectory.qdd_rad_s2, limits.acceleration_rad_s2, "rad/s^2"),
@@ -189,8 +187,33 @@ def check_limits(trajectory: JointTrajectory, limits: JointLimits, position_tole
             peak = float(np.max(np.abs(values[:, j]))) if len(values) else 0.0
             ok = peak <= bound[j] * (1.0 + 1e-6)
             checks.append(Check(f"joint{j + 1}_{name}", round(peak, 4), bound[j], unit, "<=", ok,
-                                where="" if ok else f"joint {j + 1} exceeds its {name} limit"))
+                                where="" if ok else f"panda_joint{j + 1} reaches {peak:.4f} {unit}, over its "
+                                                    f"{name} limit {bound[j]:g} {unit}"))
     return checks
+
+
+def position_checks(q_rad: np.ndarray, limits: JointLimits, tolerance_rad: float = 0.0) -> list[Check]:
+    """One error check per joint of the positions `q_rad` (n, 7) against the range of `limits`."""
+    q = np.asarray(q_rad, dtype=float)
+    checks = []
+    for j in range(7):
+        low, high = float(q[:, j].min()), float(q[:, j].max())
+        lower, upper = limits.q_min_rad[j], limits.q_max_rad[j]
+        where = ""
+        if low < lower - tolerance_rad:
+            where = f"panda_joint{j + 1} reaches {low:.4f} rad, below libfranka's lower limit {lower:g} rad"
+        elif high > upper + tolerance_rad:
+            where = f"panda_joint{j + 1} reaches {high:.4f} rad, above libfranka's upper limit {upper:g} rad"
+        checks.append(Check(f"joint{j + 1}_position", [round(low, 4), round(high, 4)], [lower, upper], "rad",
+                            "within", not where, where=where))
+    return checks
+
+
+def refuse_outside_range(q_rad: np.ndarray, limits: JointLimits, what: str) -> None:
+    """TrajectoryError naming every joint of `q_rad` (n, 7) outside libfranka's range (`what`: the motion)."""
+    broken = [c.where for c in position_checks(q_rad, limits) if not c.passed]
+    if broken:
+        raise TrajectoryError(f"{what} leaves libfranka's joint range, which the robot refuses: {'; '.join(broken)}")
 
 
 def to_csv(trajectory: JointTrajectory) -> str:

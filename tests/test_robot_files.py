@@ -45,8 +45,8 @@ def test_a_barrett_printout_has_no_robot_files(tmp_path):
 
 
 def test_a_panda_printout_gets_the_files_of_the_trajectory_it_verified(tmp_path):
-    folder = tmp_path / "drawer-panda"
-    shutil.copytree(REPO / "printouts" / "drawer-panda", folder)
+    folder = tmp_path / "box-panda"
+    shutil.copytree(REPO / "printouts" / "box-panda", folder)
     csv_before = (folder / "trajectory_panda.csv").read_bytes()
     done = fab("robot-files", folder, cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
@@ -67,9 +67,12 @@ def test_a_panda_printout_gets_the_files_of_the_trajectory_it_verified(tmp_path)
 
     # A trajectory file that the run no longer plans is refused: the new files would describe another motion.
     edited = tmp_path / "edited"
-    shutil.copytree(REPO / "printouts" / "drawer-panda", edited)
+    shutil.copytree(REPO / "printouts" / "box-panda", edited)
     csv = edited / "trajectory_panda.csv"
-    csv.write_text(csv.read_text().replace("0.0000,", "0.0000,1", 1))
+    lines = csv.read_text().splitlines()
+    row = lines[1].split(",")
+    row[1] = f"{float(row[1]) + 1e-3:.6f}"  # joint 1 at the start, a milliradian off (inside its range)
+    csv.write_text("\n".join([lines[0], ",".join(row), *lines[2:]]) + "\n")
     before = _snapshot(edited)
     done = fab("robot-files", edited, cwd=tmp_path)
     assert done.returncode == 1 and "no longer plans to" in done.stderr and "Traceback" not in done.stderr

@@ -127,3 +127,69 @@ def test_the_franky_calls_exist_with_the_arguments_the_script_passes():
         assert callable(getattr(franky.Gripper, name))
     assert any(isinstance(c.__dict__.get("relative_dynamics_factor"), property) for c in franky.Robot.__mro__)
     assert all(callable(getattr(franky.Robot, n)) for n in ("move", "join_motion", "recover_from_errors"))
+
+
+def _parameters(builtin) -> list[str]:
+    """Parameter names of a pybind11 method, from its signature line (no inspect.signature for those)."""
+    line = builtin.__doc__.splitlines()[0]
+    inside = line[line.index("(") + 1:line.rindex(") ->")]
+    return [part.split(":")[0].strip() for part in inside.split(", ") if ":" in part][1:]  # without self
+
+
+def test_the_script_builds_its_motions_with_the_real_franky_and_its_dry_run_passes(export, monkeypatch):
+    """The script imported beside the installed franky: its dry run, then `run` with every motion and
+    gripper call built by the real franky, only the robot and gripper connections stood in for."""
+    import importlib.util
+
+    franky = pytest.importorskip("franky")
+    spec = importlib.util.spec_from_file_location("run_on_franka", export / FRANKY_SCRIPT_FILE)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    done = subprocess.run([sys.executable, str(export / FRANKY_SCRIPT_FILE), "--dry-run"], capture_output=True,
+                          text=True, timeout=60, cwd=export)  # franky importable here
+    assert done.returncode == 0 and "dry run: nothing moves" in done.stdout, done.stderr
+
+    moves, gripper_calls = [], []
+
+    class Robot:
+        def __init__(self, host):
+            self.host = host
+
+        def recover_from_errors(self):
+            pass
+
+        def move(self, motion, asynchronous=False):
+            moves.append((motion, asynchronous))
+
+        def join_motion(self):
+            pass
+
+    class Future:
+        def wait(self):
+            return True
+
+    class Gripper:
+        def __init__(self, host):
+            pass
+
+        def grasp_async(self, *args, **kwargs):
+            gripper_calls.append(("grasp_async", args, kwargs))
+            return Future()
+
+        def move_async(self, *args, **kwargs):
+            gripper_calls.append(("move_async", args, kwargs))
+            return Future()
+
+    real = franky.Gripper
+    monkeypatch.setattr(franky, "Robot", Robot)
+    monkeypatch.setattr(franky, "Gripper", Gripper)
+    monkeypatch.setattr(module.time, "sleep", lambda _s: None)
+    plan = module.load_plan(export)
+    module.run(plan, "192.0.2.1", 0.5, 40.0, confirm=False)
+    assert [type(m) for m, _ in moves] == [franky.JointMotion, franky.JointWaypointMotion]
+    assert [a for _, a in moves] == [False, True]
+    assert [name for name, _, _ in gripper_calls] == [
+        "grasp_async" if e["command"] == "grasp" else "move_async" for e in plan["events"]]
+    for name, args, kwargs in gripper_calls:
+        names = _parameters(getattr(real, name))
+        assert len(args) + len(kwargs) <= len(names) and set(kwargs) <= set(names[len(args):]), (name, names)

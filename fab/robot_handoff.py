@@ -88,8 +88,11 @@ def build_robot_files(replays: list[SeedReplay], chosen: SeedReplay, verdict: Op
                    "acceleration_rad_s2": list(limits.acceleration_rad_s2), "jerk_rad_s3": list(limits.jerk_rad_s3),
                    "source": limits.source},
         "waypoints_moved_into_range_rad": None if moved is None else [round(float(v), 6) for v in moved],
-        "waypoints_moved_note": "per joint, the most a waypoint was moved into libfranka's position range (the "
-                                "simulated arm's is 0.0698 rad wider); the open-loop replay judged the moved motion",
+        "joint7_turn_rad": round(plan.joint7_turn_rad, 6),
+        "waypoints_moved_note": "libfranka's position range is 0.0698 rad narrower than the simulated arm's: "
+                                "joint7_turn_rad was added to joint 7 of every waypoint (pi: the hand half turned, "
+                                "its fingers swapped), then each joint moved into the range by at most "
+                                "waypoints_moved_into_range_rad; the open-loop replay judged that motion",
         "checks": [c.to_json() for c in chosen.checks],
         "passed": all(c.passed for c in chosen.checks if c.severity == "error"),
         "open_loop_replay_success": chosen.success,

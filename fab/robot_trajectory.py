@@ -94,12 +94,21 @@ def plan_and_replay(folder: Path, run, seed: int, outcome) -> SeedReplay:
     step_s = env_cfg.episode_s / env_cfg.control_steps
     closed = np.array([c.close for c in outcome.commands], dtype=bool)
     waypoints = np.vstack([outcome.joints_rad[:1], [c.targets for c in outcome.commands]])
-    try:
-        plan, checks = trajectory.plan(waypoints, outcome.widths_m, closed, step_s, trajectory.TrajectoryOptions())
-    except trajectory.TrajectoryError as exc:
-        return SeedReplay(seed, None, (), False, None, int(outcome.steps), str(exc))
-    success, pose = replay_in_sim(folder, run, seed, plan)
-    return SeedReplay(seed, plan, tuple(checks), success, pose, int(outcome.steps))
+    options = trajectory.TrajectoryOptions()
+    replay = None
+    # Where the rollout leaves libfranka's range, its equivalents inside it in turn (`fab.trajectory`):
+    # the first the replay succeeds with, else the last.
+    for turn in trajectory.joint7_turns(waypoints, options.limits):
+        try:
+            plan, checks = trajectory.plan(waypoints, outcome.widths_m, closed, step_s, options, turn)
+        except trajectory.TrajectoryError as exc:
+            replay = SeedReplay(seed, None, (), False, None, int(outcome.steps), str(exc))
+            continue
+        success, pose = replay_in_sim(folder, run, seed, plan)
+        replay = SeedReplay(seed, plan, tuple(checks), success, pose, int(outcome.steps))
+        if success:
+            break
+    return replay
 
 
 def export_candidates(replays: list[SeedReplay]) -> list[SeedReplay]:
@@ -126,6 +135,8 @@ def replay_in_sim(folder: Path, run, seed: int, plan: trajectory.JointTrajectory
     try:
         env.reset(seed=seed)
         env.step({"design": run.design_action})
+        if plan.joint7_turn_rad != 0.0:  # the robot turns its hand at the start pose, before the motion
+            env.sim.p.resetJointState(env.hand.body, env.hand.arm_joints[6], float(plan.q_rad[0, 6]), 0.0)
         pose = np.linalg.inv(_base_pose(env.sim.p, env.hand.body)) @ _base_pose(env.sim.p, env.object_body)
         dt_s = env.config.physics.dt_s
         check_every = env.config.substeps

@@ -16,10 +16,13 @@ limits, and contact can push a joint against its URDF stop even past its target 
 drawer-panda run: joint 6 at 3.8227 rad, libfranka allows 3.7525). Clipping the simulation to
 libfranka's range instead changes the episodes of the committed runs (`benchmarks/return_check.py`:
 random-action Panda episodes up to 0.64 apart; the drawer-panda export's seed 124.6518 -> 124.6528),
-so the simulation stays as trained and the export commands the nearest joint angles within
-libfranka's range: `plan` moves every waypoint `POSITION_MARGIN_RAD` inside it (how far, per joint:
-`JointTrajectory.moved_into_range_rad`), the open-loop replay in simulation (`fab.robot_trajectory`)
-judges that motion, and `check_limits` refuses any sample outside the range, as an error.
+so the simulation stays as trained and the export commands an equivalent inside libfranka's range,
+which the open-loop replay in simulation judges (`fab.robot_trajectory` tries `joint7_turns` in order):
+first, where joint 7 leaves the range, the whole motion with joint 7 turned by a half turn (the Franka
+Hand's two fingers are alike, so the grasp is the same with them swapped) if that keeps it inside;
+else the nearest angles inside, every waypoint moved `POSITION_MARGIN_RAD` inside the range (how far,
+per joint: `JointTrajectory.moved_into_range_rad`). `check_limits` refuses any sample outside the
+range, as an error.
 """
 
 from __future__ import annotations
@@ -89,21 +92,35 @@ class JointTrajectory:
     waypoint_velocities_rad_s: np.ndarray | None = None  # acceleration); None for a resampled trajectory
     moved_into_range_rad: np.ndarray | None = None  # (7,) the most each joint's waypoints were moved
     #                                                 into libfranka's range (0: none was outside it)
+    joint7_turn_rad: float = 0.0  # added to joint 7 of every waypoint (+-pi: the hand half turned)
 
     @property
     def duration_s(self) -> float:
         return float(self.t_s[-1])
 
 
+def joint7_turns(waypoints_rad: np.ndarray, limits: JointLimits) -> list[float]:
+    """The turns of joint 7 (rad) to plan the waypoints (T + 1, 7) with, in the order to try: [0.0] when
+    joint 7 stays inside libfranka's range; else first a half turn (+pi or -pi) of the whole motion
+    where that keeps joint 7 inside, then 0.0 (`plan` then moves the waypoints into the range)."""
+    q7 = np.asarray(waypoints_rad, dtype=float)[:, 6]
+    low, high = limits.q_min_rad[6] + POSITION_MARGIN_RAD, limits.q_max_rad[6] - POSITION_MARGIN_RAD
+    if low <= q7.min() and q7.max() <= high:
+        return [0.0]
+    return [turn for turn in (np.pi, -np.pi) if low <= q7.min() + turn and q7.max() + turn <= high] + [0.0]
+
+
 def plan(waypoints_rad: np.ndarray, widths_m: np.ndarray, closed: np.ndarray, step_s: float,
-         options: TrajectoryOptions = TrajectoryOptions()) -> tuple[JointTrajectory, list[Check]]:
+         options: TrajectoryOptions = TrajectoryOptions(), joint7_turn_rad: float = 0.0,
+         ) -> tuple[JointTrajectory, list[Check]]:
     """The slowest-needed timing of the waypoints (T + 1, 7) that passes every limit check.
 
     `closed[i]` is the gripper command during segment i (T,); `widths_m` the measured opening at
-    each waypoint (T + 1,)."""
+    each waypoint (T + 1,); `joint7_turn_rad` is added to joint 7 of every waypoint (`joint7_turns`)."""
     waypoints = np.asarray(waypoints_rad, dtype=float)
     if waypoints.ndim != 2 or waypoints.shape[1] != 7 or len(waypoints) < 2:
         raise TrajectoryError(f"need at least two 7-joint waypoints, got shape {waypoints.shape}")
+    waypoints = waypoints + np.array([0.0] * 6 + [joint7_turn_rad])
     # The simulation's range is wider than libfranka's (see the module docstring): the robot is
     # commanded the nearest angles inside libfranka's, and the replay in simulation judges them.
     inside = np.clip(waypoints, np.asarray(options.limits.q_min_rad) + POSITION_MARGIN_RAD,
@@ -116,7 +133,7 @@ def plan(waypoints_rad: np.ndarray, widths_m: np.ndarray, closed: np.ndarray, st
                               scale, options)
         checks = check_limits(trajectory, options.limits)
         if all(c.passed for c in checks if c.severity == "error"):
-            return replace(trajectory, moved_into_range_rad=moved), checks
+            return replace(trajectory, moved_into_range_rad=moved, joint7_turn_rad=float(joint7_turn_rad)), checks
         scale *= SLOWDOWN
     broken = "; ".join(c.where for c in checks if not c.passed and c.severity == "error")
     raise TrajectoryError(f"no timing up to {MAX_TIME_SCALE:g}x slower keeps the rollout within the limits: {broken}")

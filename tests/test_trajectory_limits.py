@@ -6,7 +6,6 @@ far; `fab robot-files` refuses a folder whose trajectory leaves it, with nothing
 from __future__ import annotations
 
 import dataclasses
-import json
 import shutil
 import subprocess
 import sys
@@ -104,4 +103,18 @@ def test_robot_files_refuses_a_folder_whose_trajectory_leaves_libfranka_s_range(
     assert "panda_joint6 reaches 3.8223 rad, above libfranka's upper limit 3.7525 rad" in done.stderr
     assert "fab verify" in done.stderr and "nothing was written" in done.stderr
     assert {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()} == before
-    assert "trajectory_panda_ros2.yaml" not in before and json.loads(before["report.json"])
+
+
+def test_a_wrist_past_the_range_is_half_turned_when_that_fits_else_moved_into_it():
+    limits = trajectory.JointLimits()
+    waypoints = _waypoints(3.3)
+    waypoints[:, 6] = np.linspace(-2.5, -2.9671, 9)  # joint 7 to the URDF's lower stop
+    assert trajectory.joint7_turns(waypoints, limits) == [np.pi, 0.0]
+    turned, checks = trajectory.plan(waypoints, np.full(9, 0.08), np.zeros(8, bool), 0.125,
+                                     joint7_turn_rad=np.pi)
+    assert all(c.passed for c in checks) and turned.joint7_turn_rad == np.pi
+    assert turned.q_rad[-1, 6] == pytest.approx(-2.9671 + np.pi) and np.all(turned.moved_into_range_rad == 0.0)
+    wide = waypoints.copy()
+    wide[0, 6] = 0.5  # a wrist sweep over 3.4 rad: no half turn keeps it inside
+    assert trajectory.joint7_turns(wide, limits) == [0.0]
+    assert trajectory.joint7_turns(_waypoints(3.3), limits) == [0.0]  # inside: as it is

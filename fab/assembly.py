@@ -35,7 +35,8 @@ PART_MAX_HEIGHT_MM = 110.0
 def design_estimate(report: dict) -> PrintFigures | None:
     """The design step's print time and grams of the report's parameters (`learn.print_cost`), or None
     when they cannot be read back (the page then says the time is not known)."""
-    from learn.design_params import DesignError, params_from_json
+    from learn.design_params import DesignError
+    from learn.design_spaces import params_from_json
     from learn.print_cost import estimate
 
     site_kind = "face" if (report.get("mount") or {}).get("kind") == "flange" else "rod"

@@ -100,8 +100,14 @@ def test_the_panda_page_places_the_robot_and_names_its_files():
     assert "trajectory_panda_ros2.yaml" in text and "run_on_franka.py" in text
 
 
-def test_committed_printouts_get_a_page_that_names_what_they_predate():
-    text = _text(json.loads((PRINTOUTS / "drawer-panda" / "report.json").read_text()))
+def test_a_page_of_an_older_export_names_what_it_predates():
+    """An export made before the template, the robot section and the verdict (as printouts made before
+    them are): the page names each and the command that adds it."""
+    report = json.loads((PRINTOUTS / "drawer-panda" / "report.json").read_text())
+    for section in ("robot", "verdict"):
+        report.pop(section, None)
+    report["mount"].pop("template", None)
+    text = _text(report)
     assert "`fab template FOLDER` writes it" in text and "`fab robot-files FOLDER`" in text
     assert "this report predates the open-loop verdict" in text
     barrett = _text(json.loads((PRINTOUTS / "bucket-barrett" / "report.json").read_text()))

@@ -55,7 +55,7 @@ def start_at_demo_design(cfg: TrainConfig, agent: Agent) -> np.ndarray:
     spread, if set) when the run learns in the script's design space and its objective accepts that
     design (else to the script's design inside the practical budgets, `PRACTICAL_DEMO_DESIGNS`), and
     return the design the demonstrations hold (that one, else the run's start design)."""
-    candidates = [DEMO_DESIGNS[cfg.env.task], PRACTICAL_DEMO_DESIGNS.get((cfg.env.task, cfg.env.hand))]
+    candidates = [DEMO_DESIGNS.get(cfg.env.task), PRACTICAL_DEMO_DESIGNS.get((cfg.env.task, cfg.env.hand))]
     for space_name, params in (c for c in candidates if c is not None):
         if agent.learns_design and cfg.env.design_space == space_name and _within_objective(cfg, params):
             action = get_design_space(space_name).encode(params)

@@ -113,8 +113,8 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0, noise_std: float 
              noise_seed: int = 0) -> DemoResult:
     """Run one scripted episode with the given design action; `noise_std` > 0 executes the script's
     arm actions with that much Gaussian noise (`learn.demo_start` clones such episodes)."""
-    if env.config.task not in TASK_MOTIONS:
-        raise DemoError(f"{env.config.task} has no scripted demonstration; only {', '.join(TASK_MOTIONS)} have one")
+    if not has_demonstration(env.config.task):
+        raise DemoError(f"{env.config.task} has no scripted demonstration: its task state is not a joint's position")
     env.reset(seed=seed)
     obs, _, _, _, _ = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
                                 else np.zeros(1)})
@@ -130,7 +130,7 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0, noise_std: float 
             episode.step(action_toward(env, target, start_rot, close))
             if episode.done:
                 return episode.result()
-    motion = TASK_MOTIONS[env.config.task]
+    motion = task_motion(env)
     grasped_at_rad = env.joint_angle(env.first_moving_joint)
     while not episode.done:
         target, rotation = motion(env, start_rot, grasped_at_rad)
@@ -180,3 +180,39 @@ def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
 
 
 TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}
+TURN_LEAD_RAD = 0.6
+"""how far the hand leads a revolute joint it turns (the box lid's figure, `_open_lid`)"""
+
+
+def _turn_joint(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
+    """Any object's revolute task joint: the hand leads it toward its target along the joint's arc,
+    keeping its orientation (the part turns between the fingers), as on the box's lid."""
+    state = env.spec_obj.state
+    lead = float(np.sign(state.target - env.joint_angle(state.joint))) * TURN_LEAD_RAD
+    target, _ = _rotate_about(env, state.joint, lead, start_rot)
+    return target, start_rot
+
+
+def _slide_joint(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
+    """Any object's prismatic task joint: the hand pulls along the joint's axis toward its target."""
+    state = env.spec_obj.state
+    _, axis = env.joint_pivot_axis(state.joint)
+    toward = float(np.sign(state.target - env.joint_angle(state.joint)))
+    return env.hand.state().position_m + toward * axis * MAX_DP_M, start_rot
+
+
+def has_demonstration(task: str) -> bool:
+    """Can `task` be scripted: a built-in task's own script, or any object whose task state is a joint's
+    position (turned or slid by `_turn_joint` / `_slide_joint`, read from its description)?"""
+    from learn.objects import load_object
+
+    return task in TASK_MOTIONS or load_object(task).state.kind == "joint"
+
+
+def task_motion(env: AdaptationEnv):
+    """The script's motion after the grasp: the task's own, else the generic one of its joint's kind."""
+    if env.config.task in TASK_MOTIONS:
+        return TASK_MOTIONS[env.config.task]
+    if env.spec_obj.state.kind != "joint":
+        raise DemoError(f"{env.config.task} has no scripted demonstration: its task state is not a joint's position")
+    return _slide_joint if env.joint_is_prismatic(env.spec_obj.state.joint) else _turn_joint

@@ -438,6 +438,11 @@ class AdaptationEnv(gym.Env):
         pivot, child_rot = self.link_pose(joint)
         return pivot, child_rot @ np.asarray(bullet.joint_info(self.sim.p, self.object_body, joint).axis)
 
+    def joint_is_prismatic(self, joint_name: str) -> bool:
+        """Does the object joint slide (else it turns)?"""
+        info = bullet.joint_info(self.sim.p, self.object_body, self._joints[joint_name])
+        return info.type == self.sim.p.JOINT_PRISMATIC
+
     @property
     def first_moving_joint(self) -> str:
         """The name of the object's first non-fixed joint (the one the task moves)."""

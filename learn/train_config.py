@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 
-from learn.demos import TASK_MOTIONS
+from learn.demos import TASK_MOTIONS, has_demonstration
 from learn.design_params import DesignError
 from learn.envs import EnvConfig
 from learn.hands import HandError
@@ -227,9 +227,10 @@ class TrainConfig:
             starters = " or ".join(m.name for m in METHODS.values() if m.demo_start)
             raise ConfigError(f"a demonstration-seeded start needs an adaptation and method {starters} "
                               "(the script holds the adaptation; other methods draw or search their designs)")
-        if self.demo.active and self.env.task not in TASK_MOTIONS:
-            raise ConfigError(f"a demonstration-seeded start needs a scripted demonstration, which only "
-                              f"{', '.join(TASK_MOTIONS)} have; {self.env.task} can use every other start")
+        if self.demo.active and not has_demonstration(self.env.task):
+            raise ConfigError(f"a demonstration-seeded start needs a scripted demonstration: {', '.join(TASK_MOTIONS)} "
+                              f"have their own, an object whose task is a joint's position the generic one; "
+                              f"{self.env.task} can use every other start")
 
 
 def validate_env_config(config: EnvConfig) -> None:

@@ -14,7 +14,8 @@ print of an afternoon, not of a day. Then they are ranked by evaluation success,
 print (among parts that work as well, a maker prints the cheaper one), then fewer steps to 80 %
 training success, then name. The first that exports (every printability check), passes `fab verify`'s
 parity and holds (its weakest strength check, layers or glued joint, at least `min_strength` under the
-verification's design finger load) is the environment's part. Strength is only known after
+verification's design finger load) is the environment's part; a part the fingers never touched in
+verification is turned down (the policy does the task without it, so nothing shows the part works). Strength is only known after
 verification, so a tie on success does not rank by it; when none of the first `tries` verified parts
 holds, the part carried from the last printouts is tried next (it held then: a weaker part does not
 replace it), and if it does not hold either, the strongest tried is the part and README.md says it may
@@ -311,6 +312,12 @@ def _choose(runs, task, hand, staging: Path, options: PrintoutOptions, progress,
             continue
         report = _verified_part(run, staging, options, progress, rejected)
         if report is None:
+            continue
+        if not report["strength"].get("checks"):  # a part nobody touches proves nothing about itself
+            shutil.rmtree(staging / run.name)
+            rejected.append((run.name, "the fingers never touched the part in verification: the policy does the "
+                                       "task without it"))
+            progress(f"{task}-{hand}: {run.name} turned down: the fingers never touched the part")
             continue
         factor, check = weakest_factor(report["strength"])
         if factor >= options.min_strength:

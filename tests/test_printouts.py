@@ -247,3 +247,22 @@ def test_env_remakes_only_the_named_environment_and_keeps_the_others(tmp_path, m
     assert "- drawer-panda: `drawer-panda-primitive-ours-s0-f1`: predicted to break" in readme
     with pytest.raises(PrintoutError, match="--env kettle-panda: no runs of it here"):
         make_printouts([results], out, PrintoutOptions(slice=False), only=("kettle-panda",))
+
+
+def test_a_part_the_fingers_never_touch_is_turned_down(tmp_path, monkeypatch):
+    """A policy that works the object past its part (the lever pushed by its bar) proves nothing about it."""
+    _four_drawer_runs(tmp_path / "results")
+    untouched = _fake_export({0: 5.0, 1: 4.0, 2: 0.5, 3: 5.0})
+
+    def export(run, staging, options):
+        report = untouched(run, staging, options)
+        if run.cell.seed == 0:
+            report["strength"] = {"load": None, "checks": [], "reason": "the fingers never touched the part"}
+        return report
+
+    monkeypatch.setattr("fab.printouts.export_verified", export)
+    made = make_printouts([tmp_path / "results"], tmp_path / "printouts", PrintoutOptions(slice=False))
+    (part,) = [p for p in made if p.run is not None]
+    assert part.run.name == "drawer-panda-primitive-ours-s1-f1"
+    assert part.rejected == (("drawer-panda-primitive-ours-s0-f1", "the fingers never touched the part in "
+                              "verification: the policy does the task without it"),)

@@ -23,6 +23,7 @@ from fab.export import export_run, sha256_of
 from fab.handoff import check_unchanged
 from fab.options import FabOptions
 from fab.slice import slice_export
+from fab.strength import weakest_factor
 from fab.template import PNG_DPI
 from learn.design_file import write_design
 
@@ -85,11 +86,14 @@ def test_a_face_mount_page_says_the_print_time_the_parity_and_to_drill_with_the_
     assert "PrusaSlicer's figures" in text and f"{report['slicing']['ender3']['filament_g']:.1f} g" in text
     assert f"parity ratio {report['parity']['ratio']:.2f}" in text
     assert "Drill with template.pdf printed at 100 %" in text
-    assert "(-88.00, 0.00), (88.00, 0.00) mm" in text and "3.4 mm" in text
+    holes = ", ".join(f"({x:.2f}, {y:.2f})" for x, y in report["mount"]["screw_holes_mm"])
+    assert f"{holes} mm" in text and "3.4 mm" in text
     assert "layer 0.15 mm, 3 walls" in text and "infill 25 % gyroid" in text and "PETG" in text
     assert "part.3mf" in text
     assert "verdict PASS: parity pass, open loop pass" in text
-    assert "weakest safety factor 4.59 (glued joint)" in text
+    factor, check = weakest_factor(report["strength"])
+    where = "glued joint" if check.startswith("strength_joint") else "layer bond"
+    assert f"weakest safety factor {factor:.2f} ({where})" in text
 
 
 def test_the_panda_page_places_the_robot_and_names_its_files():

@@ -166,70 +166,28 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="3.469446951953614e-18 2.168404344971009e-19 0.032433142329899585" rpy="0.0 -0.0 0.0" />
-      <mass value="0.017250576032906553" />
-      <inertia ixx="1.6600759874478014e-05" ixy="8.838829858199613e-16" ixz="1.887479061474048e-21" iyy="6.835966022321787e-05" iyz="3.1457984357900804e-22" izz="5.2062701452914055e-05" />
+      <origin xyz="2.879912020664621e-19 1.0842021724855044e-19 0.020130158988890798" rpy="0.0 -0.0 0.0" />
+      <mass value="0.010175396732233584" />
+      <inertia ixx="2.33244999644383e-06" ixy="-1.962481558063883e-18" ixz="3.188568951961779e-23" iyy="2.4403219419651416e-06" iyz="3.112154445487749e-23" izz="6.819464276883112e-07" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_6d19a8ae2bbba696.obj" />
+        <mesh filename="meshes/adaptation_496132f2daf96fcc.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.02278284192085266" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <mesh filename="meshes/hull0_69ab3e2e5a470a55.obj" />
+        <cylinder radius="0.009518250584602357" length="0.04556568384170532" />
       </geometry>
     </collision>
     <collision name="adaptation_part1">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull1_ab2671bf67a498ad.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part2">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull2_c08879ef824af813.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part3">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull3_a6f7e9408c77036f.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part4">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull4_17b3a38e9bd0fea6.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part5">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull5_357acfae45572717.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part6">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull6_a6db0bba5df3782c.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part7">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull7_78b86f779c2cc2a5.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part8">
       <origin xyz="0.0 0.0 0.0015" rpy="0.0 -0.0 0.0" />
       <geometry>
-        <box size="0.18600000000000003 0.014 0.003" />
+        <box size="0.03703650116920471 0.025036501169204715 0.003" />
       </geometry>
     </collision>
   </link>

@@ -26,17 +26,17 @@ from pathlib import Path
 
 import torch
 
-from learn.adapted_urdf import SOLID
 from learn.atomic_files import write_json_atomic
 from learn.folder_files import path_inside
 from learn.json_files import read_json
 from learn.methods import METHODS
 from learn.metrics import read_metrics
-from learn.print_cost import PAPER
+from learn.run_migrations import RUN_VERSION, migrate
 from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.train_config import TrainConfig
 
-RUN_FORMAT = "robot-adaptations/run@1"
+RUN_FORMAT = f"robot-adaptations/run@{RUN_VERSION}"
+RUN_FORMAT_RE = re.compile(r"robot-adaptations/run@([1-9][0-9]{0,8})")  # any version: `learn.run_migrations`
 CONFIG_FILE, POLICY_FILE = "config.json", "policy.pt"
 CHECKPOINT_RE = re.compile(r"^ckpt_(\d{9})\.pt$")
 
@@ -110,61 +110,32 @@ def save_config(run_dir: Path, cfg) -> None:
     write_json_atomic(Path(run_dir) / CONFIG_FILE, {"format": RUN_FORMAT, **to_jsonable(cfg)})
 
 
+def format_version(tag, path: Path) -> int:
+    """The run format version that the "format" tag `tag` of config.json `path` names, or RunError: not
+    a run config, or one written by a newer robot-adaptations than this one (it may hold settings this
+    one does not know)."""
+    match = RUN_FORMAT_RE.fullmatch(tag) if isinstance(tag, str) else None
+    if match is None:
+        raise RunError(f"{path} is not a robot-adaptations run config (format \"robot-adaptations/run@<version>\")")
+    version = int(match.group(1))
+    if version > RUN_VERSION:
+        raise RunError(f"{path} was written by a newer robot-adaptations (run format version {version}; this "
+                       f"one reads up to {RUN_VERSION}); upgrade robot-adaptations to use it")
+    return version
+
+
 def load_config(run_dir: Path):
-    """The TrainConfig of a run folder."""
+    """The TrainConfig of a run folder, of any run format version up to RUN_VERSION: the migrations
+    of `learn.run_migrations` bring an older one to today's fields, at the values it trained with."""
     path = path_inside(run_dir, CONFIG_FILE, RunError)
     if not path.is_file():
         raise RunError(f"{run_dir} is not a run folder: {CONFIG_FILE} is missing")
     data = read_json(path, RunError)
-    if not isinstance(data, dict) or data.pop("format", None) != RUN_FORMAT:
-        raise RunError(f"{path} is not a {RUN_FORMAT} config")
-    env = data.get("env")
-    if isinstance(env, dict) and "mass" not in env:  # written before PrintedMass: trained with a solid part
-        env["mass"] = to_jsonable(SOLID)
-    if isinstance(env, dict) and "gripper_deadband" not in env:
-        env["gripper_deadband"] = 0.0  # written before the setting: the binary gripper command
-    if isinstance(env, dict) and "refuse_unmountable" not in env:
-        # Written before the design step checked mounts: the check can only refuse a hull (mesh spaces),
-        # so the other spaces' folders load as today's configs (a sweep compares them, and their
-        # episodes are the same either way).
-        env["refuse_unmountable"] = env.get("design_space") in ("none", "primitive", "handle")
-    ppo = data.get("ppo")
-    if isinstance(ppo, dict) and "design_init_centre" not in ppo:
-        # Written before the mesh space had a start of its own, when every design started at the centre:
-        # only the mesh space starts elsewhere now, so the other spaces' folders load as today's configs
-        # (a sweep compares them).
-        ppo["design_init_centre"] = isinstance(env, dict) and env.get("design_space") == "mesh"
-    if isinstance(env, dict) and "cost" not in env:
-        env["cost"] = to_jsonable(PAPER)  # written before the design step priced a print: free
-    cost = env.get("cost") if isinstance(env, dict) else None
-    if isinstance(cost, dict):  # written before the filament budget and the strength floor: neither
-        cost.setdefault("max_grams", 0.0)
-        cost.setdefault("min_safety_factor", 0.0)
-    if isinstance(cost, dict) and "refusal_at_budget" not in cost:
-        cost["refusal_at_budget"] = 1.0  # written before the setting: a refusal cost 1 + the excess
-    if isinstance(cost, dict) and "budget_anneal_steps" not in cost:
-        cost["budget_anneal_steps"] = 0  # written before annealed budgets: the budget held throughout
-    if isinstance(ppo, dict) and "design_start_in_budget" not in ppo:
-        # Written before budgeted designs started inside their budget; without a budget the setting
-        # changes nothing, so those folders load as today's configs.
-        ppo["design_start_in_budget"] = not (isinstance(cost, dict) and cost.get("max_print_min", 0.0) > 0.0)
-    if "random_draw" not in data:  # written before the per-environment draw: a random run drew one action
-        method = METHODS.get(data.get("method"))
-        data["random_draw"] = "shared" if method and method.random_design else "environment"  # (others: unused)
-    demo = data.get("demo")
-    if isinstance(demo, dict) and "control_std" not in demo:
-        demo["control_std"] = 0.0  # written before the setting: the clone explored with the preset's std
-    if isinstance(demo, dict) and "design_std" not in demo:
-        demo["design_std"] = 0.0  # written before the setting: the preset's design spread
-    if isinstance(demo, dict) and "bc_weight" not in demo:  # written before the setting: no cloning term
-        demo.update(bc_weight=0.0, bc_halflife_steps=40_000)
-    if isinstance(demo, dict) and "critic_warmup_steps" not in demo:
-        demo["critic_warmup_steps"] = 0  # written before the setting: the actor learned from the start
-    if isinstance(demo, dict) and "hold_design_steps" not in demo:
-        demo["hold_design_steps"] = 0  # written before the setting: the design learned from the start
-    data.setdefault("wandb", False)  # written before the setting: no W&B run
+    if not isinstance(data, dict):
+        raise RunError(f"{path} is not a robot-adaptations run config")
+    version = format_version(data.pop("format", None), path)
     try:
-        cfg = from_jsonable(TrainConfig, data)
+        cfg = from_jsonable(TrainConfig, migrate(data, version))
         cfg.validate()
     except (TypeError, ValueError) as exc:  # RunError, ConfigError, and the typed errors of unknown names
         raise RunError(f"{path}: {exc}") from None

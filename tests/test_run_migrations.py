@@ -1,0 +1,70 @@
+"""config.json's format version: every committed run folder loads and round-trips, migrations are pure,
+and a folder from a newer version is refused."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import pytest
+
+from learn import runs
+from learn.run_migrations import MIGRATIONS, RUN_VERSION, migrate
+
+REPO = Path(__file__).resolve().parent.parent
+COMMITTED = sorted(p.parent for top in ("results", "printouts", "tests/data")
+                   for p in (REPO / top).rglob("config.json"))
+OLD = REPO / "tests" / "data" / "runs" / "drawer_primitive"  # written as run@1, before most settings
+
+
+def test_every_committed_run_folder_loads_and_round_trips(tmp_path):
+    assert len(COMMITTED) > 100  # the glob found the results, not nothing
+    for folder in COMMITTED:
+        cfg = runs.load_config(folder)
+        again = tmp_path / folder.relative_to(REPO)
+        runs.save_config(again, cfg)
+        assert json.loads((again / runs.CONFIG_FILE).read_text())["format"] == runs.RUN_FORMAT
+        assert runs.load_config(again) == cfg, folder
+
+
+def test_new_folders_are_written_with_the_newest_version(tmp_path):
+    runs.save_config(tmp_path, runs.load_config(OLD))
+    assert json.loads((tmp_path / runs.CONFIG_FILE).read_text())["format"] == f"robot-adaptations/run@{RUN_VERSION}"
+    assert RUN_VERSION == len(MIGRATIONS) + 1
+
+
+def test_a_folder_from_a_newer_version_is_refused_with_a_clear_message(tmp_path):
+    data = json.loads((OLD / runs.CONFIG_FILE).read_text())
+    data["format"] = f"robot-adaptations/run@{RUN_VERSION + 1}"
+    (tmp_path / runs.CONFIG_FILE).write_text(json.dumps(data))
+    with pytest.raises(runs.RunError, match="written by a newer robot-adaptations.*upgrade"):
+        runs.load_config(tmp_path)
+
+
+@pytest.mark.parametrize("tag", [None, "robot-adaptations/run", "robot-adaptations/run@0", "robot-adaptations/run@x",
+                                 "robot-adaptations/design@1", 1])
+def test_a_config_without_a_run_format_is_refused(tmp_path, tag):
+    data = json.loads((OLD / runs.CONFIG_FILE).read_text())
+    data["format"] = tag
+    (tmp_path / runs.CONFIG_FILE).write_text(json.dumps(data))
+    with pytest.raises(runs.RunError, match="is not a robot-adaptations run config"):
+        runs.load_config(tmp_path)
+
+
+def test_migrations_leave_their_input_alone_and_a_newest_config_as_it_is(tmp_path):
+    old = json.loads((OLD / runs.CONFIG_FILE).read_text())
+    old.pop("format")
+    kept = copy.deepcopy(old)
+    migrated = migrate(old, 1)
+    assert old == kept and migrated != old
+    runs.save_config(tmp_path, runs.load_config(OLD))
+    newest = json.loads((tmp_path / runs.CONFIG_FILE).read_text())
+    newest.pop("format")
+    assert migrate(newest, RUN_VERSION) == newest == migrate(newest, 1)  # version 1 files may hold any setting
+    with pytest.raises(ValueError):
+        migrate(newest, RUN_VERSION + 1)
+
+
+def test_every_migration_says_what_it_fills():
+    assert all(m.__doc__ and m.__doc__.strip() for m in MIGRATIONS)

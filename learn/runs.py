@@ -1,6 +1,8 @@
 """Run folders: what `learn train` writes and `learn eval`, `--resume` and `fab` read.
 
-    <run>/config.json            TrainConfig (env, method, seed, steps, preset, ppo): rebuilds everything
+    <run>/config.json            TrainConfig (env, method, seed, steps, preset, ppo): rebuilds everything;
+                                 format robot-adaptations/run@<version>, older versions migrated on reading
+                                 (`learn.run_migrations`)
     <run>/design.json            the learned design (format robot-adaptations/design@1, `learn.design_file`)
     <run>/ckpt_000020000.pt      checkpoints, named by their environment-step count
     <run>/policy.pt              the final agent
@@ -51,20 +53,17 @@ def to_jsonable(config) -> dict:
 
 
 def from_jsonable(cls, data: dict):
-    """Rebuild a (nested) frozen dataclass from `to_jsonable` output; unknown keys fail, and so do missing
-    ones, except a whole section added since the file was written (a dataclass field with a default:
-    older run folders keep loading, with that section at its defaults)."""
+    """Rebuild a (nested) frozen dataclass from `to_jsonable` output; unknown and missing keys fail (an
+    older run folder lacks nothing once `learn.run_migrations` has brought it to today's version)."""
     if not isinstance(data, dict):
         raise RunError(f"{cls.__name__} must be a JSON object, got {type(data).__name__}")
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
-    addable = {n for n, f in fields.items() if dataclasses.is_dataclass(hints[n])
-               and f.default_factory is not dataclasses.MISSING}
-    missing, unknown = set(fields) - set(data) - addable, set(data) - set(fields)
+    missing, unknown = set(fields) - set(data), set(data) - set(fields)
     if missing or unknown:
         raise RunError(f"{cls.__name__}: missing keys {sorted(missing)}, unknown keys {sorted(unknown)}")
     values = {}
-    for name in set(fields) & set(data):
+    for name in fields:
         hint, value = hints[name], data[name]
         values[name] = from_jsonable(hint, value) if dataclasses.is_dataclass(hint) else \
             _checked_value(f"{cls.__name__}.{name}", hint, value)

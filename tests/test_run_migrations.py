@@ -68,3 +68,7 @@ def test_migrations_leave_their_input_alone_and_a_newest_config_as_it_is(tmp_pat
 
 def test_every_migration_says_what_it_fills():
     assert all(m.__doc__ and m.__doc__.strip() for m in MIGRATIONS)
+
+
+def test_the_reference_names_the_newest_version():
+    assert f"robot-adaptations/run@{RUN_VERSION}" in (REPO / "docs" / "reference.md").read_text()

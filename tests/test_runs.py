@@ -26,6 +26,7 @@ from learn.rollouts import EpisodeJob, run_episode
 from learn.seeds import STREAM_EVAL, derive_seed
 
 REPO = Path(__file__).resolve().parent.parent
+OLD_FORMAT = "robot-adaptations/run@1"  # written across the settings that the migrations fill in
 
 
 def cli(*args, cwd):
@@ -74,7 +75,7 @@ def test_config_loading_rejects_unknown_keys(tiny_run, tmp_path):  # noqa: F811
 def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert cfg.env.mass == PrintedMass() and runs.load_config(run_dir) == cfg
-    data = json.loads((run_dir / "config.json").read_text())
+    data = {**json.loads((run_dir / "config.json").read_text()), "format": OLD_FORMAT}
     del data["env"]["mass"]
     (tmp_path / "config.json").write_text(json.dumps(data))
     assert runs.load_config(tmp_path).env.mass == SOLID
@@ -82,7 +83,7 @@ def test_runs_written_before_printed_mass_keep_their_solid_part(tiny_run, tmp_pa
 
 def test_runs_written_before_the_demonstration_settings_load_with_their_defaults(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
-    data = json.loads((run_dir / "config.json").read_text())
+    data = {**json.loads((run_dir / "config.json").read_text()), "format": OLD_FORMAT}
     del data["demo"]  # before demonstration starts: none
     (tmp_path / "config.json").write_text(json.dumps(data))
     assert runs.load_config(tmp_path) == cfg
@@ -94,7 +95,7 @@ def test_runs_written_before_the_demonstration_settings_load_with_their_defaults
 def test_mesh_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert cfg.env.refuse_unmountable and runs.load_config(run_dir) == cfg
-    data = json.loads((run_dir / "config.json").read_text())
+    data = {**json.loads((run_dir / "config.json").read_text()), "format": OLD_FORMAT}
     del data["env"]["refuse_unmountable"]
     (tmp_path / "config.json").write_text(json.dumps(data))
     assert runs.load_config(tmp_path) == cfg  # a handle run: the check never refuses one, same config
@@ -107,7 +108,7 @@ def test_mesh_runs_written_before_the_mount_check_train_without_it(tiny_run, tmp
 def test_runs_from_before_the_mesh_start_keep_their_old_start(tiny_run, tmp_path):  # noqa: F811
     run_dir, cfg = tiny_run
     assert not cfg.ppo.design_init_centre and runs.load_config(run_dir) == cfg
-    data = json.loads((run_dir / "config.json").read_text())
+    data = {**json.loads((run_dir / "config.json").read_text()), "format": OLD_FORMAT}
     del data["ppo"]["design_init_centre"]
     (tmp_path / "config.json").write_text(json.dumps(data))
     assert runs.load_config(tmp_path) == cfg  # a simple space starts where it always did

@@ -105,7 +105,8 @@ class EnvConfig:
     """the part's mass as printed (shell and infill), the same model `fab export` writes"""
     refuse_unmountable: bool = True
     """refuse, in the design step, a design that `fab export` could not mount or print
-    (`learn.mountability`); run folders written before it load with False, as they were trained"""
+    (`learn.mountability`); mesh run folders written before it load with it off, as they were trained
+    (`learn.run_migrations`)"""
     gripper_deadband: float = 0.0
     """the gripper action's hysteresis: above +band it closes, below -band it opens, in between the
     gripper keeps its state. 0: the paper's binary command (closes when the action is > 0), which a

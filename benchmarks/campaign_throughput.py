@@ -21,7 +21,9 @@ from pathlib import Path
 
 from learn.run_lock import is_held
 from learn.runs import folder_is_finished, last_logged_steps, load_config, start_steps
-from learn.sweep import REBUILT_DIR, grid_progress, load_spec
+from learn.sweep_progress import grid_progress
+from learn.sweep_spec import load_spec
+from learn.up_policy_rebuild import REBUILT_DIR
 
 
 def main() -> None:

@@ -19,7 +19,8 @@ import statistics
 import time
 from pathlib import Path
 
-from learn.sweep import SweepSpec, run_sweep
+from learn.sweep import run_sweep
+from learn.sweep_spec import SweepSpec
 
 
 def main() -> None:

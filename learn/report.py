@@ -55,8 +55,9 @@ from learn.results_data import (
     load_all,
     seed_estimate,
 )
+from learn.run_names import SweepError
 from learn.seed_stats import ALPHA
-from learn.sweep import SweepError, load_spec
+from learn.sweep_spec import load_spec
 
 REPORT_FILE = "RESULTS.md"
 SPECS_DIR = Path(__file__).resolve().parent.parent / "sweeps"

@@ -25,8 +25,8 @@ from learn.methods import METHODS
 from learn.metrics import read_metrics
 from learn.objects import TASKS
 from learn.print_cost import PrintCostConfig
+from learn.run_names import Cell, demo_tag, ppo_tag, price_tag
 from learn.runs import CONFIG_FILE, POLICY_FILE, last_logged_steps
-from learn.sweep import Cell, demo_tag, ppo_tag, price_tag
 from learn.train_config import DemoStartConfig
 
 EVAL_FILE = "eval.json"

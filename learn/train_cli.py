@@ -296,8 +296,12 @@ def eval_command(run_dir, episodes, mesh, frame_json, num_envs, checkpoints):
 @click.option("--address", default=None, help="Ray cluster address (ray backend) [default: a local Ray]")
 @click.option("--summary-only", is_flag=True, help="rebuild summary.csv from the finished runs, train nothing")
 def sweep_command(spec_path, out, list_only, backend, jobs, address, summary_only):
-    """Run a grid of training runs from a TOML spec; resumable (see learn/sweep.py for the format)."""
-    from learn.sweep import SweepError, grid_progress, load_spec, run_sweep, summarize_sweep
+    """Run a grid of training runs from a TOML spec; resumable (see learn/sweep_spec.py for the format)."""
+    from learn.run_names import SweepError
+    from learn.sweep import run_sweep
+    from learn.sweep_progress import grid_progress
+    from learn.sweep_spec import load_spec
+    from learn.sweep_summary import summarize_sweep
 
     # `kill` (SIGTERM) stops a sweep as Ctrl-C does: its runs stop too and resume next time.
     signal.signal(signal.SIGTERM, signal.default_int_handler)

@@ -10,7 +10,7 @@ from learn import runs
 from learn.design_file import write_design
 from learn.design_spaces import get_design_space
 from learn.print_cost import PAPER, PrintCostConfig
-from learn.sweep import Cell
+from learn.run_names import Cell
 from learn.train_config import make_config
 
 RISING, FLAT = [0.1, 0.5, 0.9, 1.0, 1.0], [0.0, 0.1, 0.2, 0.2, 0.3]  # training success per 200-step iteration

@@ -50,7 +50,8 @@ def test_an_unmeasurable_curve_is_a_clear_error():
 
 
 def test_summary_rows_append_the_new_measures_and_keep_the_old_columns(tmp_path):
-    from learn.sweep import SUMMARY_COLUMNS, Cell, _kept_rows, summary_row, write_summary
+    from learn.run_names import Cell
+    from learn.sweep_summary import SUMMARY_COLUMNS, kept_rows, summary_row, write_summary
 
     old = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success", "best_success",
            "steps_to_80", "eval_success", "eval_return", "wall_s")
@@ -71,7 +72,7 @@ def test_summary_rows_append_the_new_measures_and_keep_the_old_columns(tmp_path)
         writer = csv.DictWriter(handle, fieldnames=old, lineterminator="\n")
         writer.writeheader()
         writer.writerow(dict.fromkeys(old, "1") | {"run": "old-run"})
-    write_summary(tmp_path / "summary.csv", _kept_rows(tmp_path, set(), rewritten={cell.name}) + [row])
+    write_summary(tmp_path / "summary.csv", kept_rows(tmp_path, set(), rewritten={cell.name}) + [row])
     rows = list(csv.DictReader((tmp_path / "summary.csv").open()))
     assert list(rows[0]) == list(SUMMARY_COLUMNS)
     assert [(r["run"], r["steps_to_80"], r["steps_to_80_sustained"], r["final10_success"]) for r in rows] == [

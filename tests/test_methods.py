@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from learn.methods import METHODS, WITHOUT_ADAPTATION, Method, train_ppo, train_run
-from learn.sweep import SweepError, load_spec
+from learn.run_names import SweepError
+from learn.sweep_spec import load_spec
 from learn.train_config import ConfigError
 from tests._ppo_support import TINY_SWEEP_SPEC, tiny_config
 

@@ -12,7 +12,7 @@ from results_helpers import FLAT, RISING, write_run
 
 from learn.claims import EVAL, FOR, INCONCLUSIVE, STEPS80
 from learn.results_data import load_results
-from learn.sweep import load_spec
+from learn.sweep_spec import load_spec
 
 
 @pytest.fixture()

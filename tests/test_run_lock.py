@@ -14,7 +14,8 @@ import pytest
 from _ppo_support import TINY_SWEEP_SPEC
 
 from learn.run_lock import RunBusyError, hold_run, is_held, lock_path
-from learn.sweep import load_spec, run_sweep
+from learn.sweep import run_sweep
+from learn.sweep_spec import load_spec
 
 SPEC = TINY_SWEEP_SPEC
 

@@ -17,7 +17,9 @@ from _ppo_support import TINY_SWEEP_SPEC, deterministic_metrics
 from learn import runs
 from learn.metrics import read_metrics
 from learn.print_cost import PRACTICAL
-from learn.sweep import SweepError, grid_progress, load_spec
+from learn.run_names import SweepError
+from learn.sweep_progress import grid_progress
+from learn.sweep_spec import load_spec
 
 SPEC = TINY_SWEEP_SPEC
 PAPER_SPEC = 'objective = "paper"\n'  # the specs below test the paper's free design step
@@ -75,7 +77,7 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
 
 
 def test_grid_order_per_task_designs_and_waves(tmp_path):
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "grid.toml").write_text(
         PAPER_SPEC + 'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\n'
@@ -103,7 +105,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
     """A subset spec shares its parent's run folders; a cell it named apart would be trained twice."""
     import re
 
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     spec = load_spec(spec_path)
     assert spec.cells()
@@ -115,7 +117,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
 
 
 def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "cost.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
     spec = load_spec(tmp_path / "cost.toml")
@@ -183,19 +185,20 @@ def test_ray_backend_gives_the_local_results(tmp_path):
 
 
 def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
-    from learn.sweep import SUMMARY_COLUMNS, _kept_rows, write_summary
+    from learn.sweep_summary import SUMMARY_COLUMNS, kept_rows, write_summary
 
     rows = [dict.fromkeys(SUMMARY_COLUMNS, "1") | {"run": name} for name in ("a-run", "b-run")]
     write_summary(tmp_path / "summary.csv", rows)
-    kept = _kept_rows(tmp_path, {"a-run"}, rewritten={"a-run"})
+    kept = kept_rows(tmp_path, {"a-run"}, rewritten={"a-run"})
     assert [r["run"] for r in kept] == ["b-run"]
-    assert _kept_rows(tmp_path / "missing", {"a-run"}, rewritten={"a-run"}) == []
+    assert kept_rows(tmp_path / "missing", {"a-run"}, rewritten={"a-run"}) == []
 
 
 def test_a_restarted_sweep_keeps_the_rows_of_the_done_runs_it_has_not_reached(tmp_path):
     """Four campaign sweeps restarted together: each rewrites summary.csv after its first run and must
     not drop the rows of its finished runs further down the grid, nor keep one whose run is gone."""
-    from learn.sweep import load_spec, run_sweep
+    from learn.sweep import run_sweep
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "tiny.toml").write_text(SPEC)
     assert sweep("tiny.toml", cwd=tmp_path).returncode == 0
@@ -266,7 +269,7 @@ def test_stopping_a_sweep_stops_its_runs(tmp_path):
 
 
 def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "g.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
                                      'gripper_deadband = 0.5\n'
@@ -279,7 +282,7 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
 
 
 def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "d.toml").write_text(PAPER_SPEC + 'name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
                                      'demo = { episodes = 48, noise = 0.2, hold_design_steps = 40000 }\n'
@@ -295,7 +298,7 @@ def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
 
 def test_a_ppo_spec_names_its_runs_apart(tmp_path):
     """Two specs that differ only in their [ppo] table can share one results folder."""
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     base = PAPER_SPEC + 'name = "p"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
     (tmp_path / "lr.toml").write_text(base + "[ppo]\npolicy_lr = 1e-4\n")
@@ -315,7 +318,7 @@ def test_a_ppo_spec_names_its_runs_apart(tmp_path):
                                             ("update_epochs = 2.5", "update_epochs"),
                                             ("norm_adv = 1", "norm_adv")])
 def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, message):
-    from learn.sweep import load_spec
+    from learn.sweep_spec import load_spec
 
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
     with pytest.raises(SweepError, match=message):
@@ -323,7 +326,8 @@ def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, messa
 
 
 def test_grid_progress_counts_the_steps_left_and_prices_them_at_the_done_runs_pace():
-    from learn.sweep import Cell, CellState, GridProgress
+    from learn.run_names import Cell
+    from learn.sweep_progress import CellState, GridProgress
 
     def cell(seed):
         return Cell("box", "panda", "handle", "ours", seed, 1.0, 1000)

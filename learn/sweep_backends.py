@@ -8,7 +8,7 @@ import threading
 import time
 
 from learn.run_names import SweepError
-from learn.sweep_cells import run_cell
+from learn.sweep_cells import cell_config, run_cell
 
 BACKENDS = ("local", "ray")
 
@@ -61,9 +61,11 @@ def run_ray(jobs_in: list, address: str | None):
     ray.init(address=address, include_dashboard=False, log_to_driver=False, ignore_reinit_error=True,
              configure_logging=False)
     try:
-        cpus = 2  # the default num_envs of a run: its environment workers
-        task = ray.remote(num_cpus=min(cpus, int(ray.cluster_resources().get("CPU", 1))))(run_cell)
-        pending = [task.remote(*args) for args in jobs_in]
+        task = ray.remote(run_cell)
+        cpus = int(ray.cluster_resources().get("CPU", 1))
+        # A run's processes are its environment workers (`num_envs`, as on the local backend; its own
+        # process waits on them); one asking for more CPUs than the cluster has would never start.
+        pending = [task.options(num_cpus=min(cell_config(*args).num_envs, cpus)).remote(*args) for args in jobs_in]
         while pending:
             done, pending = ray.wait(pending, num_returns=1)
             yield ray.get(done[0])

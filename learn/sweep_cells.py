@@ -16,7 +16,7 @@ from learn.run_lock import RunBusyError, hold_run
 from learn.run_names import Cell, SweepError, up_cell
 from learn.sweep_spec import SweepSpec
 from learn.sweep_summary import summary_row
-from learn.train_config import ConfigError
+from learn.train_config import CmaesConfig, ConfigError, TrainConfig, make_config
 from learn.up_policy_rebuild import restore_up_policy
 
 
@@ -30,20 +30,26 @@ def run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
         return {"run": cell.name, "busy": str(exc)}
 
 
+def cell_config(cell: Cell, run_dir: Path, spec: SweepSpec) -> TrainConfig:
+    """The cell's training config as the spec sets it (its `num_envs`, the environment worker processes
+    the run starts, is make_config's default); an up-cmaes cell's names the same cell's Control UP run,
+    beside `run_dir` (earlier in the grid's order)."""
+    up_run = str(run_dir.parent / up_cell(cell).name) if METHODS[cell.method].starts_from else ""
+    try:
+        return make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
+                           preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
+                           cost=spec.cost_config, gripper_deadband=cell.gripper_deadband,
+                           demo=spec.demo_config, **spec.ppo)
+    except ConfigError as exc:
+        raise SweepError(f"the spec's [ppo] table: {exc}") from None
+
+
 def _run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
     from learn.evaluate import evaluate
     from learn.methods import train_run
-    from learn.train_config import CmaesConfig, make_config
 
-    # up-cmaes builds on the same cell's Control UP run (earlier in the grid's order).
-    up_run = str(run_dir.parent / up_cell(cell).name) if METHODS[cell.method].starts_from else ""
-    try:
-        cfg = make_config(cell.task, cell.hand, cell.design, method=cell.method, seed=cell.seed, steps=cell.steps,
-                          preset=spec.preset, friction=cell.friction, cmaes=CmaesConfig(up_run=up_run),
-                          cost=spec.cost_config, gripper_deadband=cell.gripper_deadband,
-                          demo=spec.demo_config, **spec.ppo)
-    except ConfigError as exc:
-        raise SweepError(f"the spec's [ppo] table: {exc}") from None
+    cfg = cell_config(cell, run_dir, spec)
+    up_run = cfg.cmaes.up_run
     eval_path = run_dir / "eval.json"
     # A finished run kept without its policy and checkpoints is done as well: training it again would
     # overwrite its results.

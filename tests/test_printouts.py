@@ -110,7 +110,8 @@ def _fake_export(weakest: dict):
         folder.mkdir()
         factor = weakest[run.cell.seed]
         check = "strength_layers_part" if factor >= 0.4 else "strength_joint_part"
-        report = {"run_dir": run.name, "strength": {"checks": [{"name": check, "value": factor}, {"name": "strength_x", "value": None}]},
+        report = {"run_dir": run.name,
+                  "strength": {"checks": [{"name": check, "value": factor}, {"name": "strength_x", "value": None}]},
                 "parity": {"ratio": 1.0, "exported_success": 1.0, "ideal_success": 1.0, "robust_success": 1.0,
                            "open_loop_success": 1.0},
                 "params": {}, "design_space": "primitive", "pieces": [{"size_mm": [20, 30, 40]}],
@@ -208,7 +209,8 @@ def test_printouts_export_verify_and_carry_the_run(tmp_path):
     assert sorted(p.name for p in carried.iterdir()) == ["config.json", "design.json", "eval.json", "metrics.csv",
                                                           "policy.pt"]
     assert not list(folder.glob("*.gcode")) and not list(out.glob(".printouts.tmp-*"))
-    assert f"| drawer-panda | [drawer-panda/](drawer-panda/) | `{run.name}` |" in (out / "README.md").read_text()
+    row = f"| drawer-panda | [drawer-panda/](drawer-panda/), [assembly page](drawer-panda/assembly.pdf) | `{run.name}`"
+    assert row in (out / "README.md").read_text()
     # A fresh clone has the export folder but not the results: verify finds the run it carries.
     shutil.rmtree(tmp_path / "results")
     from fab.handoff import resolve_run

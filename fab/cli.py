@@ -527,11 +527,14 @@ def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> N
 @click.option("--env", "only", multiple=True, metavar="TASK-HAND",
               help="Remake only this environment's part (repeatable, e.g. --env lever-panda); the others keep "
                    "their folders.")
+@click.option("--readme-only", is_flag=True,
+              help="Export nothing: write README.md from the parts --out holds (printouts made apart and copied "
+                   "together).")
 @click.option("--list", "list_only", is_flag=True,
               help="Only list each environment's runs in the order they would be tried (within --max-print-min, "
                    "evaluation success, estimated print time, steps to 80 %); export nothing.")
 def printouts(results, out, min_success, printer, episodes, threshold, trajectory_fraction, workers, min_strength,
-              allow_weak, tries, max_print_min, no_slice, only, list_only):
+              allow_weak, tries, max_print_min, no_slice, only, readme_only, list_only):
     """The best proven part of every environment from sweep results: export, verify, slice, README.md."""
     from .printouts import PrintoutOptions, make_printouts, ranking_lines
 
@@ -545,7 +548,8 @@ def printouts(results, out, min_success, printer, episodes, threshold, trajector
             _fail(str(exc))
         return
     try:
-        made = make_printouts(list(results), out, options, progress=click.echo, only=tuple(only))
+        made = make_printouts(list(results), out, options, progress=click.echo, only=tuple(only),
+                              readme_only=readme_only)
     except (FabError, DesignError, ObjectError, OSError) as exc:
         _fail(f"{exc}\nnothing was written")
     for p in made:

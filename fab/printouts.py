@@ -5,21 +5,21 @@ results folder has runs of or `out` already holds a part of (the example objects
 `--env NAME` remakes only the named environments: the others keep their folders, and README.md
 lists them from their own report.json and `printout.json`.
 
-Per environment the candidates are the finished runs (`learn.results_data`) with a
-design of their own: a design space other than `none`, a method other than Control UP (it learns no
-design: it is evaluated on a new uniform design per episode), the final policy on disk, and evaluation
-success >= `min_success`, under the paper's free design step or a print budget alike. A part estimated
+Per environment the candidates are the finished runs (`learn.results_data`) with a design of their
+own: a design space other than `none`, a method other than Control UP (it learns no design: it is
+evaluated on a new uniform design per episode), the final policy on disk, and evaluation success >=
+`min_success`, under the paper's free design step or a print budget alike. A part estimated
 (`learn.print_cost`) to print within `max_print_min` ranks before every longer one: a maker starts a
 print of an afternoon, not of a day. Then they are ranked by evaluation success, then the shorter
 print (among parts that work as well, a maker prints the cheaper one), then fewer steps to 80 %
 training success, then name. The first that exports (every printability check), passes `fab verify`'s
 parity and holds (its weakest strength check, layers or glued joint, at least `min_strength` under the
 verification's design finger load) is the environment's part; a part the fingers never touched in
-verification is turned down (the policy does the task without it, so nothing shows the part works). Strength is only known after
-verification, so a tie on success does not rank by it; when none of the first `tries` verified parts
-holds, the part carried from the last printouts is tried next (it held then: a weaker part does not
-replace it), and if it does not hold either, the strongest tried is the part and README.md says it may
-break. The ones before it are listed with the reason.
+verification is turned down (the policy does the task without it, so nothing shows the part works).
+Strength is only known after verification, so a tie on success does not rank by it; when none of the
+first `tries` verified parts holds, the part carried from the last printouts is tried next (it held
+then: a weaker part does not replace it), and if it does not hold either, the strongest tried is the
+part and README.md says it may break. The ones before it are listed with the reason.
 
 The runs already carried in `out/<task>-<hand>/<run name>/` are candidates as well: results/ keeps
 no policies, so on a fresh clone they are the only runs that can be exported again, and an
@@ -232,9 +232,11 @@ def ranking_lines(results: list[Path], out: Path, options: PrintoutOptions | Non
 
 
 def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | None = None,
-                   progress=lambda line: None, only: tuple[str, ...] = ()) -> list[Printout]:
+                   progress=lambda line: None, only: tuple[str, ...] = (), readme_only: bool = False) -> list[Printout]:
     """Choose, export, verify and slice every environment's part into `out` (see the module docstring);
-    with `only` (environment names), those environments' parts, the others kept as they are."""
+    with `only` (environment names), those environments' parts, the others kept as they are; with
+    `readme_only`, none: README.md is written from the parts `out` holds (printouts made apart, e.g.
+    on several machines, and copied together)."""
     options = PrintoutOptions() if options is None else options
     runs = load_runs(results)
     out = Path(out)
@@ -256,12 +258,13 @@ def make_printouts(results: list[Path], out: Path, options: PrintoutOptions | No
     staging = Path(tempfile.mkdtemp(prefix=".printouts.tmp-", dir=out))
     try:
         carried_names = frozenset(r.name for r in carried)
+        remade = (lambda env: False) if readme_only else (lambda env: not only or env in only)
         printouts = [_choose(runs, task, hand, staging, options, progress, carried_names)
-                     if not only or f"{task}-{hand}" in only else _kept(out, task, hand, runs)
+                     if remade(f"{task}-{hand}") else _kept(out, task, hand, runs)
                      for task, hand in envs]
         for p in printouts:
             final = out / p.env
-            if only and p.env not in only:
+            if not remade(p.env):
                 continue
             if p.run is not None:
                 write_text_atomic(staging / p.run.name / PRINTOUT_FILE, json.dumps(

@@ -247,6 +247,10 @@ def test_env_remakes_only_the_named_environment_and_keeps_the_others(tmp_path, m
     readme = (out / "README.md").read_text()
     assert "| lever-panda | [lever-panda/](lever-panda/) |" in readme
     assert "- drawer-panda: `drawer-panda-primitive-ours-s0-f1`: predicted to break" in readme
+    (out / "README.md").unlink()  # printouts copied together from apart: README.md from what is there
+    monkeypatch.setattr("fab.printouts.export_verified", None)  # nothing is exported
+    make_printouts([results], out, PrintoutOptions(slice=False), readme_only=True)
+    assert (out / "README.md").read_text() == readme
     with pytest.raises(PrintoutError, match="--env kettle-panda: no runs of it here"):
         make_printouts([results], out, PrintoutOptions(slice=False), only=("kettle-panda",))
 

@@ -21,7 +21,8 @@ from fab.slice import slice_export
 from fab.slice_checks import check_gcode_settings
 
 REPO = Path(__file__).resolve().parent.parent
-SLEEVE = REPO / "printouts" / "bucket-panda"  # a committed two-half sleeve (74 x 141 x 8 mm halves)
+SLEEVE = REPO / "printouts" / "bucket-panda"  # a committed two-half sleeve (16 x 56 x 8 mm halves)
+SLEEVE_RUN = json.loads((SLEEVE / "report.json").read_text())["run"]
 needs_prusa = pytest.mark.skipif(not HAS_PRUSA, reason="prusa-slicer is not installed (apt-get install prusa-slicer)")
 
 
@@ -87,11 +88,13 @@ def test_the_two_halves_of_a_sleeve_print_on_one_plate(sleeve):
     folder, sliced = sleeve
     assert len(sliced.jobs) == 1 and set(sliced.jobs[0].pieces) == {"half_pos_y", "half_neg_y"}
     job = sliced.jobs[0]
-    assert job.gcode == "bucket-panda-handle-ours-s2-f1_ender3.gcode" and job.project == "part.3mf"
+    assert job.gcode == f"{SLEEVE_RUN}_ender3.gcode" and job.project == "part.3mf"
     text = (folder / job.gcode).read_text()
     toolpath = read_toolpath(text)
-    # Both 74 mm halves side by side, on the 220 mm bed.
-    assert toolpath.xy_max_mm[0] - toolpath.xy_min_mm[0] > 2 * 73.0
+    # Both halves side by side on the 220 mm bed: the toolpath covers at least both footprints.
+    width_mm, length_mm, _ = json.loads((SLEEVE / "report.json").read_text())["pieces"][0]["size_mm"]
+    span = [toolpath.xy_max_mm[k] - toolpath.xy_min_mm[k] for k in (0, 1)]
+    assert span[0] * span[1] > 2 * 0.95 * width_mm * length_mm
     assert 0 <= toolpath.xy_min_mm[0] and toolpath.xy_max_mm[0] <= 220
     report = json.loads((folder / "report.json").read_text())
     section = report["slicing"]["ender3"]
@@ -130,7 +133,7 @@ def test_the_3mf_project_slices_itself_with_the_profile(sleeve, tmp_path):
     assert done.returncode == 0 and gcode.is_file(), done.stderr[-2000:]
     text = gcode.read_text()
     check_gcode_settings(read_settings(text), builtin_profile("ender3"))  # no generic printer
-    sliced_there = read_toolpath((folder / "bucket-panda-handle-ours-s2-f1_ender3.gcode").read_text())
+    sliced_there = read_toolpath((folder / f"{SLEEVE_RUN}_ender3.gcode").read_text())
     assert read_toolpath(text).feature_mm == pytest.approx(sliced_there.feature_mm, rel=1e-3)
 
 

@@ -60,7 +60,7 @@ def test_a_panda_printout_gets_the_files_of_the_trajectory_it_verified(tmp_path)
     first_row = [float(v) for v in csv_before.decode().splitlines()[1].split(",")[1:8]]
     assert all(abs(a - b) < 1e-6 for a, b in zip(robot["start_joints_rad"], first_row, strict=True))
     assert robot["versions"]["pybullet"] and robot["versions"]["torch"]
-    assert report["trajectory"]["open_loop"]["verdict"] == "not measured"  # this report predates the verdict
+    assert report["trajectory"]["open_loop"]["verdict"] == "pass"  # verified with the open-loop replay
     dry = subprocess.run([sys.executable, str(folder / "run_on_franka.py"), "--dry-run"], capture_output=True,
                          text=True, timeout=60)
     assert dry.returncode == 0 and "1. move to the start pose" in dry.stdout, dry.stderr

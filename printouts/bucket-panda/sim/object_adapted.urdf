@@ -484,76 +484,22 @@
   </link>
   <link name="adaptation">
     <inertial>
-      <origin xyz="5.379206959137807e-18 2.710505431213761e-20 0.0297830413461631" rpy="0.0 -0.0 0.0" />
-      <mass value="0.026488725273710375" />
-      <inertia ixx="1.344252914265877e-05" ixy="1.5773258062185132e-16" ixz="4.583816590732867e-22" iyy="6.653242469713504e-05" iyz="-5.97904849487822e-23" izz="5.3899266199395826e-05" />
+      <origin xyz="8.564452822789859e-19 1.6263032587282567e-19 0.0" rpy="0.0 -0.0 0.0" />
+      <mass value="0.0074828504870727225" />
+      <inertia ixx="2.5880254512711374e-07" ixy="4.9256256687240985e-25" ixz="1.7434384756185895e-23" iyy="2.0806775275114607e-06" iyz="-0.0" izz="2.0806775275114607e-06" />
     </inertial>
     <visual name="adaptation_visual">
       <geometry>
-        <mesh filename="meshes/adaptation_db468b35b6062de1.obj" />
+        <mesh filename="meshes/adaptation_c23ceb25c2042586.obj" />
       </geometry>
       <material name="adaptation_pla">
         <color rgba="0.95 0.75 0.1 1.0" />
       </material>
     </visual>
     <collision name="adaptation_part0">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
+      <origin xyz="0.0 0.0 0.0" rpy="-0.0 1.5707963267948963 0.0" />
       <geometry>
-        <mesh filename="meshes/hull0_5ef2c5e822bb5ab9.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part1">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull1_4f3c95baf83d3779.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part2">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull2_003dacc9a037e5a9.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part3">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull3_56b46be376b6393f.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part4">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull4_cf2b88cf81983174.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part5">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull5_43551a61a9377bd8.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part6">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull6_6245b20144458f6d.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part7">
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 -0.0 0.0" />
-      <geometry>
-        <mesh filename="meshes/hull7_a1f95742d94d552d.obj" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part8">
-      <origin xyz="-0.057879345938563344 0.0 0.0" rpy="-0.0 1.5707963267948963 0.0" />
-      <geometry>
-        <cylinder radius="0.0083" length="0.025030386030673972" />
-      </geometry>
-    </collision>
-    <collision name="adaptation_part9">
-      <origin xyz="0.057879345938563344 0.0 0.0" rpy="-0.0 1.5707963267948963 0.0" />
-      <geometry>
-        <cylinder radius="0.0083" length="0.025030386030673972" />
+        <cylinder radius="0.008" length="0.05593922853469849" />
       </geometry>
     </collision>
   </link>

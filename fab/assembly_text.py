@@ -47,11 +47,12 @@ def page_text(report: dict, estimate: PrintFigures | None = None, profile_settin
     slice` would use), shown when the report holds no slicer's settings."""
     hand = {"panda": "Franka Panda", "barrett": "Barrett hand"}.get(report.get("hand"), str(report.get("hand")))
     mount = report.get("mount") or {}
-    subtitle = (f"{report.get('task')} task, {hand}, {report.get('design_space')} design, "
-                f"{mount.get('kind', 'unknown')} mount on {report.get('attach_link')}; "
-                f"printer {(report.get('options') or {}).get('printer', 'unknown')}")
+    # the run's name (up to ~90 characters) goes in the wrapped subtitle: as a title it runs off the page
+    subtitle = (f"{report.get('design_space')} design, {mount.get('kind', 'unknown')} mount on "
+                f"{report.get('attach_link')}; printer {(report.get('options') or {}).get('printer', 'unknown')}; "
+                f"run {report.get('run')}")
     return PageText(
-        title=f"Assembly: {report.get('run')}",
+        title=f"Assembly: the {report.get('task')} part for the {hand}",
         subtitle=subtitle,
         sections=(("1  Print", tuple(print_lines(report, estimate, profile_settings))),
                   ("2  Mount on the object", tuple(mount_lines(report))),
@@ -102,7 +103,8 @@ def print_lines(report: dict, estimate: PrintFigures | None, profile_settings: d
     projects = sorted({j["project"] for j in jobs if j.get("project")})
     if projects:
         lines.append(f"to print: open {', '.join(projects)} in PrusaSlicer (pieces placed, settings set), "
-                     f"or send {', '.join(j['gcode'] for j in jobs if j.get('gcode'))} to the printer")
+                     f"or send {', '.join(j['gcode'] for j in jobs if j.get('gcode'))} to the printer "
+                     "(`fab slice FOLDER` writes it again where it is not kept)")
     else:
         lines.append("to print: slice the STL(s) as they lie (print orientation, mm, on z = 0) with these settings")
     return lines

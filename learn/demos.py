@@ -113,7 +113,7 @@ def run_demo(env: AdaptationEnv, design_action, seed: int = 0, noise_std: float 
              noise_seed: int = 0) -> DemoResult:
     """Run one scripted episode with the given design action; `noise_std` > 0 executes the script's
     arm actions with that much Gaussian noise (`learn.demo_start` clones such episodes)."""
-    if not has_demonstration(env.config.task):
+    if not _scriptable(env.config.task, env.spec_obj.state):
         raise DemoError(f"{env.config.task} has no scripted demonstration: its task state is not a joint's position")
     env.reset(seed=seed)
     obs, _, _, _, _ = env.step({"design": np.asarray(design_action, dtype=float).reshape(-1) if len(design_action)
@@ -152,12 +152,16 @@ def _rotate_about(env: AdaptationEnv, joint_name: str, step_rad: float, start_ro
     return pivot + turn.apply(hand - pivot), Rotation.from_rotvec(axis * angle) * start_rot
 
 
+TURN_LEAD_RAD = 0.6
+"""how far the hand leads a lid or any revolute joint it turns (`_open_lid`'s figures)"""
+
+
 def _open_lid(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
     # The hand cannot turn with the lid to 90 deg (it would point back at the robot): it keeps its
     # orientation and lets the handle's bar roll between the fingers. It leads the lid by 0.6 rad:
     # 0.5-0.6 (6/8 Panda seeds; the others stall near 83 deg), 0.65 4/8 since the part weighs what
     # its print does, from 0.75 the grasp slips.
-    target, _ = _rotate_about(env, "lid_hinge", 0.6, start_rot)
+    target, _ = _rotate_about(env, "lid_hinge", TURN_LEAD_RAD, start_rot)
     return target, start_rot
 
 
@@ -180,8 +184,6 @@ def _lift_bucket(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
 
 
 TASK_MOTIONS = {"drawer": _pull_drawer, "box": _open_lid, "bucket": _lift_bucket}
-TURN_LEAD_RAD = 0.6
-"""how far the hand leads a revolute joint it turns (the box lid's figure, `_open_lid`)"""
 
 
 def _turn_joint(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float):
@@ -201,18 +203,21 @@ def _slide_joint(env: AdaptationEnv, start_rot: Rotation, grasped_at_rad: float)
     return env.hand.state().position_m + toward * axis * MAX_DP_M, start_rot
 
 
+def _scriptable(task: str, state) -> bool:
+    """A built-in task's own script, or any object whose task state is a joint's position (turned or
+    slid by `_turn_joint` / `_slide_joint`, read from its description)."""
+    return task in TASK_MOTIONS or state.kind == "joint"
+
+
 def has_demonstration(task: str) -> bool:
-    """Can `task` be scripted: a built-in task's own script, or any object whose task state is a joint's
-    position (turned or slid by `_turn_joint` / `_slide_joint`, read from its description)?"""
+    """Can `task` be scripted (checked before an environment exists, e.g. by a training config)?"""
     from learn.objects import load_object
 
-    return task in TASK_MOTIONS or load_object(task).state.kind == "joint"
+    return _scriptable(task, load_object(task).state)
 
 
 def task_motion(env: AdaptationEnv):
-    """The script's motion after the grasp: the task's own, else the generic one of its joint's kind."""
+    """The script's motion after the grasp (a scriptable task's): its own, else its joint kind's."""
     if env.config.task in TASK_MOTIONS:
         return TASK_MOTIONS[env.config.task]
-    if env.spec_obj.state.kind != "joint":
-        raise DemoError(f"{env.config.task} has no scripted demonstration: its task state is not a joint's position")
     return _slide_joint if env.joint_is_prismatic(env.spec_obj.state.joint) else _turn_joint

@@ -16,7 +16,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from learn.results_data import ResultsError, group_runs, load_results, steps_estimate
+from learn.results_data import group_runs, steps_estimate
+from learn.run_records import ResultsError, load_results
 
 TARGET_RATIO = 1.0 / 3.0
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from learn.design_file import load_design
 from learn.print_cost import estimate
-from learn.results_data import load_results
+from learn.run_records import load_results
 from learn.seed_stats import welch_test
 
 METHODS = ("ours", "random", "cmaes")

@@ -19,12 +19,12 @@ import argparse
 from dataclasses import fields
 from pathlib import Path
 
-from learn.demos import run_demo, trained_conditions
+from learn.demos import run_demo
 from learn.design_file import DesignFileError, load_design
 from learn.envs import AdaptationEnv, EnvConfig
 from learn.methods import METHODS
-from learn.results_data import ResultsError, read_run
-from learn.runs import RunError, folder_is_finished
+from learn.run_records import ResultsError, read_run
+from learn.runs import RunError, folder_is_finished, trained_conditions
 
 
 def main() -> None:

@@ -56,7 +56,7 @@ from learn.design_params import DesignError
 from learn.methods import METHODS
 from learn.objects import ObjectError
 from learn.print_cost import estimate as estimate_print_cost
-from learn.results_data import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
+from learn.run_records import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
 
 from .durations import format_duration
 from .errors import FabError

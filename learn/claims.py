@@ -38,7 +38,8 @@ import numpy as np
 from learn.hands import HANDS
 from learn.methods import WITHOUT_ADAPTATION
 from learn.objects import TASKS
-from learn.results_data import ENVS, GroupKey, RunRecord
+from learn.results_data import GroupKey
+from learn.run_records import ENVS, RunRecord
 from learn.seed_stats import ALPHA, WelchTest, holm_adjust, welch_test, wilson_interval
 
 PAPER_SPACES = ("primitive", "handle", "mesh")

@@ -111,8 +111,7 @@ def demo(task, object_dir, hand, no_adaptation, run_dir, episodes, out):
     space_name, action, task, hand = _demo_design(task, hand, no_adaptation, run_dir)
     config = EnvConfig(task=task, hand=hand, design_space=space_name, cost=PAPER)  # the script's part as given
     if run_dir is not None:
-        from learn.demos import trained_conditions
-        from learn.runs import RunError
+        from learn.runs import RunError, trained_conditions
 
         try:
             config = trained_conditions(run_dir, config)
@@ -172,7 +171,7 @@ def _demo_design(task, hand, no_adaptation: bool, run_dir: Path | None):
 def plot(results, out):
     """Figures 3-5 of the paper from a sweep's results folder (PNG)."""
     from learn.plots import plot_results, skip_reason
-    from learn.results_data import ResultsError
+    from learn.run_records import ResultsError
 
     try:
         written = plot_results(results, out)
@@ -193,7 +192,7 @@ def report(results, out, specs):
     figures."""
     from learn.plots import skip_reason
     from learn.report import write_report
-    from learn.results_data import ResultsError
+    from learn.run_records import ResultsError
 
     try:
         written = write_report(list(results), out, list(specs) or None)

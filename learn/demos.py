@@ -9,14 +9,13 @@ swing the bail up and lift), always through the environment's own control action
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from learn.design_params import HandleParams, Params, PrimitiveParams
 from learn.design_spaces import space_of
-from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv, EnvConfig
+from learn.envs import MAX_DP_M, MAX_DROT_RAD, AdaptationEnv
 
 # Hand-picked adaptations that a parallel-jaw gripper can hold, per task.
 DEMO_DESIGNS: dict[str, tuple[str, Params]] = {
@@ -74,23 +73,6 @@ class _Episode:
         return DemoResult(bool(self.info["success"]), len(self.rewards), float(np.sum(self.rewards)),
                           self.info["task_state"], np.asarray(self.observations, np.float32),
                           np.asarray(self.actions, np.float32), np.asarray(self.rewards, np.float32))
-
-
-def trained_conditions(run_dir: Path, config: EnvConfig) -> EnvConfig:
-    """`config` (a run's task, hand and design space) under the conditions the run trained in: its
-    config.json's friction, start noise and physics, so that a low-friction run's part is scripted at low
-    friction. A folder with only a design.json keeps `config`. Raises `learn.runs.RunError` for a broken
-    config.json or one that trained another task, hand or design space."""
-    from learn import runs  # torch, which the scripted demonstration alone does not need
-
-    if not (Path(run_dir) / runs.CONFIG_FILE).is_file():
-        return config
-    trained = runs.load_config(run_dir).env
-    learned = (config.task, config.hand, config.design_space)
-    if (trained.task, trained.hand, trained.design_space) != learned:
-        raise runs.RunError(f"{run_dir}: its config.json trained {trained.task}/{trained.hand}/"
-                            f"{trained.design_space}, its design.json is for {'/'.join(learned)}")
-    return trained
 
 
 def grasp_offset_m(params: Params, site_kind: str) -> float:

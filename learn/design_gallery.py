@@ -23,7 +23,7 @@ from learn.figure_files import pyplot, save_figure
 from learn.hands import HANDS
 from learn.methods import METHODS
 from learn.objects import TASKS
-from learn.results_data import RunRecord
+from learn.run_records import RunRecord
 
 GALLERY_SPACES = ("primitive", "handle", "mesh", "mesh_axes", "chain")
 GALLERY_PX = (480, 360)

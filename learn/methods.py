@@ -9,6 +9,7 @@ import theirs when they run, so configs and `--help` load without them.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,19 +21,17 @@ if TYPE_CHECKING:
 Trainer = Callable[..., dict]
 """trainer(cfg, run_dir, resume, progress, processes, on_checkpoint, stop) -> the last metrics row"""
 
-
-def train_ppo(cfg: TrainConfig, run_dir: Path, **options) -> dict:
-    """PPO over the control (and the design, for a method that learns it): `learn.ppo.train`."""
-    from learn.ppo import train
-
-    return train(cfg, run_dir, **options)
+PPO = "learn.ppo:train"
+"""PPO over the control (and the design, for a method that learns it)"""
+CMAES = "learn.cmaes:train_cmaes"
+"""CMA-ES over the design (and an open-loop control, for an open-loop method)"""
 
 
-def train_cmaes(cfg: TrainConfig, run_dir: Path, **options) -> dict:
-    """CMA-ES over the design (and an open-loop control, for an open-loop method): `learn.cmaes`."""
-    from learn.cmaes import train_cmaes as train
-
-    return train(cfg, run_dir, **options)
+def load_trainer(path: str) -> Trainer:
+    """The trainer a `Method.trainer` path ("module:function") names, imported when a run trains: the
+    registry sits below the trainers (they read it), so it names them instead of importing them."""
+    module, _, function = path.partition(":")
+    return getattr(importlib.import_module(module), function)
 
 
 @dataclass(frozen=True)
@@ -47,8 +46,8 @@ class Method:
     """what it does, in a few words, for `learn train --help`"""
     label: str
     """its name in figure legends and titles"""
-    trainer: Trainer
-    """trains (or resumes) a run folder; `train_run` calls it"""
+    trainer: str
+    """the function that trains (or resumes) a run folder, as "module:function" (`load_trainer`)"""
     learns_design: bool = False
     """a design Gaussian learned jointly with the control (PPO); the design the run reports is its mean"""
     random_design: bool = False
@@ -76,15 +75,15 @@ class Method:
 
 
 METHODS: dict[str, Method] = {m.name: m for m in (
-    Method("ours", "learn the design", "ours", train_ppo, learns_design=True, demo_start=True, legend_rank=0),
-    Method("random", "one uniform design, fixed", "random design", train_ppo, random_design=True, demo_start=True,
+    Method("ours", "learn the design", "ours", PPO, learns_design=True, demo_start=True, legend_rank=0),
+    Method("random", "one uniform design, fixed", "random design", PPO, random_design=True, demo_start=True,
            lighten=0.45, line_style="--", legend_rank=1),
-    Method("control-up", "a universal control policy over uniform designs, one per episode", "Control UP", train_ppo,
+    Method("control-up", "a universal control policy over uniform designs, one per episode", "Control UP", PPO,
            universal=True, colour="tab:brown", legend_rank=4),
-    Method("cmaes", "CMA-ES over the design and an open-loop action sequence", "CMA-ES", train_cmaes, open_loop=True,
+    Method("cmaes", "CMA-ES over the design and an open-loop action sequence", "CMA-ES", CMAES, open_loop=True,
            searches=True, colour="tab:purple", legend_rank=3),
     Method("up-cmaes", "CMA-ES over the design for the Control UP policy of --up-run", "Control UP + CMA-ES",
-           train_cmaes, searches=True, starts_from="control-up", colour="tab:pink", legend_rank=5),
+           CMAES, searches=True, starts_from="control-up", colour="tab:pink", legend_rank=5),
 )}
 
 WITHOUT_ADAPTATION = "ours"
@@ -99,5 +98,6 @@ def train_run(cfg: TrainConfig, run_dir: Path, resume: bool = False, progress: b
     `on_checkpoint(run_dir)` runs after each checkpoint (an exception from it stops the run there);
     `stop()`, asked after each iteration, stops it with a checkpoint (learn.interrupt.TrainingStopped)."""
     cfg.validate()  # an unknown method is a ConfigError, not a KeyError
-    return METHODS[cfg.method].trainer(cfg, run_dir, resume=resume, progress=progress, processes=processes,
-                                       on_checkpoint=on_checkpoint, stop=stop)
+    trainer = load_trainer(METHODS[cfg.method].trainer)
+    return trainer(cfg, run_dir, resume=resume, progress=progress, processes=processes, on_checkpoint=on_checkpoint,
+                   stop=stop)

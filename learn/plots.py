@@ -39,7 +39,8 @@ from learn.figure_files import pyplot, save_figure
 from learn.hands import HANDS
 from learn.methods import METHODS, Method
 from learn.objects import TASKS
-from learn.results_data import RunRecord, group_runs, load_results
+from learn.results_data import group_runs
+from learn.run_records import RunRecord, load_results
 
 CHAIN_SPACE = "chain"
 GRID_POINTS = 120

@@ -45,17 +45,9 @@ from learn.claims import (
 from learn.curve_measures import FINAL_ITERATIONS, SUSTAINED_ITERATIONS
 from learn.design_gallery import FAILED_BELOW, GALLERY_SPACES
 from learn.plots import NOT_DRAWN, SMOOTH_ITERATIONS, write_figures
-from learn.results_data import (
-    ENVS,
-    GroupKey,
-    ResultsFolder,
-    RunRecord,
-    eval_estimate,
-    group_runs,
-    load_all,
-    seed_estimate,
-)
+from learn.results_data import GroupKey, eval_estimate, group_runs, seed_estimate
 from learn.run_names import SweepError
+from learn.run_records import ENVS, ResultsFolder, RunRecord, load_all
 from learn.seed_stats import ALPHA
 from learn.sweep_spec import load_spec
 

@@ -37,6 +37,9 @@ from learn.run_migrations import RUN_VERSION, migrate
 from learn.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.train_config import TrainConfig
 
+if typing.TYPE_CHECKING:
+    from learn.envs import EnvConfig
+
 RUN_FORMAT = f"robot-adaptations/run@{RUN_VERSION}"
 RUN_FORMAT_RE = re.compile(r"robot-adaptations/run@([1-9][0-9]{0,8})")  # any version: `learn.run_migrations`
 CONFIG_FILE, POLICY_FILE = "config.json", "policy.pt"
@@ -285,3 +288,18 @@ def load_weights(path: Path, agent) -> None:
         raise RunError(f"{path} does not fit this run's networks: {str(exc).splitlines()[0]}") from None
     if not all(torch.isfinite(v).all() for v in agent.state_dict().values() if v.is_floating_point()):
         raise RunError(f"{path} holds NaN or infinite weights")
+
+
+def trained_conditions(run_dir: Path, config: EnvConfig) -> EnvConfig:
+    """`config` (a run's task, hand and design space) under the conditions the run trained in: its
+    config.json's friction, start noise and physics, so that a low-friction run's part is scripted at low
+    friction. A folder with only a design.json keeps `config`. Raises `RunError` for a broken
+    config.json or one that trained another task, hand or design space."""
+    if not (Path(run_dir) / CONFIG_FILE).is_file():
+        return config
+    trained = load_config(run_dir).env
+    learned = (config.task, config.hand, config.design_space)
+    if (trained.task, trained.hand, trained.design_space) != learned:
+        raise RunError(f"{run_dir}: its config.json trained {trained.task}/{trained.hand}/"
+                            f"{trained.design_space}, its design.json is for {'/'.join(learned)}")
+    return trained

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from learn.methods import METHODS, WITHOUT_ADAPTATION, Method, train_ppo, train_run
+from learn.methods import METHODS, PPO, WITHOUT_ADAPTATION, Method, train_run
 from learn.run_names import SweepError
 from learn.sweep_spec import load_spec
 from learn.train_config import ConfigError
@@ -21,7 +21,7 @@ from tests._ppo_support import TINY_SWEEP_SPEC, tiny_config
 REPO = Path(__file__).resolve().parent.parent
 
 # A fixed design at the centre of the space, trained by PPO: none of the design flags set.
-CENTRE = Method("centre", "the centre design, fixed", "centre design", train_ppo, colour="tab:cyan")
+CENTRE = Method("centre", "the centre design, fixed", "centre design", PPO, colour="tab:cyan")
 
 
 @pytest.fixture
@@ -51,8 +51,8 @@ def test_the_cli_offers_the_registered_methods():
 
 
 def test_a_registered_method_is_a_choice_of_the_cli():
-    script = ("from learn.methods import METHODS, Method, train_ppo\n"
-              "METHODS['centre'] = Method('centre', 'the centre design, fixed', 'centre design', train_ppo)\n"
+    script = ("from learn.methods import METHODS, PPO, Method\n"
+              "METHODS['centre'] = Method('centre', 'the centre design, fixed', 'centre design', PPO)\n"
               "from learn.train_cli import train_command\n"
               "train_command(['--help'], standalone_mode=False)\n")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)

@@ -40,7 +40,7 @@ def test_plot_without_a_sweep_is_a_clear_error(tmp_path):
 
 def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
     from learn.plots import results_table
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     _results(tmp_path, priced=True)
     table = results_table(list(load_results(tmp_path).runs)).splitlines()
@@ -55,7 +55,7 @@ def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_ax
     """Figure 3 from box runs alone: the other five panels say so, on the same 0..1000-step axis."""
     from learn.figure_files import pyplot
     from learn.plots import Legend, curve_panel
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     _results(tmp_path)
     runs = list(load_results(tmp_path).runs)
@@ -76,7 +76,7 @@ def test_smoothing_is_a_centred_moving_average_that_shrinks_at_the_ends():
 def test_a_curve_starts_where_its_data_start_and_nothing_is_filled_in(tmp_path):
     """An up-cmaes run counts its Control UP run's steps first: its curve starts there, not at 0."""
     from learn.plots import mean_and_error
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     for seed in (0, 1):
         run = write_run(tmp_path, "box", "panda", "handle", "ours", seed, 0.5, [0.5, 0.6, 0.7, 0.8, 0.9])
@@ -103,7 +103,7 @@ def test_each_curve_has_one_colour_and_no_baseline_shares_its_space_s():
 
 def test_the_chain_figure_waits_for_enough_seeds(tmp_path):
     from learn.plots import plot_chain_figure
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     for seed in (0, 1):
         write_run(tmp_path, "box", "panda", "chain", "ours", seed, 0.5, [0.1, 0.5, 0.9, 1.0, 1.0])
@@ -115,7 +115,7 @@ def test_the_chain_figure_waits_for_enough_seeds(tmp_path):
 
 def test_the_gallery_shows_the_best_seed_and_marks_failed_designs(tmp_path):
     from learn.design_gallery import _panel_title, best_runs
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     for seed, success in ((0, 0.2), (1, 0.9), (2, 0.9)):
         write_run(tmp_path, "box", "barrett", "handle", "ours", seed, success, [0.1, 0.5])
@@ -130,7 +130,7 @@ def test_the_gallery_shows_the_best_seed_and_marks_failed_designs(tmp_path):
 def test_the_gallery_frames_the_barrett_hand(tmp_path):
     """The Barrett hand (dark grey) is in the frame, not cut at its edge: the camera holds hand and site."""
     from learn.design_gallery import render_design
-    from learn.results_data import load_results
+    from learn.run_records import load_results
 
     write_run(tmp_path, "drawer", "barrett", "handle", "ours", 0, 1.0, [0.1, 0.5])
     (run,) = load_results(tmp_path).runs

@@ -11,7 +11,7 @@ import pytest
 from results_helpers import FLAT, RISING, write_run
 
 from learn.claims import EVAL, FOR, INCONCLUSIVE, STEPS80
-from learn.results_data import load_results
+from learn.run_records import load_results
 from learn.sweep_spec import load_spec
 
 
@@ -145,7 +145,7 @@ def test_the_committed_results_md_is_what_learn_report_makes_of_results(monkeypa
     """docs/RESULTS.md is generated: regenerate it (`learn report results/campaign --out docs`) whenever a run,
     a spec or the report changes. The figures are not redrawn here; the document only names them."""
     from learn.report import FIGURES, SPECS_DIR, render_report
-    from learn.results_data import load_all
+    from learn.run_records import load_all
 
     repo = Path(__file__).resolve().parent.parent
     monkeypatch.chdir(repo)  # the document names the results folder as given

@@ -19,11 +19,11 @@ import platform
 import time
 from pathlib import Path
 
-from learn.run_lock import is_held
-from learn.runs import folder_is_finished, last_logged_steps, load_config, start_steps
-from learn.sweep_progress import grid_progress
-from learn.sweep_spec import load_spec
-from learn.up_policy_rebuild import REBUILT_DIR
+from learn.experiments.sweep_progress import grid_progress
+from learn.experiments.sweep_spec import load_spec
+from learn.experiments.up_policy_rebuild import REBUILT_DIR
+from learn.runs.folder import folder_is_finished, last_logged_steps, load_config, start_steps
+from learn.runs.lock import is_held
 
 
 def main() -> None:

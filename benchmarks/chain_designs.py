@@ -22,11 +22,11 @@ from machine import describe  # benchmarks/machine.py (the script folder is on s
 from fab.errors import FabError
 from fab.export import build_and_check
 from fab.options import FabOptions
-from learn.design_file import Design
-from learn.design_params import DesignError
-from learn.design_spaces import get_design_space
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.objects import TASKS
+from learn.design.design_file import Design
+from learn.design.params import DesignError
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import TASKS
+from learn.sim.envs import AdaptationEnv, EnvConfig
 
 
 def run_task(task: str, actions: np.ndarray, options: FabOptions) -> tuple[collections.Counter, list, float]:

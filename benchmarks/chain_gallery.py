@@ -4,7 +4,7 @@
                                        [--out docs/notes/figures/chain-designs.png]
 
 A chain lies in its attachment frame's plane y = 0, so its cut by that plane shows the whole shape:
-each panel fills the section of the simulated body (`learn.geometry.build_mesh`, the printed body
+each panel fills the section of the simulated body (`learn.design.geometry.build_mesh`, the printed body
 too), marks the sphere centres, and draws the site: the face (z = 0) or the rod's section (a disc at
 the origin) with the base plane the chain stands on above it. A run folder's panel shows the
 design it learned (design.json) on its task's site.
@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from learn.design_file import load_design
-from learn.design_params import ChainParams
-from learn.design_spaces import get_design_space
-from learn.geometry import build_mesh, chain_base_m
+from learn.design.design_file import load_design
+from learn.design.geometry import build_mesh, chain_base_m
+from learn.design.params import ChainParams
+from learn.design.spaces import get_design_space
 
 TO_XZ = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 """Turns the plane y = 0 into the xy plane of a 2D drawing: (x, y, z) -> (x, z, -y)."""

@@ -1,6 +1,6 @@
 """How long `learn` and `fab` take to print their help, and which heavy libraries that imports.
 
-Each command runs as `python -m learn.cli ... --help` (or `fab.cli`) in a fresh subprocess whose working
+Each command runs as `python -m learn.cli.main ... --help` (or `fab.cli`) in a fresh subprocess whose working
 directory is the tree measured, so that tree's code is timed, not an installed copy. The figure is the
 median wall time of `--runs` runs, after one untimed run per tree that compiles its .pyc files. Another
 subprocess per command then lists which of torch, pybullet, trimesh, manifold3d and scipy its help
@@ -26,8 +26,8 @@ from machine import describe  # benchmarks/machine.py (the script folder is on s
 
 REPO = Path(__file__).resolve().parent.parent
 COMMANDS = (
-    ("learn.cli",), ("learn.cli", "train"), ("learn.cli", "eval"), ("learn.cli", "sweep"), ("learn.cli", "render"),
-    ("learn.cli", "demo"), ("learn.cli", "report"), ("learn.cli", "object", "init"),
+    ("learn.cli.main",), ("learn.cli.main", "train"), ("learn.cli.main", "eval"), ("learn.cli.main", "sweep"), ("learn.cli.main", "render"),
+    ("learn.cli.main", "demo"), ("learn.cli.main", "report"), ("learn.cli.main", "object", "init"),
     ("fab.cli",), ("fab.cli", "export"), ("fab.cli", "verify"), ("fab.cli", "check"), ("fab.cli", "slice"),
     ("fab.cli", "printouts"),
 )

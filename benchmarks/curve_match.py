@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from learn.metrics import compare_metrics, read_metrics
+from learn.runs.metrics import compare_metrics, read_metrics
 
 CMAES_RESULT_COLUMNS = ("design/action", "design/shape", "design/width_m", "design/length_m")
 

@@ -1,8 +1,8 @@
-"""How good is a demonstration-seeded start before PPO? (learn.demo_start)
+"""How good is a demonstration-seeded start before PPO? (learn.training.demo_start)
 
 Records the demonstrations a run would clone (its seed, design and DemoStartConfig), clones them
 into a fresh agent and prints the clone's success in deterministic episodes and in stochastic ones
-at a few exploration stds, on evaluation seeds (learn.evaluate.evaluation_jobs).
+at a few exploration stds, on evaluation seeds (learn.training.evaluate.evaluation_jobs).
 
     python benchmarks/demo_clone.py --task bucket --hand barrett --design primitive --noise 0.6
     python benchmarks/demo_clone.py --task box --design chain --noise 0.2 --seed 2
@@ -21,12 +21,12 @@ import click
 import numpy as np
 import torch
 
-from learn.agent import Agent
-from learn.demo_start import clone, record_demonstrations, start_at_demo_design
-from learn.envs import AdaptationEnv
-from learn.evaluate import evaluation_jobs
-from learn.rollouts import EpisodeJob, run_episode
-from learn.train_config import DemoStartConfig, make_config
+from learn.runs.config import DemoStartConfig, make_config
+from learn.sim.envs import AdaptationEnv
+from learn.training.agent import Agent
+from learn.training.demo_start import clone, record_demonstrations, start_at_demo_design
+from learn.training.evaluate import evaluation_jobs
+from learn.training.rollouts import EpisodeJob, run_episode
 
 
 @click.command()

@@ -35,7 +35,7 @@ HANDS = ("panda", "barrett")
 
 def measure(task: str, hand: str, steps: int, seed: int = 0, design: str = "primitive") -> tuple[float, float]:
     """(wall s, stepSimulation s) of `steps` control steps with the resets and design steps they need."""
-    from learn.envs import AdaptationEnv, EnvConfig
+    from learn.sim.envs import AdaptationEnv, EnvConfig
 
     env = AdaptationEnv(EnvConfig(task=task, hand=hand, design_space=design))
     rng = np.random.default_rng(seed)

@@ -22,8 +22,8 @@ from fab import solids, urdf
 from fab.export import build_and_check, export_run
 from fab.options import FabOptions
 from fab.units import mm_to_m
-from learn.design_file import load_design, write_design
-from learn.design_spaces import get_design_space
+from learn.design.design_file import load_design, write_design
+from learn.design.spaces import get_design_space
 
 TASKS = ("box", "drawer", "bucket")
 SPACES = ("primitive", "handle", "mesh")

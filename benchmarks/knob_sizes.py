@@ -4,10 +4,10 @@
     python benchmarks/knob_sizes.py runs results/examples/runs/wide_drawer-* ...
 
 `sizes`: per cylinder knob (width x length, mm) the script's successes over seeds 0..episodes-1
-(`learn.demos.run_demo`, the default objective's environment), the design step's print estimate and
+(`learn.sim.demos.run_demo`, the default objective's environment), the design step's print estimate and
 its safety factor under the hand's load limit. `runs`: the same safety factors for committed runs'
 learned designs. The safety factor is printed twice: as the default objective estimates it (the pull
-give or take 30 degrees, `learn.part_strength`) and with rings of directions every 15 degrees out to
+give or take 30 degrees, `learn.design.strength`) and with rings of directions every 15 degrees out to
 90 (loads pressing the part sideways too), the alternative weighed in docs/notes/example-objects.md.
 """
 
@@ -18,14 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-import learn.part_strength as part_strength
-from learn.adapted_urdf import PrintedMass
-from learn.design_file import load_design
-from learn.design_params import PrimitiveParams
-from learn.design_spaces import get_design_space
-from learn.geometry import build_mesh
-from learn.objects import load_object
-from learn.print_cost import estimate
+import learn.design.strength as part_strength
+from learn.design.design_file import load_design
+from learn.design.geometry import build_mesh
+from learn.design.params import PrimitiveParams
+from learn.design.print_cost import estimate
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import load_object
+from learn.sim.adapted_urdf import PrintedMass
 
 SIDEWAYS_TILTS_DEG = (15, 30, 45, 60, 75, 90)
 
@@ -53,8 +53,8 @@ def safety_factors(params, site, hand: str) -> tuple[float, float]:
 
 
 def sizes(args) -> None:
-    from learn.demos import run_demo
-    from learn.envs import AdaptationEnv, EnvConfig
+    from learn.sim.demos import run_demo
+    from learn.sim.envs import AdaptationEnv, EnvConfig
 
     env = AdaptationEnv(EnvConfig(task=args.task, hand=args.hand, design_space="primitive"))
     site, space = load_object(args.task).site, get_design_space("primitive")

@@ -18,12 +18,12 @@ import os
 import platform
 from pathlib import Path
 
-from learn import runs
-from learn.atomic_files import write_json_atomic
-from learn.evaluate import evaluate
-from learn.metrics import read_metrics
-from learn.ppo import train
-from learn.train_config import make_config
+from learn.common.atomic_files import write_json_atomic
+from learn.runs import folder as runs
+from learn.runs.config import make_config
+from learn.runs.metrics import read_metrics
+from learn.training.evaluate import evaluate
+from learn.training.ppo import train
 
 RUNS = [("box", "handle"), ("drawer", "primitive"), ("bucket", "primitive"),
         ("box", "none"), ("drawer", "none"), ("bucket", "none")]

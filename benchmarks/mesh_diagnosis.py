@@ -27,15 +27,15 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from learn import runs
-from learn.agent import Agent
-from learn.design_file import load_design
-from learn.design_spaces import get_design_space
-from learn.envs import AdaptationEnv
-from learn.geometry import build_mesh
-from learn.metrics import read_metrics
-from learn.objects import load_object
-from learn.seeds import STREAM_EVAL, derive_seed
+from learn.common.seeds import STREAM_EVAL, derive_seed
+from learn.design.design_file import load_design
+from learn.design.geometry import build_mesh
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import load_object
+from learn.runs import folder as runs
+from learn.runs.metrics import read_metrics
+from learn.sim.envs import AdaptationEnv
+from learn.training.agent import Agent
 
 STAGES = ("no touch", "pressed", "grasped, not moved", "moved, lost", "success")
 GRASP_MIN_WIDTH_M = 0.005  # a closed gripper whose fingers stay this far apart holds something between them

@@ -1,8 +1,8 @@
 """How much of each design space the design step refuses as unmountable, and what the check costs.
 
 For each task and design space, draws random designs uniformly over [-1, 1]^d and at the training
-start (the design Gaussian's initial mean and spread, `learn.train_config.PPOConfig`), and prints
-the fraction that `learn.mountability` refuses, by reason, with the time per check (median, ms): with
+start (the design Gaussian's initial mean and spread, `learn.runs.config.PPOConfig`), and prints
+the fraction that `learn.design.mountability` refuses, by reason, with the time per check (median, ms): with
 the hull's points, and beyond them (the design step computes them once per design, for the check and
 the simulated part alike). With `--exports N` it
 also runs `fab export`'s checks on the first N uniform designs and counts how many of the refused
@@ -20,12 +20,12 @@ import numpy as np
 
 from fab.export import build_and_check
 from fab.options import FabOptions
-from learn.design_file import Design
-from learn.design_spaces import get_design_space
-from learn.geometry import mesh_hull_points
-from learn.mountability import mount_problem
-from learn.objects import TASKS, load_object
-from learn.train_config import PPOConfig
+from learn.design.design_file import Design
+from learn.design.geometry import mesh_hull_points
+from learn.design.mountability import mount_problem
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import TASKS, load_object
+from learn.runs.config import PPOConfig
 
 SPACES = ("primitive", "handle", "mesh", "mesh_axes")
 REASONS = {"flange": "flange", "upright fin": "neck fin", "split on": "split plane", "edge": "hull edge"}  # first match

@@ -16,8 +16,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from learn.results_data import group_runs, steps_estimate
-from learn.run_records import ResultsError, load_results
+from learn.experiments.groups import group_runs, steps_estimate
+from learn.runs.records import ResultsError, load_results
 
 TARGET_RATIO = 1.0 / 3.0
 

@@ -23,9 +23,9 @@ from machine import describe  # benchmarks/machine.py (the script folder is on s
 from fab.export import export_run
 from fab.handoff import verify_export
 from fab.verify import VerifyOptions
-from learn import runs
-from learn.ppo import train
-from learn.train_config import make_config
+from learn.runs import folder as runs
+from learn.runs.config import make_config
+from learn.training.ppo import train
 
 DEFAULT_NAMES = ("box_handle", "drawer_primitive", "bucket_primitive", "box_mesh")
 

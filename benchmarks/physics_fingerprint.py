@@ -21,11 +21,11 @@ TASKS, HANDS, SEEDS = ("bucket", "drawer", "box"), ("panda", "barrett"), (0, 1, 
 
 
 def fingerprint() -> dict[str, np.ndarray]:
-    from learn.demos import DEMO_DESIGNS, run_demo
-    from learn.design_spaces import get_design_space
-    from learn.envs import AdaptationEnv
-    from learn.print_cost import PrintCostConfig
-    from learn.train_config import make_config
+    from learn.design.print_cost import PrintCostConfig
+    from learn.design.spaces import get_design_space
+    from learn.runs.config import make_config
+    from learn.sim.demos import DEMO_DESIGNS, run_demo
+    from learn.sim.envs import AdaptationEnv
 
     out = {}
     for task in TASKS:

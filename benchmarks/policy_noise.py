@@ -2,7 +2,7 @@
 
     python benchmarks/policy_noise.py RUN [--episodes 20]
 
-On the run's evaluation episodes (learn.evaluate.evaluation_jobs) it plays the final policy four
+On the run's evaluation episodes (learn.training.evaluate.evaluation_jobs) it plays the final policy four
 ways: the learned design with mean actions (what `learn eval` reports), the learned design with
 actions sampled at the policy's learned std, designs drawn around the learned one at the design
 Gaussian's std with mean actions, and mean actions from other episode seeds (1000 + i).
@@ -17,11 +17,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from learn import runs
-from learn.agent import Agent
-from learn.envs import AdaptationEnv
-from learn.evaluate import evaluation_jobs, learned_design_action
-from learn.rollouts import EpisodeJob, run_episode
+from learn.runs import folder as runs
+from learn.sim.envs import AdaptationEnv
+from learn.training.agent import Agent
+from learn.training.evaluate import evaluation_jobs, learned_design_action
+from learn.training.rollouts import EpisodeJob, run_episode
 
 
 def main() -> int:

@@ -6,10 +6,10 @@ For every (task, hand, design space) of the results folder's runs under the defa
 budgets (run names ending in the price tag, e.g. -w0-b90-r0-m20-sf3) started without demonstrations,
 one row per method: the seeds, evaluation success (50 deterministic episodes per seed in the sweep;
 mean +- standard error over seeds), the learned part's print minutes and grams as the design step
-estimates them (`learn.print_cost`), and steps to a sustained 80 % (5 consecutive iterations averaging
+estimates them (`learn.design.print_cost`), and steps to a sustained 80 % (5 consecutive iterations averaging
 >= 80 % training success; a seed that never gets there counts its whole budget, marked >=). Then,
 per environment, ours minus random and ours minus CMA-ES in evaluation success with Welch's 95 %
-interval (`learn.seed_stats`), against the target: ours >= random + 0.2.
+interval (`learn.experiments.seed_stats`), against the target: ours >= random + 0.2.
 
 `--check-export` builds each run's part with `fab export --no-verify` (CAD and printability checks,
 seconds per run) and counts a run whose export fails a check as success 0, as a user would.
@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from learn.design_file import load_design
-from learn.print_cost import estimate
-from learn.run_records import load_results
-from learn.seed_stats import welch_test
+from learn.design.design_file import load_design
+from learn.design.print_cost import estimate
+from learn.experiments.seed_stats import welch_test
+from learn.runs.records import load_results
 
 METHODS = ("ours", "random", "cmaes")
 TARGET_GAIN = 0.2

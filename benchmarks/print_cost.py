@@ -7,7 +7,7 @@ For every run of the results folder whose name ends in `-<tag>` (a sweep with a 
 sweeps/print_aware.toml) and its free counterpart (the same name without the tag), this exports the
 learned part (Ender-3 defaults, which runs `fab verify` with --episodes), slices it with PrusaSlicer
 and prints one row per run: the design, PrusaSlicer's grams and print time, the design step's estimate
-(learn.print_cost), evaluation success (the run's eval.json, 50 deterministic episodes in a sweep),
+(learn.design.print_cost), evaluation success (the run's eval.json, 50 deterministic episodes in a sweep),
 parity ratio, robust success and the strength margin (the smallest safety factor of fab's strength
 checks under the verification rollouts' load, required 3). A finished run kept without its policy
 (as results/ keeps them in git) is exported and sliced, but cannot be verified: no parity, no strength.
@@ -28,10 +28,10 @@ from fab.export import export_run
 from fab.handoff import verify_export
 from fab.slice import slice_export
 from fab.verify import VerifyOptions
-from learn import runs
-from learn.design_file import load_design
-from learn.design_params import params_to_json
-from learn.print_cost import estimate
+from learn.design.design_file import load_design
+from learn.design.params import params_to_json
+from learn.design.print_cost import estimate
+from learn.runs import folder as runs
 
 MAX_MINUTES, MAX_GRAMS, MIN_SUCCESS = 90.0, 20.0, 0.95
 

@@ -1,8 +1,8 @@
-"""Fit `learn.print_cost` to the stored slicer samples and print its errors, in sample and leave-one-out.
+"""Fit `learn.design.print_cost` to the stored slicer samples and print its errors, in sample and leave-one-out.
 
     python benchmarks/print_cost_fit.py [--samples tests/data/print_cost_samples.json]
 
-Prints the coefficients per site kind and design space (what `learn.print_cost.COEFFICIENTS` holds)
+Prints the coefficients per site kind and design space (what `learn.design.print_cost.COEFFICIENTS` holds)
 and the median and 90th-percentile absolute relative error of grams and minutes (targets: median
 <= 5 % and <= 15 %), over all samples and per model.
 """
@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from learn import print_cost
-from learn.design_spaces import get_design_space
+from learn.design import print_cost
+from learn.design.spaces import get_design_space
 
 
 def errors(samples: list[dict], coefficients: dict) -> dict[str, list[float]]:

@@ -1,4 +1,4 @@
-"""Slicer figures for a sample of designs: what `learn.print_cost` is calibrated and tested against.
+"""Slicer figures for a sample of designs: what `learn.design.print_cost` is calibrated and tested against.
 
     python benchmarks/print_cost_samples.py [--per-space 6] [--small-per-space 6]
                                             [--out tests/data/print_cost_samples.json]
@@ -7,7 +7,7 @@ For every task x design space it exports the default design, `--per-space` - 1 u
 ones and `--small-per-space` small ones (the smallest bodies of 500 uniform draws: a print-time
 budget is about small parts, which uniform draws rarely are), all seeded, slices every
 piece with PrusaSlicer on the Ender-3 profile and records the design,
-the body's geometry features (`learn.print_cost.features`) and the slicer's grams and minutes (all
+the body's geometry features (`learn.design.print_cost.features`) and the slicer's grams and minutes (all
 pieces). Designs that cannot be exported are skipped (and counted). Takes some minutes: each slice
 runs PrusaSlicer once.
 """
@@ -24,11 +24,11 @@ import numpy as np
 from fab.errors import FabError
 from fab.export import export_run
 from fab.slice import slice_export
-from learn.atomic_files import write_json_atomic
-from learn.design_file import write_design
-from learn.design_spaces import get_design_space
-from learn.objects import load_object
-from learn.print_cost import features
+from learn.common.atomic_files import write_json_atomic
+from learn.design.design_file import write_design
+from learn.design.print_cost import features
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import load_object
 
 TASKS = ("box", "drawer", "bucket")
 SPACES = ("primitive", "handle", "mesh", "chain")

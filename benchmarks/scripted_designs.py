@@ -19,12 +19,12 @@ import argparse
 from dataclasses import fields
 from pathlib import Path
 
-from learn.demos import run_demo
-from learn.design_file import DesignFileError, load_design
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.methods import METHODS
-from learn.run_records import ResultsError, read_run
-from learn.runs import RunError, folder_is_finished, trained_conditions
+from learn.design.design_file import DesignFileError, load_design
+from learn.methods.registry import METHODS
+from learn.runs.folder import RunError, folder_is_finished, trained_conditions
+from learn.runs.records import ResultsError, read_run
+from learn.sim.demos import run_demo
+from learn.sim.envs import AdaptationEnv, EnvConfig
 
 
 def main() -> None:

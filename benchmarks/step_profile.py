@@ -26,11 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from learn import bullet_records as bullet
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.hands import HANDS
-from learn.objects import TASKS
-from learn.sim import quiet_stdout
+from learn.objects.catalogue import TASKS
+from learn.sim import bullet_records as bullet
+from learn.sim.envs import AdaptationEnv, EnvConfig
+from learn.sim.hands import HANDS
+from learn.sim.simulator import quiet_stdout
 
 # Python-side sections: (label, object attribute path). The env's own methods and the hand's.
 SECTIONS = [

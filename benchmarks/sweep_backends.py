@@ -19,8 +19,8 @@ import statistics
 import time
 from pathlib import Path
 
-from learn.sweep import run_sweep
-from learn.sweep_spec import SweepSpec
+from learn.experiments.sweep import run_sweep
+from learn.experiments.sweep_spec import SweepSpec
 
 
 def main() -> None:

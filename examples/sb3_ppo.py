@@ -1,4 +1,4 @@
-"""Train Stable-Baselines3's PPO to control the robot with one fixed design (`learn.wrappers`).
+"""Train Stable-Baselines3's PPO to control the robot with one fixed design (`learn.gym.wrappers`).
 
     pip install -c constraints.txt -e ".[sb3]"
     python examples/sb3_ppo.py --steps 20000 --env RobotAdaptations/Box-Panda-v0 --design-space primitive \
@@ -25,9 +25,9 @@ EVAL_EPISODES = 3
 def _design(text: str | None, space_name: str, config) -> np.ndarray | None:
     """The design action `text` gives; by default the one our training starts from under the env's
     objective (`config`: its EnvConfig), a part inside the print budgets."""
-    from learn.design_spaces import get_design_space
-    from learn.objects import load_object
-    from learn.print_cost import start_within_objective
+    from learn.design.print_cost import start_within_objective
+    from learn.design.spaces import get_design_space
+    from learn.objects.catalogue import load_object
 
     space = get_design_space(space_name)
     if text is None:
@@ -64,13 +64,13 @@ def main(steps, env_id, design_space, design_text, seed, out):
     import torch
 
     import learn  # noqa: F401  registers the ids
-    from learn.design_params import DesignError
-    from learn.train_config import ConfigError
-    from learn.wrappers import FixedDesignEnv
+    from learn.design.params import DesignError
+    from learn.gym.wrappers import FixedDesignEnv
+    from learn.runs.config import ConfigError
 
     torch.set_num_threads(1)  # the machine's other core runs the simulation
     if env_id not in gym.registry or not env_id.startswith("RobotAdaptations/"):
-        raise click.BadParameter(f"not one of {sorted(learn.registration.ENV_IDS)}", param_hint="--env")
+        raise click.BadParameter(f"not one of {sorted(learn.gym.registration.ENV_IDS)}", param_hint="--env")
     try:
         raw = gym.make(env_id, design_space=design_space)
         env = FixedDesignEnv(raw, design=_design(design_text, design_space, raw.unwrapped.config))

@@ -5,7 +5,7 @@ with the part in its print orientation (part.png), then what to print with, how 
 the robot stands and the verification's verdict, in the words of `fab.assembly_text`. The page is
 derived from report.json: every command that changes a section it shows (`fab export`, `fab verify`,
 `fab slice`, `fab robot-files`) draws it again, and `fab assembly FOLDER` draws it for an export made
-before it existed. Both files are written or neither (`learn.atomic_files.replacing_all`).
+before it existed. Both files are written or neither (`learn.common.atomic_files.replacing_all`).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import re
 import textwrap
 from pathlib import Path
 
-from learn.atomic_files import replacing_all
+from learn.common.atomic_files import replacing_all
 
 from .assembly_text import PageText, PrintFigures, page_text
 from .printer_profiles import builtin_names, builtin_profile
@@ -33,11 +33,11 @@ PART_MAX_HEIGHT_MM = 110.0
 
 
 def design_estimate(report: dict) -> PrintFigures | None:
-    """The design step's print time and grams of the report's parameters (`learn.print_cost`), or None
+    """The design step's print time and grams of the report's parameters (`learn.design.print_cost`), or None
     when they cannot be read back (the page then says the time is not known)."""
-    from learn.design_params import DesignError
-    from learn.design_spaces import params_from_json
-    from learn.print_cost import estimate
+    from learn.design.params import DesignError
+    from learn.design.print_cost import estimate
+    from learn.design.spaces import params_from_json
 
     site_kind = "face" if (report.get("mount") or {}).get("kind") == "flange" else "rod"
     try:
@@ -45,7 +45,7 @@ def design_estimate(report: dict) -> PrintFigures | None:
     except (DesignError, KeyError, TypeError, ValueError):
         return None
     return PrintFigures(60.0 * cost.minutes, cost.grams,
-                        "the design step's estimate (learn.print_cost; `fab slice FOLDER` gives PrusaSlicer's)",
+                        "the design step's estimate (learn.design.print_cost; `fab slice FOLDER` gives PrusaSlicer's)",
                         sliced=False)
 
 

@@ -5,8 +5,8 @@ and knows how to grow by a print's over- or under-size (`offset`) and how to bui
 exact convex collision pieces (`build`). `BODY_TYPES` names the body of each design space that has
 one of its own; any other space (a new one) is printed as its simulated mesh (`SimMeshMM`), so a
 space needs no code here to be exported. The surfaces are the simulation's
-(`learn.geometry.build_mesh`), tessellated the same way: cylinders with `CYLINDER_SEGMENTS`, the
-half-torus and the chain from `learn.geometry` itself.
+(`learn.design.geometry.build_mesh`), tessellated the same way: cylinders with `CYLINDER_SEGMENTS`, the
+half-torus and the chain from `learn.design.geometry` itself.
 """
 
 from __future__ import annotations
@@ -17,9 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from manifold3d import Manifold
 
-from learn.design_params import Params
-from learn.design_spaces import space_of
-from learn.geometry import (
+from learn.design.geometry import (
     CYLINDER_SEGMENTS,
     ConvexPart,
     build_mesh,
@@ -32,6 +30,8 @@ from learn.geometry import (
     half_torus_parts,
     mesh_hull_points,
 )
+from learn.design.params import Params
+from learn.design.spaces import space_of
 
 from . import mounts, solids
 from .errors import CadError
@@ -130,7 +130,7 @@ class MeshMM(Body):
 
 @dataclass(frozen=True)
 class ChainMM(Body):
-    spheres_xzr_mm: np.ndarray  # (n, 3) x, z, r per sphere, as `ChainParams.spheres_xzr_m` (placed by `learn.geometry`)
+    spheres_xzr_mm: np.ndarray  # (n, 3) x, z, r per sphere, as `ChainParams.spheres_xzr_m` (placed by `learn.design.geometry`)
 
     @classmethod
     def from_params(cls, params, site_kind):
@@ -149,7 +149,7 @@ class ChainMM(Body):
         return build_chain(self, site_kind)
 
     def check_rod_fit(self, site, clearance_mm, min_wall_mm):
-        """A chain beyond its bead stands on a plane above the rod (`learn.geometry.ROD_BASE_M`): the
+        """A chain beyond its bead stands on a plane above the rod (`learn.design.geometry.ROD_BASE_M`): the
         rod's channel and a wall must fit below it, or the channel would graze the links."""
         base_mm = m_to_mm(chain_base_m("rod"))
         if site.rod_radius_mm + clearance_mm + min_wall_mm > base_mm:
@@ -159,7 +159,7 @@ class ChainMM(Body):
 
 @dataclass(frozen=True)
 class SimMeshMM(Body):
-    """Any other space's body: its simulated mesh (`learn.geometry.build_mesh`) in mm, and its
+    """Any other space's body: its simulated mesh (`learn.design.geometry.build_mesh`) in mm, and its
     collision pieces. It takes no body offset."""
 
     space: str
@@ -226,7 +226,7 @@ def build_hull(p: MeshMM) -> tuple[Manifold, list[ConvexPart]]:
 
 
 def build_chain(p: ChainMM, site_kind: str) -> tuple[Manifold, list[ConvexPart]]:
-    """The simulation's chain (`learn.geometry.chain_mesh` of its links) as a solid in mm."""
+    """The simulation's chain (`learn.design.geometry.chain_mesh` of its links) as a solid in mm."""
     pieces_m = chain_piece_points(mm_to_m(p.spheres_xzr_mm), site_kind)
     mesh_m = chain_mesh(pieces_m)
     solid = solids.from_vertices_faces(m_to_mm(mesh_m.vertices), mesh_m.faces, "chain body")

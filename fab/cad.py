@@ -3,7 +3,7 @@
 Pure functions assembling named parts:
   body (from the learned parameters, `fab.bodies`) + mount (flange or sleeves, `fab.mounts`) - clearance cut
   (the object at the site, offset by the clearance) - fastener holes.
-The frame is the attachment frame of `learn.design_params`, in millimetres: on a face +z leaves the
+The frame is the attachment frame of `learn.design.params`, in millimetres: on a face +z leaves the
 face (z = 0); on a rod the rod runs along x through the origin. The assembled solid is what the
 simulation sees; `pieces` are what is printed (the solid itself on a face, two halves on a rod),
 each with the outward normal of the face that goes on the bed.
@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from manifold3d import Manifold
 
-from learn.design_params import Params
-from learn.design_spaces import DesignSpace, MountKind, space_of
-from learn.geometry import ConvexPart
+from learn.design.geometry import ConvexPart
+from learn.design.params import Params
+from learn.design.spaces import DesignSpace, MountKind, space_of
 
 from . import mounts, solids
 from .bodies import Body, params_to_mm

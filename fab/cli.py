@@ -17,9 +17,9 @@ from typing import NoReturn
 
 import click
 
-from learn.design_params import DesignError
-from learn.object_folders import ObjectError
-from learn.package_version import package_version
+from learn.common.package_version import package_version
+from learn.design.params import DesignError
+from learn.objects.folders import ObjectError
 
 from .errors import FabError, MeshFileError, PrintabilityError
 from .printer_profiles import builtin_names
@@ -272,7 +272,7 @@ def robot_files(folder: Path, run_dir: Path | None) -> None:
 def _evaluated_success(run_dir: Path) -> float | None:
     """The success rate `learn eval` wrote into the run's eval.json, or None (no evaluation, or none
     readable: the export's own checks then speak for the run)."""
-    from learn.json_files import read_json
+    from learn.common.json_files import read_json
 
     path = Path(run_dir) / "eval.json"
     if not path.is_file():
@@ -418,7 +418,7 @@ def _print_sliced(sliced, folder: Path) -> None:
 def template(folder: Path) -> None:
     """(Re)write a face-mount export's 1:1 drilling template (template.pdf, template.png, A4) and its
     report.json section `mount.template`. Print it at 100 %; a rod (split-sleeve) mount has none."""
-    from learn.atomic_files import write_json_atomic
+    from learn.common.atomic_files import write_json_atomic
 
     from .assembly import PDF_FILE, PNG_FILE, write_assembly
     from .export import REPORT_FILE, record_hashes
@@ -444,7 +444,7 @@ def assembly(folder: Path) -> None:
     """(Re)draw an export's assembly page (assembly.pdf, assembly.png, A4): the part and its print
     settings, time and grams, the mounting steps, the robot's placement and files, and the verdict,
     from FOLDER's report.json; and name it in report.json's `assembly` section."""
-    from learn.atomic_files import write_json_atomic
+    from learn.common.atomic_files import write_json_atomic
 
     from .assembly import PDF_FILE, PNG_FILE, write_assembly
     from .export import REPORT_FILE, record_hashes
@@ -465,7 +465,7 @@ def assembly(folder: Path) -> None:
 
 def _export_report(folder: Path) -> dict:
     """FOLDER's report.json as a dict, or FabError naming what FOLDER or the file is instead."""
-    from learn.json_files import read_json
+    from learn.common.json_files import read_json
 
     from .export import export_report_path
 

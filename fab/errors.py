@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import learn.mesh_file
+import learn.design.mesh_file
 
 
 class FabError(Exception):
@@ -25,7 +25,7 @@ class PrintabilityError(FabError):
         self.report = report
 
 
-class MeshFileError(FabError, learn.mesh_file.MeshFileError):
+class MeshFileError(FabError, learn.design.mesh_file.MeshFileError):
     """An STL that cannot be read as a triangle mesh (`fab check`): fab's kind of learn's mesh error."""
 
 

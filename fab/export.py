@@ -35,13 +35,13 @@ from pathlib import Path
 
 import trimesh
 
-from learn.adapted_urdf import PLA_DENSITY_KG_M3
-from learn.atomic_files import write_bytes_atomic, write_json_atomic
-from learn.design_file import Design, load_design
-from learn.design_params import params_to_json
-from learn.design_spaces import get_design_space
-from learn.machine_seal import seal
-from learn.objects import ObjectSpec
+from learn.common.atomic_files import write_bytes_atomic, write_json_atomic
+from learn.common.machine_seal import seal
+from learn.design.design_file import Design, load_design
+from learn.design.params import params_to_json
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import ObjectSpec
+from learn.sim.adapted_urdf import PLA_DENSITY_KG_M3
 
 from . import assembly, orient, pictures, printability, solids, template, urdf
 from .cad import Part, build_part

@@ -22,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from learn import part_strength
-from learn.atomic_files import write_json_atomic
-from learn.folder_files import is_inside, path_inside
-from learn.machine_seal import is_sealed
+from learn.common.atomic_files import write_json_atomic
+from learn.common.folder_files import is_inside, path_inside
+from learn.common.machine_seal import is_sealed
+from learn.design import strength as part_strength
 
 from . import assembly, pictures, strength
 from .export import REPORT_FILE, file_hashes, load_stl_bytes, recorded_run_dir, sha256_of

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from manifold3d import Manifold
 
-from learn import mountability
+from learn.design import mountability
 
 from . import solids
 from .errors import MountError
@@ -63,7 +63,7 @@ class RodMount:
 def build_neck(body: Manifold, dims: MountDims) -> Manifold:
     """A convex foot under a body that touches the face at a point: its lowest slab extruded down.
 
-    The hull of `learn.mountability.neck_points_m` (the rule the design step checks the neck by): the
+    The hull of `learn.design.mountability.neck_points_m` (the rule the design step checks the neck by): the
     body's lowest slab, shrunk a little about its centre, and that slab's projection below the face.
     """
     points_m = mountability.neck_points_m(mm_to_m(solids.vertices_mm(body)), dims.face_mount())
@@ -90,7 +90,7 @@ def footprint_islands(body: Manifold, dims: MountDims) -> list[tuple[np.ndarray,
 
 
 def layout_face_mount(body: Manifold, site: SiteMM, dims: MountDims) -> mountability.FlangeLayout:
-    """Where the flange and its holes go under `body` (metres): `learn.mountability.layout_flange`,
+    """Where the flange and its holes go under `body` (metres): `learn.design.mountability.layout_flange`,
     the rule the design step applies, on the footprint and shadow measured on the solid."""
     bb = body.bounding_box()
     footprint = mountability.Footprint(

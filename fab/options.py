@@ -8,8 +8,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from learn.adapted_urdf import PrintedMass
-from learn.mountability import FACE_MOUNT, FaceMountDims
+from learn.design.mountability import FACE_MOUNT, FaceMountDims
+from learn.sim.adapted_urdf import PrintedMass
 
 from .errors import FabError
 from .printer_profiles import builtin_names, builtin_profile
@@ -34,7 +34,7 @@ PRINTERS: dict[str, Printer] = {
 class MountDims:
     """Dimensions of the mounts, chosen for M3 hardware, PLA and a 0.4 mm nozzle.
 
-    The flange's layout and the neck are `learn.mountability`'s (the rule the design step applies):
+    The flange's layout and the neck are `learn.design.mountability`'s (the rule the design step applies):
     their defaults are its `FACE_MOUNT`, and `face_mount` hands them back to it in metres.
     """
 
@@ -56,7 +56,7 @@ class MountDims:
     circular_segments: int = 64
 
     def face_mount(self) -> FaceMountDims:
-        """The flange's and the neck's dimensions in metres, as `learn.mountability` takes them."""
+        """The flange's and the neck's dimensions in metres, as `learn.design.mountability` takes them."""
         return FaceMountDims(
             flange_thickness_m=mm_to_m(self.flange_thickness_mm), flange_margin_m=mm_to_m(self.flange_margin_mm),
             countersink_m=mm_to_m(self.countersink_mm), hole_gap_m=mm_to_m(self.hole_gap_mm),

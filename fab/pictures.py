@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from learn.atomic_files import write_bytes_atomic
-from learn.sim import Sim
+from learn.common.atomic_files import write_bytes_atomic
+from learn.sim.simulator import Sim
 
 LIGHT_DIR = np.array([0.4, -0.5, 0.77])
 PLA_RGB = np.array([0.95, 0.75, 0.1])

@@ -16,7 +16,7 @@ import numpy as np
 import trimesh
 from manifold3d import Manifold
 
-from learn.mountability import MIN_WEDGE_DEG
+from learn.design.mountability import MIN_WEDGE_DEG
 
 from . import orient
 from .errors import CadError
@@ -29,7 +29,7 @@ OVERHANG_TOL_MM2 = 1.0  # below this, the slicer needs no support
 BRIDGE_NORMAL_COS = np.cos(np.radians(10.0))
 THIN_AREA_TOL_MM2 = 1.0  # thin spots smaller than this are tessellation noise
 RAY_OFFSET_MM = 1e-3
-WALL_OPPOSITION_DEG = MIN_WEDGE_DEG  # the design step refuses sharper wedges (learn.mountability)
+WALL_OPPOSITION_DEG = MIN_WEDGE_DEG  # the design step refuses sharper wedges (learn.design.mountability)
 TOP_EXEMPT_MM = 1.0
 MIN_LAYERS = 40
 BBOX_TOL_MM = 1e-6

@@ -5,11 +5,11 @@ results folder has runs of or `out` already holds a part of (the example objects
 `--env NAME` remakes only the named environments: the others keep their folders, and README.md
 lists them from their own report.json and `printout.json`.
 
-Per environment the candidates are the finished runs (`learn.results_data`) with a design of their
+Per environment the candidates are the finished runs (`learn.experiments.groups`) with a design of their
 own: a design space other than `none`, a method other than Control UP (it learns no design: it is
 evaluated on a new uniform design per episode), the final policy on disk, and evaluation success >=
 `min_success`, under the paper's free design step or a print budget alike. A part estimated
-(`learn.print_cost`) to print within `max_print_min` ranks before every longer one: a maker starts a
+(`learn.design.print_cost`) to print within `max_print_min` ranks before every longer one: a maker starts a
 print of an afternoon, not of a day. Then they are ranked by evaluation success, then the shorter
 print (among parts that work as well, a maker prints the cheaper one), then fewer steps to 80 %
 training success, then name. The first that exports (every printability check), passes `fab verify`'s
@@ -50,13 +50,13 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from learn.atomic_files import write_text_atomic
-from learn.design_file import load_design
-from learn.design_params import DesignError
-from learn.methods import METHODS
-from learn.objects import ObjectError
-from learn.print_cost import estimate as estimate_print_cost
-from learn.run_records import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
+from learn.common.atomic_files import write_text_atomic
+from learn.design.design_file import load_design
+from learn.design.params import DesignError
+from learn.design.print_cost import estimate as estimate_print_cost
+from learn.methods.registry import METHODS
+from learn.objects.catalogue import ObjectError
+from learn.runs.records import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
 
 from .durations import format_duration
 from .errors import FabError

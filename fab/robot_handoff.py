@@ -6,7 +6,7 @@
     trajectory_panda_ros2.yaml  the same motion as a ROS 2 trajectory_msgs/JointTrajectory (`fab.ros2_trajectory`)
     run_on_franka.py            a franky script that runs it (`fab/franka/run_on_franka.py`, copied)
 
-All are written together or not at all (`learn.atomic_files.replacing_all`). Frames: the robot's base
+All are written together or not at all (`learn.common.atomic_files.replacing_all`). Frames: the robot's base
 (panda_link0) and the object's base (its URDF root link); metres, radians, seconds.
 """
 
@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn.atomic_files import replacing_all
-from learn.objects import load_object
-from learn.package_version import package_version
+from learn.common.atomic_files import replacing_all
+from learn.common.package_version import package_version
+from learn.objects.catalogue import load_object
 
 from . import ros2_trajectory, trajectory
 from .errors import FabError

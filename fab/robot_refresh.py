@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from learn.atomic_files import write_json_atomic
+from learn.common.atomic_files import write_json_atomic
 
 from . import assembly
 from .export import REPORT_FILE, file_hashes

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from learn import bullet_records as bullet
+from learn.sim import bullet_records as bullet
 
 from . import trajectory
 from .printability import Check

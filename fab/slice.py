@@ -26,8 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from learn.atomic_files import replacing_all, write_json_atomic
-from learn.json_files import read_json
+from learn.common.atomic_files import replacing_all, write_json_atomic
+from learn.common.json_files import read_json
 
 from . import assembly, gcode_file, project_3mf, slice_checks
 from .errors import SlicerError

@@ -3,7 +3,7 @@ the toolpath on the bed, and the plastic against the simulation's mass model.
 
 PrusaSlicer falls back to a generic printer for a profile it cannot apply and still writes G-code,
 so the header is read back: a G-code sliced for another printer, nozzle, bed or material is refused.
-The mass is a warning only: the model (`learn.adapted_urdf.PrintedMass`: a 0.8 mm shell around 40 %
+The mass is a warning only: the model (`learn.sim.adapted_urdf.PrintedMass`: a 0.8 mm shell around 40 %
 infill) is what the robot learned with, and a gap says how far the printed part's weight is off it.
 """
 
@@ -64,7 +64,7 @@ def compare_mass(part_g: float, model_g: float) -> dict:
         "tolerance": MASS_TOLERANCE,
         "within_tolerance": difference is not None and abs(difference) <= MASS_TOLERANCE,
         "model": "report.json simulation.mass_kg: the part's volume at PLA density x its solid fraction "
-                 "(a 0.8 mm shell around 40 % infill, learn.adapted_urdf.PrintedMass)",
+                 "(a 0.8 mm shell around 40 % infill, learn.sim.adapted_urdf.PrintedMass)",
     }
 
 

@@ -3,7 +3,7 @@
 The load case comes from the verification rollouts: the 95th percentile of the net force the fingers
 put on the exported part per control step (its application point, the force-weighted mean of the
 contact points), in the attachment frame, capped at what the real hand can apply
-(`learn.part_strength.HAND_LOAD_LIMIT_N`: the simulated arm is position controlled with its full
+(`learn.design.strength.HAND_LOAD_LIMIT_N`: the simulated arm is position controlled with its full
 joint torques and presses with hundreds of newtons, which a real Panda's collision reflex stops long
 before). Each printed piece is checked in its print orientation, where layers are the planes z = k x
 layer height and the bed face is the joint (glued to the object face, or to the other half of a split
@@ -16,7 +16,7 @@ sleeve):
   two M3 screws (the most loaded screw against its pull-out strength), whichever is stronger; a
   sleeve's halves by the glue on their split face (pins not counted).
 
-The strengths and the robot's limits are `learn.part_strength`'s, which the design step's estimate
+The strengths and the robot's limits are `learn.design.strength`'s, which the design step's estimate
 uses too. A check passes with a safety factor of at least `SAFETY_FACTOR`. Units: mm, N, MPa.
 """
 
@@ -28,7 +28,7 @@ import numpy as np
 import trimesh
 from manifold3d import Manifold
 
-from learn.part_strength import (
+from learn.design.strength import (
     GLUE_TENSILE_MPA,
     M3_PULLOUT_N,
     PLA_INTERLAYER_TENSILE_MPA,

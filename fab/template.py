@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from learn.atomic_files import replacing_all
+from learn.common.atomic_files import replacing_all
 
 from .errors import FabError
 

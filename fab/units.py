@@ -1,6 +1,6 @@
 """The one place where metres become millimetres.
 
-The learning side speaks metres in the attachment frame (`learn.design_params`, `learn.geometry`);
+The learning side speaks metres in the attachment frame (`learn.design.params`, `learn.design.geometry`);
 the CAD stage, the printability checks and every STL written for a printer speak millimetres. The
 site (below) and the design parameters (`fab.bodies`, with `m_to_mm`) are converted once, at the
 boundary, so that no other module multiplies by 1000. STL files carry no units: files meant for a printer are in mm, the
@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learn.geometry import ConvexPart
-from learn.objects import Site
+from learn.design.geometry import ConvexPart
+from learn.objects.catalogue import Site
 
 from .errors import CadError
 
@@ -43,7 +43,7 @@ class SiteMM:
 def convex_part_m(
     kind: str, size_mm=(), xyz_mm=(0.0, 0.0, 0.0), rpy_rad=(0.0, 0.0, 0.0), vertices_mm=None
 ) -> ConvexPart:
-    """A collision piece the CAD stage measured in mm, as the simulation takes it (`learn.geometry.ConvexPart`,
+    """A collision piece the CAD stage measured in mm, as the simulation takes it (`learn.design.geometry.ConvexPart`,
     metres): "box" (size = extents), "cylinder" (size = radius, length; axis = local z) placed by xyz/rpy,
     or "mesh" (the hull of the vertices, attachment frame)."""
     return ConvexPart(

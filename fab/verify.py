@@ -35,18 +35,18 @@ import numpy as np
 import torch
 import trimesh
 
-from learn import bullet_records as bullet
-from learn import runs
-from learn.adapted_urdf import write_moved_adaptation
-from learn.agent import ControlPolicy, NetSpec
-from learn.design_file import Design, DesignFileError, load_design
-from learn.design_params import DesignError
-from learn.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
-from learn.folder_files import check_urdf_meshes, path_inside
-from learn.hands import HandCommand
-from learn.json_files import read_json
-from learn.objects import pose_matrix
-from learn.seeds import STREAM_VERIFY, derive_seed
+from learn.common.folder_files import check_urdf_meshes, path_inside
+from learn.common.json_files import read_json
+from learn.common.seeds import STREAM_VERIFY, derive_seed
+from learn.design.design_file import Design, DesignFileError, load_design
+from learn.design.params import DesignError
+from learn.objects.catalogue import pose_matrix
+from learn.runs import folder as runs
+from learn.sim import bullet_records as bullet
+from learn.sim.adapted_urdf import write_moved_adaptation
+from learn.sim.envs import AdaptationEnv, AdaptedObjectFile, EnvConfig
+from learn.sim.hands import HandCommand
+from learn.training.agent import ControlPolicy, NetSpec
 
 from .cad import build_part
 from .errors import CadError, FabError
@@ -149,7 +149,7 @@ class VerifiedRun:
     """The run behind an export: its config, policy weights and learned design action."""
 
     run_dir: Path
-    config: object  # learn.train_config.TrainConfig
+    config: object  # learn.runs.config.TrainConfig
     net_spec: NetSpec
     weights: dict
     design_action: np.ndarray
@@ -313,7 +313,7 @@ def read_report(folder: Path) -> dict:
 
 def load_run(run_dir: Path, report: dict) -> VerifiedRun:
     """The trained run, checked to be the one the export came from."""
-    from learn.agent import Agent
+    from learn.training.agent import Agent
 
     run_dir = Path(run_dir)
     try:

@@ -15,4 +15,4 @@ if "numpy" not in sys.modules:
     os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_CPU_CAP)
 
 # After the numpy setting above: registration imports gymnasium (and so numpy), not the simulator.
-from learn import registration as _registration  # noqa: E402,F401  `import learn` registers the gym ids
+from learn.gym import registration as _registration  # noqa: E402,F401  `import learn` registers the gym ids

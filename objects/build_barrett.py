@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from learn.adapted_urdf import write_robot_urdf
+from learn.sim.adapted_urdf import write_robot_urdf
 from objects.build_objects import OBJECTS_DIR, Joint, Link, Part, urdf_robot
 
 PALM_RADIUS_M = 0.045

@@ -13,14 +13,23 @@ Regenerate with `python -m objects.build_examples` (a test checks the committed 
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from learn.objects import DOWN_FINGERS_X, DOWN_FINGERS_Y
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
-from objects.build_objects import (OBJECTS_DIR, BoxDims, DrawerDims, Joint, Link, Part, build_box, build_drawer,
-                                   frame_rpy, write_object_folder)
+from learn.objects.catalogue import DOWN_FINGERS_X, DOWN_FINGERS_Y
+from objects.build_objects import (
+    OBJECTS_DIR,
+    BoxDims,
+    DrawerDims,
+    Joint,
+    Link,
+    Part,
+    build_box,
+    build_drawer,
+    frame_rpy,
+    write_object_folder,
+)
 
 WIDE_DRAWER = DrawerDims(width_m=0.60, depth_m=0.30, height_m=0.28, opening_bottom_m=0.15, opening_top_m=0.255,
                          tray_depth_m=0.25, travel_m=0.24, drawer_mass_kg=1.2, open_m=0.15)

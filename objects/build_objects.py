@@ -3,9 +3,9 @@
 PartNet-Mobility cannot be fetched here, so each object is built from a few real-world dimensions
 (metres, kilograms) kept in the dataclasses below. Every collision part is an exact box or cylinder,
 so moving links are unions of convex pieces, as PyBullet needs; the URDF is written by yourdfpy
-(`learn.adapted_urdf.write_robot_urdf`, the project's one URDF writer). Next to each URDF an `object.json`
+(`learn.sim.adapted_urdf.write_robot_urdf`, the project's one URDF writer). Next to each URDF an `object.json`
 names the link the adaptation attaches to, the attachment frame on it, the site geometry and the
-task's target state; `learn.objects` reads it.
+task's target state; `learn.objects.catalogue` reads it.
 
 Regenerate with `python -m objects.build_objects` (a test checks the committed files are current).
 """
@@ -22,8 +22,8 @@ import trimesh
 import yourdfpy
 from scipy.spatial.transform import Rotation
 
-from learn.adapted_urdf import write_robot_urdf
-from learn.objects import DOWN_FINGERS_X, DOWN_FINGERS_Y, PITCHED_45
+from learn.objects.catalogue import DOWN_FINGERS_X, DOWN_FINGERS_Y, PITCHED_45
+from learn.sim.adapted_urdf import write_robot_urdf
 
 OBJECTS_DIR = Path(__file__).resolve().parent
 

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from learn.ppo import train
-from learn.print_cost import PAPER
-from learn.train_config import make_config
+from learn.design.print_cost import PAPER
+from learn.runs.config import make_config
+from learn.training.ppo import train
 
 TINY = dict(episodes_per_iter=4, minibatch_size=64, update_epochs=2, checkpoint_every=80)
 TINY_SWEEP_SPEC = """

@@ -6,7 +6,7 @@ import shutil
 
 import numpy as np
 
-from learn.design_spaces import get_design_space
+from learn.design.spaces import get_design_space
 
 TASKS = ("box", "drawer", "bucket")
 SPACES = ("primitive", "handle", "mesh", "mesh_axes", "chain")

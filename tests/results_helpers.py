@@ -6,12 +6,12 @@ import json
 
 import numpy as np
 
-from learn import runs
-from learn.design_file import write_design
-from learn.design_spaces import get_design_space
-from learn.print_cost import PAPER, PrintCostConfig
-from learn.run_names import Cell
-from learn.train_config import make_config
+from learn.design.design_file import write_design
+from learn.design.print_cost import PAPER, PrintCostConfig
+from learn.design.spaces import get_design_space
+from learn.runs import folder as runs
+from learn.runs.config import make_config
+from learn.runs.names import Cell
 
 RISING, FLAT = [0.1, 0.5, 0.9, 1.0, 1.0], [0.0, 0.1, 0.2, 0.2, 0.3]  # training success per 200-step iteration
 

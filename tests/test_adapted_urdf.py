@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from learn.adapted_urdf import obj_text
-from learn.design_spaces import get_design_space
-from learn.geometry import build_mesh, collision_parts
+from learn.design.geometry import build_mesh, collision_parts
+from learn.design.spaces import get_design_space
+from learn.sim.adapted_urdf import obj_text
 
 
 def test_obj_text_is_trimesh_export():

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from learn.atomic_files import replace_into, replacing_all, write_json_atomic
+from learn.common.atomic_files import replace_into, replacing_all, write_json_atomic
 
 
 def test_a_failed_write_keeps_the_old_file_and_leaves_no_temporary(tmp_path):

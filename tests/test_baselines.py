@@ -8,9 +8,9 @@ import numpy as np
 import torch
 from _ppo_support import tiny_config
 
-from learn.agent import Agent
-from learn.evaluate import evaluate
-from learn.ppo import train
+from learn.training.agent import Agent
+from learn.training.evaluate import evaluate
+from learn.training.ppo import train
 
 
 def test_control_up_draws_a_uniform_design_per_episode_and_learns_none():
@@ -39,9 +39,9 @@ def test_cmaes_run_folder_resume_and_open_loop_evaluation(tmp_path):
 
     from _ppo_support import deterministic_metrics
 
-    from learn import runs
-    from learn.cmaes import train_cmaes
-    from learn.train_config import CmaesConfig
+    from learn.runs import folder as runs
+    from learn.runs.config import CmaesConfig
+    from learn.training.cmaes import train_cmaes
 
     small = CmaesConfig(popsize=4, episodes_per_candidate=1)
     cfg = dataclasses.replace(tiny_config(method="cmaes", steps=400, checkpoint_every=150), cmaes=small)
@@ -81,7 +81,7 @@ def test_the_learned_design_is_where_the_search_samples_not_its_clipped_mean():
     point the candidates never come near, so the result must go through the transformation."""
     import cma
 
-    from learn.cmaes import search_estimate
+    from learn.training.cmaes import search_estimate
 
     es = cma.CMAEvolutionStrategy(np.zeros(3), 0.3, {"bounds": [-1.0, 1.0], "seed": 3, "verbose": -9})
     es.mean = np.array([3.5, -0.1, -2.2])  # where a drawer run's mean had drifted by 200k steps
@@ -98,8 +98,8 @@ def test_up_cmaes_searches_a_design_for_the_control_up_policy(tmp_path):
 
     from _ppo_support import deterministic_metrics
 
-    from learn.cmaes import train_cmaes
-    from learn.train_config import CmaesConfig, ConfigError
+    from learn.runs.config import CmaesConfig, ConfigError
+    from learn.training.cmaes import train_cmaes
 
     up = tmp_path / "up"
     train(tiny_config(method="control-up"), up, processes=False)

@@ -1,7 +1,7 @@
 """Sim-print parity of the body: the part that is printed has the surface the simulation used.
 
 For every design space and both site kinds, the printed body (`fab.cad.build_body`, mm, before the
-mount is added) and the simulated body (`learn.geometry.build_mesh`, metres) agree within 0.05 mm,
+mount is added) and the simulated body (`learn.design.geometry.build_mesh`, metres) agree within 0.05 mm,
 the handle's tessellation is within 2 x CHORD_TOL_M of the true half-torus, and a chain's collision
 pieces are its printed body.
 """
@@ -18,8 +18,8 @@ from fab.bodies import params_to_mm
 from fab.cad import build_body
 from fab.solids import to_trimesh
 from fab.units import m_to_mm
-from learn.design_spaces import get_design_space
-from learn.geometry import CHORD_TOL_M, SITE_KINDS, build_mesh, collision_parts
+from learn.design.geometry import CHORD_TOL_M, SITE_KINDS, build_mesh, collision_parts
+from learn.design.spaces import get_design_space
 
 PARITY_MM = 0.05
 SAMPLES = 1500

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import trimesh
 
-from learn.design_params import ChainParams, DesignError, params_to_json
-from learn.design_spaces import get_design_space, params_from_json
-from learn.geometry import ROD_BASE_M, SITE_KINDS, build_mesh, chain_base_m, collision_parts
+from learn.design.geometry import ROD_BASE_M, SITE_KINDS, build_mesh, chain_base_m, collision_parts
+from learn.design.params import ChainParams, DesignError, params_to_json
+from learn.design.spaces import get_design_space, params_from_json
 
 SPACE = get_design_space("chain")
 TESSELLATION = 0.0185  # the level-2 icosphere's faces lie up to 1.8 % of the radius inside the sphere

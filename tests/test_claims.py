@@ -1,4 +1,4 @@
-"""The claims' tests over seeds (`learn.seed_stats`) and their verdicts (`learn.claims`) on synthetic groups."""
+"""The claims' tests over seeds (`learn.experiments.seed_stats`) and their verdicts (`learn.experiments.claims`) on synthetic groups."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from learn.claims import (
+from learn.experiments.claims import (
     ABOVE_ZERO,
     AGAINST,
     EVAL,
@@ -20,7 +20,7 @@ from learn.claims import (
     Group,
     Side,
 )
-from learn.seed_stats import holm_adjust, welch_test, wilson_interval
+from learn.experiments.seed_stats import holm_adjust, welch_test, wilson_interval
 
 
 def ev(*rates, episodes=50) -> Side:

@@ -1,4 +1,4 @@
-"""Training-curve measures (`learn.curve_measures`) on hand-made curves, and their summary.csv columns."""
+"""Training-curve measures (`learn.runs.curve_measures`) on hand-made curves, and their summary.csv columns."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import csv
 
 import pytest
 
-from learn.curve_measures import CurveError, final_mean, steps_to_mark, steps_to_sustained_mark
+from learn.runs.curve_measures import CurveError, final_mean, steps_to_mark, steps_to_sustained_mark
 
 STEPS = [100 * (k + 1) for k in range(12)]  # iteration k ends at 100 (k + 1) steps
 
@@ -50,8 +50,8 @@ def test_an_unmeasurable_curve_is_a_clear_error():
 
 
 def test_summary_rows_append_the_new_measures_and_keep_the_old_columns(tmp_path):
-    from learn.run_names import Cell
-    from learn.sweep_summary import SUMMARY_COLUMNS, kept_rows, summary_row, write_summary
+    from learn.experiments.sweep_summary import SUMMARY_COLUMNS, kept_rows, summary_row, write_summary
+    from learn.runs.names import Cell
 
     old = ("run", "task", "hand", "design", "method", "seed", "friction", "steps", "final_success", "best_success",
            "steps_to_80", "eval_success", "eval_return", "wall_s")

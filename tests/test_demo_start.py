@@ -1,4 +1,4 @@
-"""The demonstration-seeded start (learn.demo_start): noisy scripted episodes, cloned into the actor."""
+"""The demonstration-seeded start (learn.training.demo_start): noisy scripted episodes, cloned into the actor."""
 
 from __future__ import annotations
 
@@ -10,14 +10,15 @@ import pytest
 import torch
 from _ppo_support import deterministic_metrics, tiny_config
 
-from learn import demo_start, runs
-from learn.agent import Agent
-from learn.demo_start import clone, record_demonstrations
-from learn.demos import DEMO_DESIGNS, DemoResult, run_demo
-from learn.design_spaces import get_design_space
-from learn.envs import AdaptationEnv
-from learn.ppo import train
-from learn.train_config import ConfigError, DemoStartConfig
+from learn.design.spaces import get_design_space
+from learn.runs import folder as runs
+from learn.runs.config import ConfigError, DemoStartConfig
+from learn.sim.demos import DEMO_DESIGNS, DemoResult, run_demo
+from learn.sim.envs import AdaptationEnv
+from learn.training import demo_start
+from learn.training.agent import Agent
+from learn.training.demo_start import clone, record_demonstrations
+from learn.training.ppo import train
 
 
 def _config(episodes=2, noise=0.3, **kw):

@@ -2,12 +2,12 @@ from pathlib import Path
 
 import pytest
 
-from learn.demos import DEMO_DESIGNS, run_demo
-from learn.design_params import PrimitiveParams
-from learn.design_spaces import get_design_space
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.hands import HANDS
-from learn.print_cost import PAPER
+from learn.design.params import PrimitiveParams
+from learn.design.print_cost import PAPER
+from learn.design.spaces import get_design_space
+from learn.sim.demos import DEMO_DESIGNS, run_demo
+from learn.sim.envs import AdaptationEnv, EnvConfig
+from learn.sim.hands import HANDS
 
 REPO = Path(__file__).resolve().parent.parent
 SEEDS = range(4)
@@ -43,7 +43,7 @@ def test_an_object_without_a_script_of_its_own_is_demonstrated_from_its_joint(ta
     """The toolbox lid turned along its hinge's arc, the wide drawer slid along its rail: no code of
     theirs, only object.json (seeds 0-7: the toolbox 8 of 8 with a 16 x 20 mm knob, the wide drawer 8 of
     8 with 16 x 40 mm; a drawer knob shorter than about 40 mm leaves the descending fingers on the front)."""
-    from learn.demos import has_demonstration
+    from learn.sim.demos import has_demonstration
 
     assert task not in DEMO_DESIGNS and has_demonstration(task)
     space = get_design_space("primitive")
@@ -59,8 +59,8 @@ def test_a_task_judged_by_a_height_has_no_generic_demonstration(tmp_path):
     name has none, and a demonstration start for it is refused before training."""
     import shutil
 
-    from learn.demos import has_demonstration
-    from learn.train_config import ConfigError, DemoStartConfig, make_config
+    from learn.runs.config import ConfigError, DemoStartConfig, make_config
+    from learn.sim.demos import has_demonstration
 
     folder = tmp_path / "pail"
     shutil.copytree(REPO / "objects" / "bucket", folder)

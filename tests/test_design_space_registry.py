@@ -1,4 +1,4 @@
-"""A design space is one module behind `learn.design_spaces.base.DesignSpace` and one registry entry: a
+"""A design space is one module behind `learn.design.spaces.base.DesignSpace` and one registry entry: a
 toy space registered only in this test (a cube knob of one learned side) is decoded, meshed, mounted,
 priced, simulated through an episode's design and control steps, and built by `fab.cad`, with no
 code of its own anywhere else."""
@@ -14,14 +14,14 @@ import trimesh
 
 from fab.cad import build_part
 from fab.units import site_to_mm
-from learn.demos import grasp_offset_m
-from learn.design_params import Bounds, DesignError, params_to_json
-from learn.design_spaces import DESIGN_SPACES, DesignSpace, get_design_space, params_from_json, space_of
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.geometry import ConvexPart, build_mesh, collision_parts
-from learn.mountability import FACE_MOUNT, Footprint, mount_problem
-from learn.objects import load_object
-from learn.print_cost import PrintCostConfig, estimate
+from learn.design.geometry import ConvexPart, build_mesh, collision_parts
+from learn.design.mountability import FACE_MOUNT, Footprint, mount_problem
+from learn.design.params import Bounds, DesignError, params_to_json
+from learn.design.print_cost import PrintCostConfig, estimate
+from learn.design.spaces import DESIGN_SPACES, DesignSpace, get_design_space, params_from_json, space_of
+from learn.objects.catalogue import load_object
+from learn.sim.demos import grasp_offset_m
+from learn.sim.envs import AdaptationEnv, EnvConfig
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from learn.design_params import (
+from learn.design.geometry import SITE_KINDS, build_mesh, collision_parts
+from learn.design.params import (
     ICOSPHERE_HALF_WIDTH,
     DesignError,
     HandleParams,
@@ -11,8 +12,7 @@ from learn.design_params import (
     PrimitiveParams,
     params_to_json,
 )
-from learn.design_spaces import DESIGN_SPACES, get_design_space, params_from_json
-from learn.geometry import SITE_KINDS, build_mesh, collision_parts
+from learn.design.spaces import DESIGN_SPACES, get_design_space, params_from_json
 
 
 @pytest.mark.parametrize("name", sorted(DESIGN_SPACES))

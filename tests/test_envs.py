@@ -2,16 +2,16 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from learn import bullet_records as bullet
-from learn.agent import NetSpec
-from learn.design_params import DesignError, HandleParams, PrimitiveParams
-from learn.design_spaces import get_design_space
-from learn.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
-from learn.hands import HANDS
-from learn.mountability import MountabilityError, is_mountable
-from learn.objects import TASKS
-from learn.print_cost import PAPER
-from learn.rollouts import EpisodeJob, run_episode
+from learn.design.mountability import MountabilityError, is_mountable
+from learn.design.params import DesignError, HandleParams, PrimitiveParams
+from learn.design.print_cost import PAPER
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import TASKS
+from learn.sim import bullet_records as bullet
+from learn.sim.envs import HOLDING_REWARD, SUCCESS_REWARD, AdaptationEnv, EnvConfig
+from learn.sim.hands import HANDS
+from learn.training.agent import NetSpec
+from learn.training.rollouts import EpisodeJob, run_episode
 
 SIX = [(t, h) for t in TASKS for h in HANDS]
 
@@ -69,7 +69,7 @@ def test_episode_is_a_design_step_then_forty_control_steps():
 def test_holding_bonus_is_paid_once_and_success_ends_the_episode():
     from scipy.spatial.transform import Rotation
 
-    from learn.demos import DEMO_DESIGNS, TASK_MOTIONS, action_toward, grasp_offset_m
+    from learn.sim.demos import DEMO_DESIGNS, TASK_MOTIONS, action_toward, grasp_offset_m
 
     space, params = DEMO_DESIGNS["drawer"]
     env = AdaptationEnv(EnvConfig(cost=PAPER, task="drawer", design_space=space))
@@ -145,8 +145,8 @@ def test_low_friction_option_reaches_the_adaptation_link():
 
 def test_the_simulated_part_weighs_what_the_print_will():
     """Training simulates the print's shell and infill (the model `fab export` writes), not a solid block."""
-    from learn.adapted_urdf import PLA_DENSITY_KG_M3, SOLID, PrintedMass
-    from learn.geometry import build_mesh
+    from learn.design.geometry import build_mesh
+    from learn.sim.adapted_urdf import PLA_DENSITY_KG_M3, SOLID, PrintedMass
 
     masses = {}
     for name, mass in (("printed", PrintedMass()), ("solid", SOLID)):
@@ -225,7 +225,7 @@ def test_the_gripper_deadband_keeps_the_gripper_between_its_thresholds(hand):
 def test_the_default_objective_refuses_a_part_that_prints_too_long_or_would_break():
     """gym.make and EnvConfig() ask for a part of 90 min, 20 g and three times the hand's load: the
     design step refuses others with the reason (a DesignRefusal), and prices the ones it accepts."""
-    from learn.print_cost import DesignRefusal, PrintBudgetError, StrengthFloorError
+    from learn.design.print_cost import DesignRefusal, PrintBudgetError, StrengthFloorError
 
     env = AdaptationEnv(EnvConfig(task="drawer", design_space="primitive"))
     space = get_design_space("primitive")

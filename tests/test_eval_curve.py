@@ -10,10 +10,10 @@ import sys
 import pytest
 from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 
-from learn import runs
-from learn.eval_curve import evaluate_checkpoints, steps_to
-from learn.evaluate import evaluate
-from learn.ppo import train
+from learn.runs import folder as runs
+from learn.training.eval_curve import evaluate_checkpoints, steps_to
+from learn.training.evaluate import evaluate
+from learn.training.ppo import train
 
 
 def test_each_checkpoint_is_evaluated_and_the_last_one_is_the_final_policy(tmp_path):
@@ -41,7 +41,7 @@ def test_a_run_without_checkpoints_is_a_clear_error(tiny_run, tmp_path):  # noqa
     shutil.copytree(tiny_run[0], run_dir)
     for _, path in runs.list_checkpoints(run_dir):
         path.unlink()
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "eval", "--run", str(run_dir), "--checkpoints",
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "eval", "--run", str(run_dir), "--checkpoints",
                            "--episodes", "2"], capture_output=True, text=True)
     assert done.returncode == 1 and "no checkpoints" in done.stderr and "Traceback" not in done.stderr
     assert not (run_dir / "eval_curve.json").exists()

@@ -25,7 +25,7 @@ from fab.options import FabOptions
 from fab.slice import slice_export
 from fab.strength import weakest_factor
 from fab.template import PNG_DPI
-from learn.design_file import write_design
+from learn.design.design_file import write_design
 
 REPO = Path(__file__).resolve().parent.parent
 PRINTOUTS = REPO / "printouts"

@@ -17,12 +17,12 @@ from fab.errors import CadError
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
 from fab.units import SiteMM, m_to_mm, mm_to_m, site_to_mm
-from learn.design_file import Design
-from learn.design_params import ChainParams, NoneParams
-from learn.design_spaces import get_design_space
-from learn.geometry import chain_piece_points
-from learn.mountability import is_mountable, mount_problem
-from learn.objects import load_object
+from learn.design.design_file import Design
+from learn.design.geometry import chain_piece_points
+from learn.design.mountability import is_mountable, mount_problem
+from learn.design.params import ChainParams, NoneParams
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import load_object
 
 TOL_MM = 0.05
 
@@ -42,7 +42,7 @@ def _expected_body_bounds(task, p, site_kind):
     if hasattr(b, "r_major_mm"):
         R, r = b.r_major_mm, b.r_minor_mm
         return np.array([-R - r, -r, 0.0]), np.array([R + r, r, R + r])
-    if hasattr(b, "spheres_xzr_mm"):  # the links' points, placed by learn.geometry
+    if hasattr(b, "spheres_xzr_mm"):  # the links' points, placed by learn.design.geometry
         points = m_to_mm(np.vstack(chain_piece_points(mm_to_m(b.spheres_xzr_mm), site_kind)))
         return points.min(axis=0), points.max(axis=0)
     return b.points_mm.min(axis=0), b.points_mm.max(axis=0)

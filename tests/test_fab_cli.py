@@ -11,7 +11,7 @@ from pathlib import Path
 import trimesh
 from fab_helpers import HAS_PRUSA, params
 
-from learn.design_file import load_design, write_design
+from learn.design.design_file import load_design, write_design
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -163,7 +163,7 @@ def test_a_short_chain_training_run_exports(tmp_path):
     """`learn train --design chain` for a few iterations, then `fab export` of what it learned."""
     env = {**os.environ, "PYTHONPATH": str(REPO)}
     done = subprocess.run(
-        [sys.executable, "-m", "learn.cli", "train", "--task", "box", "--hand", "panda", "--design", "chain",
+        [sys.executable, "-m", "learn.cli.main", "train", "--task", "box", "--hand", "panda", "--design", "chain",
          "--steps", "2000", "--num-envs", "1", "--out", "runs/box_chain"],
         cwd=tmp_path, capture_output=True, text=True, env=env, timeout=900,
     )

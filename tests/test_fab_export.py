@@ -18,9 +18,9 @@ from fab.errors import FabError, PrintabilityError
 from fab.export import export_run, load_stl_bytes
 from fab.options import FabOptions, MountDims, Printer
 from fab.slice import slice_export
-from learn.design_file import DesignFileError, load_design, write_design
-from learn.design_params import params_to_json
-from learn.design_spaces import get_design_space
+from learn.design.design_file import DesignFileError, load_design, write_design
+from learn.design.params import params_to_json
+from learn.design.spaces import get_design_space
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -116,7 +116,7 @@ def test_urdf_loads_in_yourdfpy_and_pybullet_from_elsewhere(exports, task, tmp_p
     model = yourdfpy.URDF.load(str(urdf))
     assert "adaptation" in model.link_map
     script = (
-        "import sys; from learn.sim import Sim; from learn.bullet_records import link_names; s = Sim(); "
+        "import sys; from learn.sim.simulator import Sim; from learn.sim.bullet_records import link_names; s = Sim(); "
         "b = s.p.loadURDF(sys.argv[1]); names = link_names(s.p, b); "
         "assert 'adaptation' in names, names; print('ok', len(names))"
     )

@@ -100,7 +100,7 @@ def test_export_writes_the_template_of_a_face_mount_and_the_steps_of_a_sleeve(tm
     from fab_helpers import params
 
     from fab.export import export_run
-    from learn.design_file import write_design
+    from learn.design.design_file import write_design
 
     run = tmp_path / "runs" / f"{task}_handle"
     write_design(run, task, "panda", params("handle", "start"))

@@ -33,7 +33,7 @@ from fab.verify import (
     make_env,
     read_report,
 )
-from learn import bullet_records as bullet
+from learn.sim import bullet_records as bullet
 
 REPO = Path(__file__).resolve().parent.parent
 RUN = REPO / "tests" / "data" / "runs" / "drawer_primitive"
@@ -351,7 +351,7 @@ def test_untrained_barrett_run_has_undefined_parity(tmp_path):
     the Barrett hand's palm commands replay open loop, and it gets no joint trajectory."""
     from _ppo_support import tiny_config
 
-    from learn.ppo import train
+    from learn.training.ppo import train
 
     run = tmp_path / "runs" / "drawer_barrett"
     train(tiny_config(task="drawer", hand="barrett", design="primitive"), run, processes=False)
@@ -370,8 +370,8 @@ def test_strength_fails_a_thin_neck_under_a_large_force_and_passes_the_default_p
     from fab import strength
     from fab.export import build_and_check
     from fab.options import FabOptions
-    from learn.design_file import load_design, write_design
-    from learn.design_params import PrimitiveParams
+    from learn.design.design_file import load_design, write_design
+    from learn.design.params import PrimitiveParams
 
     def checks(params, force_n):
         run = tmp_path / f"r{len(list(tmp_path.iterdir()))}"

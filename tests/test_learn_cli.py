@@ -7,20 +7,20 @@ import sys
 import numpy as np
 from PIL import Image
 
-from learn.adapted_urdf import ADAPTATION_RGBA
-from learn.demos import DEMO_DESIGNS
-from learn.design_file import write_design
-from learn.envs import EnvConfig
-from learn.print_cost import PAPER
-from learn.runs import save_config
-from learn.train_config import TrainConfig
+from learn.design.design_file import write_design
+from learn.design.print_cost import PAPER
+from learn.runs.config import TrainConfig
+from learn.runs.folder import save_config
+from learn.sim.adapted_urdf import ADAPTATION_RGBA
+from learn.sim.demos import DEMO_DESIGNS
+from learn.sim.envs import EnvConfig
 
-NO_TORCH = ("import sys; from learn.cli import main; main(sys.argv[1:], standalone_mode=False); "
+NO_TORCH = ("import sys; from learn.cli.main import main; main(sys.argv[1:], standalone_mode=False); "
             "assert 'torch' not in sys.modules, 'torch was imported'")
 
 
 def run(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "learn.cli", *args], cwd=cwd, capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "learn.cli.main", *args], cwd=cwd, capture_output=True, text=True)
 
 
 def adaptation_pixels(path) -> int:

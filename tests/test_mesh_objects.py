@@ -16,14 +16,14 @@ import numpy as np
 import pytest
 import trimesh
 
-from learn import bullet_records as bullet
-from learn.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf, write_moved_adaptation
-from learn.design_spaces import get_design_space
-from learn.envs import link_surface_points
-from learn.folder_files import check_urdf_meshes, is_inside
-from learn.geometry import build_mesh, collision_parts
-from learn.objects import TASKS, ObjectError, ObjectSpec, load_object, pose_matrix
-from learn.sim import Sim
+from learn.common.folder_files import check_urdf_meshes, is_inside
+from learn.design.geometry import build_mesh, collision_parts
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import TASKS, ObjectError, ObjectSpec, load_object, pose_matrix
+from learn.sim import bullet_records as bullet
+from learn.sim.adapted_urdf import Adaptation, PrintedMass, write_adapted_urdf, write_moved_adaptation
+from learn.sim.envs import link_surface_points
+from learn.sim.simulator import Sim
 
 REPO = Path(__file__).resolve().parent.parent
 DATA = REPO / "tests" / "data" / "objects"
@@ -218,7 +218,7 @@ def test_a_mesh_urdf_goes_through_init_check_train_eval_and_export_from_the_comm
     from click.testing import CliRunner
 
     from fab.cli import main as fab_main
-    from learn.cli import main as learn_main
+    from learn.cli.main import main as learn_main
 
     folder = tmp_path / "cabinet"
     init = ["object", "init", str(CABINET / "mesh_cabinet.urdf"), "--out", str(folder), "--link", "door",

@@ -1,4 +1,4 @@
-"""The method registry (`learn.methods`): every method is one entry, and a new entry is seen by the
+"""The method registry (`learn.methods.registry`): every method is one entry, and a new entry is seen by the
 configuration, the sweep's name checks, the CLI and training without a change anywhere else."""
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from learn.methods import METHODS, PPO, WITHOUT_ADAPTATION, Method, train_run
-from learn.run_names import SweepError
-from learn.sweep_spec import load_spec
-from learn.train_config import ConfigError
+from learn.experiments.sweep_spec import load_spec
+from learn.methods.registry import METHODS, PPO, WITHOUT_ADAPTATION, Method, train_run
+from learn.runs.config import ConfigError
+from learn.runs.names import SweepError
 from tests._ppo_support import TINY_SWEEP_SPEC, tiny_config
 
 REPO = Path(__file__).resolve().parent.parent
@@ -43,7 +43,7 @@ def test_the_names_run_folders_store_are_the_registry_keys():
 
 
 def test_the_cli_offers_the_registered_methods():
-    from learn.train_cli import train_command
+    from learn.cli.train import train_command
 
     (option,) = [p for p in train_command.params if p.name == "method"]
     assert tuple(option.type.choices) == tuple(METHODS)
@@ -51,9 +51,9 @@ def test_the_cli_offers_the_registered_methods():
 
 
 def test_a_registered_method_is_a_choice_of_the_cli():
-    script = ("from learn.methods import METHODS, PPO, Method\n"
+    script = ("from learn.methods.registry import METHODS, PPO, Method\n"
               "METHODS['centre'] = Method('centre', 'the centre design, fixed', 'centre design', PPO)\n"
-              "from learn.train_cli import train_command\n"
+              "from learn.cli.train import train_command\n"
               "train_command(['--help'], standalone_mode=False)\n")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
@@ -88,7 +88,7 @@ def test_a_method_that_builds_on_another_runs_after_it(centre, monkeypatch, tmp_
 
 
 def test_a_registered_method_trains_with_its_trainer(centre, tmp_path):
-    from learn.design_file import load_design
+    from learn.design.design_file import load_design
 
     run_dir = tmp_path / "centre"
     train_run(tiny_config(method=centre.name), run_dir, processes=False)

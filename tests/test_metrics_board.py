@@ -1,13 +1,13 @@
-"""learn.metrics_board: every run writes <run>/tb/ with metrics.csv's numeric columns, changing nothing in it."""
+"""learn.runs.metrics_board: every run writes <run>/tb/ with metrics.csv's numeric columns, changing nothing in it."""
 
 from __future__ import annotations
 
 import pytest
 from _ppo_support import deterministic_metrics, tiny_config
 
-from learn import ppo
-from learn.metrics import read_metrics
-from learn.metrics_board import TB_DIR, _NoBoard
+from learn.runs.metrics import read_metrics
+from learn.runs.metrics_board import TB_DIR, _NoBoard
+from learn.training import ppo
 
 event_accumulator = pytest.importorskip("tensorboard.backend.event_processing.event_accumulator")
 

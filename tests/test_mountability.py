@@ -1,4 +1,4 @@
-"""learn.mountability: the design step refuses what `fab export` would refuse for the mount or a wall."""
+"""learn.design.mountability: the design step refuses what `fab export` would refuse for the mount or a wall."""
 
 from __future__ import annotations
 
@@ -12,11 +12,11 @@ from fab.cad import build_body, build_standing_body
 from fab.export import build_and_check
 from fab.options import FabOptions, MountDims
 from fab.units import m_to_mm, site_to_mm
-from learn import mountability
-from learn.design_file import Design
-from learn.design_spaces import get_design_space
-from learn.mountability import is_mountable, mount_problem
-from learn.objects import load_object
+from learn.design import mountability
+from learn.design.design_file import Design
+from learn.design.mountability import is_mountable, mount_problem
+from learn.design.spaces import get_design_space
+from learn.objects.catalogue import load_object
 
 N_DESIGNS = 1000
 N_EXPORTS = 12  # per task and design space, with every check of `fab export`

@@ -12,12 +12,12 @@ import trimesh
 from click.testing import CliRunner
 from PIL import Image
 
-from learn.cli import main
-from learn.envs import DOWN_FINGERS_X, DOWN_FINGERS_Y
-from learn.object_check import check_object
-from learn.object_init import plan_object
-from learn.object_layout import default_layout
-from learn.object_site import FACE_MARGIN_M
+from learn.cli.main import main
+from learn.object_kit.check import check_object
+from learn.object_kit.layout import default_layout
+from learn.object_kit.new_folder import plan_object
+from learn.object_kit.site import FACE_MARGIN_M
+from learn.sim.envs import DOWN_FINGERS_X, DOWN_FINGERS_Y
 
 REPO = Path(__file__).resolve().parent.parent
 DRAWER = REPO / "objects" / "drawer"

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
-from learn import bullet_records as bullet
-from learn.objects import TASKS, load_object
-from learn.sim import Sim
+from learn.objects.catalogue import TASKS, load_object
+from learn.sim import bullet_records as bullet
+from learn.sim.simulator import Sim
 from objects.build_barrett import write_barrett
 from objects.build_examples import EXAMPLES, write_example
 from objects.build_objects import BUILDERS, write_object
@@ -56,7 +56,7 @@ def test_objects_load_in_pybullet_and_name_their_site(task):
 
 
 def test_unknown_task_names_the_choices():
-    from learn.objects import ObjectError
+    from learn.objects.catalogue import ObjectError
     with pytest.raises(ObjectError, match="choose one of"):
         load_object("fridge")
 
@@ -178,7 +178,7 @@ def _set(path, value):
     (("fixed_base",), "yes", r"fixed_base must be true or false"),
 ])
 def test_a_hand_edited_object_folder_gets_a_one_line_error_naming_the_field(tmp_path, path, value, message):
-    from learn.objects import ObjectError
+    from learn.objects.catalogue import ObjectError
 
     folder = _user_copy(tmp_path, edit=_set(path, value))
     with pytest.raises(ObjectError, match=message) as caught:
@@ -187,7 +187,7 @@ def test_a_hand_edited_object_folder_gets_a_one_line_error_naming_the_field(tmp_
 
 
 def test_a_folder_that_is_not_an_object_says_what_it_lacks(tmp_path):
-    from learn.objects import ObjectError
+    from learn.objects.catalogue import ObjectError
 
     with pytest.raises(ObjectError, match="has no object.json"):
         load_object(str(tmp_path))
@@ -201,7 +201,7 @@ def test_a_folder_that_is_not_an_object_says_what_it_lacks(tmp_path):
 def test_every_command_that_names_an_object_refuses_a_broken_folder_in_one_line(tmp_path):
     from click.testing import CliRunner
 
-    from learn.cli import main
+    from learn.cli.main import main
 
     folder = _user_copy(tmp_path, edit=_set(("state", "target"), 0.9))
     for args in (["train", "--object", str(folder), "--steps", "64", "--out", str(tmp_path / "run")],
@@ -216,14 +216,14 @@ def test_every_command_that_names_an_object_refuses_a_broken_folder_in_one_line(
 
 
 def test_a_builtin_folder_named_by_its_path_is_the_builtin_object():
-    from learn.objects import task_name
+    from learn.objects.catalogue import task_name
 
     assert task_name(REPO / "objects" / "drawer") == "drawer"
 
 
 def test_a_design_of_an_object_folder_names_the_folder_so_its_run_evaluates_and_exports(tmp_path):
-    from learn.design_file import design_from_json, design_to_json
-    from learn.design_spaces import get_design_space
+    from learn.design.design_file import design_from_json, design_to_json
+    from learn.design.spaces import get_design_space
 
     folder = str(_user_copy(tmp_path))
     params = get_design_space("primitive").decode([0.0] * get_design_space("primitive").dim).params

@@ -22,7 +22,7 @@ def _results(root, priced: bool = False):
 
 def test_plot_writes_figures_that_show_curves_and_designs(tmp_path):
     _results(tmp_path)
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "plot", str(tmp_path)], capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "plot", str(tmp_path)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert "skipped fig4_low_friction.png" in done.stdout and "skipped fig5_designs_mesh.png" in done.stdout
     fig3 = np.asarray(Image.open(tmp_path / "fig3_success.png").convert("RGB")).astype(int)
@@ -34,13 +34,13 @@ def test_plot_writes_figures_that_show_curves_and_designs(tmp_path):
 
 
 def test_plot_without_a_sweep_is_a_clear_error(tmp_path):
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "plot", str(tmp_path)], capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "plot", str(tmp_path)], capture_output=True, text=True)
     assert done.returncode != 0 and "no finished run" in done.stderr and "Traceback" not in done.stderr
 
 
 def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
-    from learn.plots import results_table
-    from learn.run_records import load_results
+    from learn.experiments.plots import results_table
+    from learn.runs.records import load_results
 
     _results(tmp_path, priced=True)
     table = results_table(list(load_results(tmp_path).runs)).splitlines()
@@ -53,9 +53,9 @@ def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
 
 def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_axis(tmp_path):
     """Figure 3 from box runs alone: the other five panels say so, on the same 0..1000-step axis."""
-    from learn.figure_files import pyplot
-    from learn.plots import Legend, curve_panel
-    from learn.run_records import load_results
+    from learn.common.figure_files import pyplot
+    from learn.experiments.plots import Legend, curve_panel
+    from learn.runs.records import load_results
 
     _results(tmp_path)
     runs = list(load_results(tmp_path).runs)
@@ -67,7 +67,7 @@ def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_ax
 
 
 def test_smoothing_is_a_centred_moving_average_that_shrinks_at_the_ends():
-    from learn.plots import smoothed
+    from learn.experiments.plots import smoothed
 
     assert np.allclose(smoothed([0, 0, 1, 0, 0, 1, 1], window=5), [1 / 3, 1 / 4, 1 / 5, 2 / 5, 3 / 5, 2 / 4, 2 / 3])
     assert np.allclose(smoothed(np.full(8, 0.25)), 0.25)  # a flat curve stays flat, ends included
@@ -75,8 +75,8 @@ def test_smoothing_is_a_centred_moving_average_that_shrinks_at_the_ends():
 
 def test_a_curve_starts_where_its_data_start_and_nothing_is_filled_in(tmp_path):
     """An up-cmaes run counts its Control UP run's steps first: its curve starts there, not at 0."""
-    from learn.plots import mean_and_error
-    from learn.run_records import load_results
+    from learn.experiments.plots import mean_and_error
+    from learn.runs.records import load_results
 
     for seed in (0, 1):
         run = write_run(tmp_path, "box", "panda", "handle", "ours", seed, 0.5, [0.5, 0.6, 0.7, 0.8, 0.9])
@@ -92,7 +92,7 @@ def test_a_curve_starts_where_its_data_start_and_nothing_is_filled_in(tmp_path):
 def test_each_curve_has_one_colour_and_no_baseline_shares_its_space_s():
     from matplotlib.colors import to_hex
 
-    from learn.plots import SPACE_COLOURS, curve_colour
+    from learn.experiments.plots import SPACE_COLOURS, curve_colour
 
     assert curve_colour("ours", "handle") == to_hex(SPACE_COLOURS["handle"])
     assert curve_colour("random", "handle") != curve_colour("ours", "handle")
@@ -102,8 +102,8 @@ def test_each_curve_has_one_colour_and_no_baseline_shares_its_space_s():
 
 
 def test_the_chain_figure_waits_for_enough_seeds(tmp_path):
-    from learn.plots import plot_chain_figure
-    from learn.run_records import load_results
+    from learn.experiments.plots import plot_chain_figure
+    from learn.runs.records import load_results
 
     for seed in (0, 1):
         write_run(tmp_path, "box", "panda", "chain", "ours", seed, 0.5, [0.1, 0.5, 0.9, 1.0, 1.0])
@@ -114,8 +114,8 @@ def test_the_chain_figure_waits_for_enough_seeds(tmp_path):
 
 
 def test_the_gallery_shows_the_best_seed_and_marks_failed_designs(tmp_path):
-    from learn.design_gallery import _panel_title, best_runs
-    from learn.run_records import load_results
+    from learn.experiments.design_gallery import _panel_title, best_runs
+    from learn.runs.records import load_results
 
     for seed, success in ((0, 0.2), (1, 0.9), (2, 0.9)):
         write_run(tmp_path, "box", "barrett", "handle", "ours", seed, success, [0.1, 0.5])
@@ -129,8 +129,8 @@ def test_the_gallery_shows_the_best_seed_and_marks_failed_designs(tmp_path):
 
 def test_the_gallery_frames_the_barrett_hand(tmp_path):
     """The Barrett hand (dark grey) is in the frame, not cut at its edge: the camera holds hand and site."""
-    from learn.design_gallery import render_design
-    from learn.run_records import load_results
+    from learn.experiments.design_gallery import render_design
+    from learn.runs.records import load_results
 
     write_run(tmp_path, "drawer", "barrett", "handle", "ours", 0, 1.0, [0.1, 0.5])
     (run,) = load_results(tmp_path).runs

@@ -17,12 +17,12 @@ import pytest
 import torch
 from _ppo_support import deterministic_metrics, tiny_config
 
-from learn import runs
-from learn.agent import Agent
-from learn.metrics import read_metrics
-from learn.ppo import compute_gae, make_batch, ppo_update, train
-from learn.rollouts import EpisodeRecord
-from learn.train_config import PRESETS, make_config
+from learn.runs import folder as runs
+from learn.runs.config import PRESETS, make_config
+from learn.runs.metrics import read_metrics
+from learn.training.agent import Agent
+from learn.training.ppo import compute_gae, make_batch, ppo_update, train
+from learn.training.rollouts import EpisodeRecord
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -73,7 +73,7 @@ def test_design_policy_moves_toward_the_better_design():
 
 
 def test_the_design_gaussian_starts_at_the_spaces_initial_action_or_the_centre():
-    from learn.design_spaces import get_design_space
+    from learn.design.spaces import get_design_space
 
     space = get_design_space("mesh")
     start = space.initial_action()
@@ -129,7 +129,7 @@ KILLABLE = textwrap.dedent("""
     from pathlib import Path
     sys.path.insert(0, {tests!r})
     from _ppo_support import tiny_config
-    from learn.ppo import train
+    from learn.training.ppo import train
     if __name__ == "__main__":
         train(tiny_config("bucket", "panda", "primitive", steps=240, episodes_per_iter=2), Path(sys.argv[1]),
               processes=False)
@@ -173,7 +173,7 @@ def test_paper_preset_is_table_ii_and_trains(tmp_path):
 
 
 def cfg_obs_dim(cfg) -> int:
-    from learn.envs import AdaptationEnv
+    from learn.sim.envs import AdaptationEnv
 
     env = AdaptationEnv(cfg.env)
     try:

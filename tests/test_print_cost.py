@@ -11,20 +11,20 @@ import numpy as np
 import pytest
 from _ppo_support import tiny_config
 
-from learn import print_cost
-from learn.adapted_urdf import PrintedMass
-from learn.agent import NetSpec
-from learn.design_file import load_design
-from learn.design_params import DesignError
-from learn.design_spaces import get_design_space
-from learn.envs import AdaptationEnv, EnvConfig
-from learn.geometry import build_mesh
-from learn.objects import load_object
-from learn.part_strength import estimate_safety_factor
-from learn.ppo import train
-from learn.print_cost import PrintCostConfig
-from learn.rollouts import EpisodeJob, episode_return, run_episode
-from learn.train_config import ConfigError
+from learn.design import print_cost
+from learn.design.design_file import load_design
+from learn.design.geometry import build_mesh
+from learn.design.params import DesignError
+from learn.design.print_cost import PrintCostConfig
+from learn.design.spaces import get_design_space
+from learn.design.strength import estimate_safety_factor
+from learn.objects.catalogue import load_object
+from learn.runs.config import ConfigError
+from learn.sim.adapted_urdf import PrintedMass
+from learn.sim.envs import AdaptationEnv, EnvConfig
+from learn.training.agent import NetSpec
+from learn.training.ppo import train
+from learn.training.rollouts import EpisodeJob, episode_return, run_episode
 
 SAMPLES = json.loads((Path(__file__).parent / "data" / "print_cost_samples.json").read_text())["samples"]
 SITES = {"box": "face", "drawer": "face", "bucket": "rod"}
@@ -127,8 +127,8 @@ def test_the_default_objective_is_practical_and_the_paper_keeps_its_free_design_
     --no-print-budget the paper's free design step; the config says which."""
     from click.testing import CliRunner
 
-    from learn import runs
-    from learn.train_cli import train_command
+    from learn.cli.train import train_command
+    from learn.runs import folder as runs
 
     assert EnvConfig().cost == print_cost.PRACTICAL
     assert (print_cost.PRACTICAL.max_print_min, print_cost.PRACTICAL.max_grams,
@@ -148,7 +148,7 @@ def test_the_default_objective_is_practical_and_the_paper_keeps_its_free_design_
 def test_a_budget_no_design_meets_is_refused_before_any_folder_naming_what_the_space_can_reach(tmp_path):
     from click.testing import CliRunner
 
-    from learn.train_cli import train_command
+    from learn.cli.train import train_command
 
     for flags, words in ((["--max-print-min", "5"], "the quickest takes"),
                          (["--max-grams", "1"], "the lightest takes"),
@@ -166,8 +166,8 @@ def test_designs_under_the_strength_floor_are_refused_and_the_estimate_is_more_c
     from fab import strength
     from fab.export import build_and_check
     from fab.options import FabOptions
-    from learn.design_file import load_design, write_design
-    from learn.design_params import PrimitiveParams
+    from learn.design.design_file import load_design, write_design
+    from learn.design.params import PrimitiveParams
 
     site = load_object("drawer").site
     for width_m, length_m in ((0.016, 0.08), (0.02, 0.04), (0.03, 0.05), (0.016, 0.06)):

@@ -11,14 +11,14 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from learn.adapted_urdf import PrintedMass
-from learn.design_spaces import get_design_space
-from learn.envs import EnvConfig
-from learn.hands import HANDS
-from learn.objects import TASKS, load_object
-from learn.print_cost import PRACTICAL, start_within_objective
-from learn.registration import ENV_IDS, HAND_NAMES, TASK_NAMES
-from learn.train_config import ConfigError
+from learn.design.print_cost import PRACTICAL, start_within_objective
+from learn.design.spaces import get_design_space
+from learn.gym.registration import ENV_IDS, HAND_NAMES, TASK_NAMES
+from learn.objects.catalogue import TASKS, load_object
+from learn.runs.config import ConfigError
+from learn.sim.adapted_urdf import PrintedMass
+from learn.sim.envs import EnvConfig
+from learn.sim.hands import HANDS
 
 REPO = Path(__file__).resolve().parent.parent
 IDS = ["RobotAdaptations/Bucket-Panda-v0", "RobotAdaptations/Bucket-Barrett-v0", "RobotAdaptations/Drawer-Panda-v0",

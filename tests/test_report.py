@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 from results_helpers import FLAT, RISING, write_run
 
-from learn.claims import EVAL, FOR, INCONCLUSIVE, STEPS80
-from learn.run_records import load_results
-from learn.sweep_spec import load_spec
+from learn.experiments.claims import EVAL, FOR, INCONCLUSIVE, STEPS80
+from learn.experiments.sweep_spec import load_spec
+from learn.runs.records import load_results
 
 
 @pytest.fixture()
@@ -40,7 +40,7 @@ def _verdicts(text: str) -> dict[str, str]:
 
 
 def test_report_verdicts_follow_the_numbers(results):
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(results), "--out", str(results / "docs"),
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "report", str(results), "--out", str(results / "docs"),
                            "--spec", str(results / "tiny.toml")], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     text = (results / "docs" / "RESULTS.md").read_text()
@@ -78,8 +78,8 @@ def test_report_verdicts_follow_the_numbers(results):
 
 def test_a_run_with_its_own_ppo_settings_is_a_variant(results):
     """A spec's [ppo] table makes a variant, read from config.json (a folder renamed by hand still counts)."""
-    from learn.claims import paper_claims
-    from learn.results_data import group_runs
+    from learn.experiments.claims import paper_claims
+    from learn.experiments.groups import group_runs
 
     run = write_run(results / "more", "box", "panda", "handle", "random", 0, 1.0, RISING)
     config = json.loads((run / "config.json").read_text())
@@ -99,7 +99,7 @@ def test_a_report_over_two_folders_counts_both(results):
     config = json.loads((tuned / "config.json").read_text())
     config["ppo"]["policy_lr"] = 1e-4
     (tuned / "config.json").write_text(json.dumps(config))
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(results), str(more), "--out",
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "report", str(results), str(more), "--out",
                            str(results / "docs"), "--spec", str(results / "tiny.toml")],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
@@ -110,8 +110,8 @@ def test_a_report_over_two_folders_counts_both(results):
 
 
 def test_priced_runs_stay_out_of_the_claims(results):
-    from learn.claims import paper_claims
-    from learn.results_data import group_runs
+    from learn.experiments.claims import paper_claims
+    from learn.experiments.groups import group_runs
 
     claims = {c.title: c for c in paper_claims(group_runs(load_results(results).runs))}
     (row,) = [c for c in claims["Optimised beats random, every task and design space"].run]
@@ -119,7 +119,7 @@ def test_priced_runs_stay_out_of_the_claims(results):
 
 
 def test_report_without_runs_is_a_clear_error(tmp_path):
-    done = subprocess.run([sys.executable, "-m", "learn.cli", "report", str(tmp_path), "--out", str(tmp_path / "d")],
+    done = subprocess.run([sys.executable, "-m", "learn.cli.main", "report", str(tmp_path), "--out", str(tmp_path / "d")],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 1 and "no finished run" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "d").exists()
@@ -128,8 +128,8 @@ def test_report_without_runs_is_a_clear_error(tmp_path):
 def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(results):
     """Both spaces solve the drawer in evaluation (a tie), but the mesh learns slower: the sample-efficiency
     reading of "primitives are best for the drawer" tells them apart."""
-    from learn.claims import paper_claims
-    from learn.results_data import group_runs
+    from learn.experiments.claims import paper_claims
+    from learn.experiments.groups import group_runs
 
     slow = [0.0, 0.1, 0.3, 0.6, 0.9]  # 80 % at 1000 steps, primitive's RISING at 600
     for seed in range(3):
@@ -144,8 +144,8 @@ def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(res
 def test_the_committed_results_md_is_what_learn_report_makes_of_results(monkeypatch):
     """docs/RESULTS.md is generated: regenerate it (`learn report results/campaign --out docs`) whenever a run,
     a spec or the report changes. The figures are not redrawn here; the document only names them."""
-    from learn.report import FIGURES, SPECS_DIR, render_report
-    from learn.run_records import load_all
+    from learn.experiments.report import FIGURES, SPECS_DIR, render_report
+    from learn.runs.records import load_all
 
     repo = Path(__file__).resolve().parent.parent
     monkeypatch.chdir(repo)  # the document names the results folder as given
@@ -160,7 +160,7 @@ def test_up_cmaes_steps_to_80_are_given_with_and_without_its_control_up_run(tmp_
     own, from that run found beside it by name (the config's path is the training machine's)."""
     import shutil
 
-    from learn.report import _to80_cell
+    from learn.experiments.report import _to80_cell
 
     up = write_run(tmp_path, "box", "panda", "handle", "control-up", 0, 0.5, FLAT)  # ends at 1000 steps
     run = write_run(tmp_path, "box", "panda", "handle", "ours", 0, 0.9, RISING)

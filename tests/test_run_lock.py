@@ -1,4 +1,4 @@
-"""One process trains a sweep's run folder at a time (learn.run_lock): two sweeps side by side never
+"""One process trains a sweep's run folder at a time (learn.runs.lock): two sweeps side by side never
 train one cell together, and a killed holder leaves no stale lock."""
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ from pathlib import Path
 import pytest
 from _ppo_support import TINY_SWEEP_SPEC
 
-from learn.run_lock import RunBusyError, hold_run, is_held, lock_path
-from learn.sweep import run_sweep
-from learn.sweep_spec import load_spec
+from learn.experiments.sweep import run_sweep
+from learn.experiments.sweep_spec import load_spec
+from learn.runs.lock import RunBusyError, hold_run, is_held, lock_path
 
 SPEC = TINY_SWEEP_SPEC
 
@@ -49,7 +49,7 @@ def test_is_held_says_whether_a_process_holds_the_lock_without_taking_it(tmp_pat
 def test_a_killed_holder_leaves_the_run_free(tmp_path):
     run_dir = tmp_path / "runs" / "a"
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys, time\nfrom learn.run_lock import hold_run\n"
+        [sys.executable, "-c", "import sys, time\nfrom learn.runs.lock import hold_run\n"
          f"with hold_run({str(run_dir)!r}):\n    print('held', flush=True)\n    time.sleep(600)\n"],
         stdout=subprocess.PIPE, text=True)
     try:

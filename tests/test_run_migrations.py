@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from learn import runs
-from learn.run_migrations import MIGRATIONS, RUN_VERSION, migrate
+from learn.runs import folder as runs
+from learn.runs.migrations import MIGRATIONS, RUN_VERSION, migrate
 
 REPO = Path(__file__).resolve().parent.parent
 COMMITTED = sorted(p.parent for top in ("results", "printouts", "tests/data")

@@ -11,26 +11,26 @@ import numpy as np
 import pytest
 from _ppo_support import tiny_config, tiny_run  # noqa: F401 (fixture)
 
-from learn import runs
-from learn.adapted_urdf import SOLID, PrintedMass
-from learn.agent import Agent
-from learn.design_file import design_from_json, design_to_json, load_design
-from learn.design_spaces import get_design_space, params_from_json
-from learn.envs import AdaptationEnv
-from learn.evaluate import evaluate
-from learn.geometry import build_mesh
-from learn.mesh_file import MeshFileError
-from learn.metrics import compare_metrics, read_metrics
-from learn.objects import load_object
-from learn.rollouts import EpisodeJob, run_episode
-from learn.seeds import STREAM_EVAL, derive_seed
+from learn.common.seeds import STREAM_EVAL, derive_seed
+from learn.design.design_file import design_from_json, design_to_json, load_design
+from learn.design.geometry import build_mesh
+from learn.design.mesh_file import MeshFileError
+from learn.design.spaces import get_design_space, params_from_json
+from learn.objects.catalogue import load_object
+from learn.runs import folder as runs
+from learn.runs.metrics import compare_metrics, read_metrics
+from learn.sim.adapted_urdf import SOLID, PrintedMass
+from learn.sim.envs import AdaptationEnv
+from learn.training.agent import Agent
+from learn.training.evaluate import evaluate
+from learn.training.rollouts import EpisodeJob, run_episode
 
 REPO = Path(__file__).resolve().parent.parent
 OLD_FORMAT = "robot-adaptations/run@1"  # written across the settings that the migrations fill in
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "learn.train_cli", *args], cwd=cwd, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "learn.cli.train", *args], cwd=cwd, capture_output=True,
                           text=True, timeout=300)
 
 
@@ -119,7 +119,7 @@ def test_runs_from_before_the_mesh_start_keep_their_old_start(tiny_run, tmp_path
 
 def _tiny_run_of(tmp_path, design_space: str):
     """A tiny in-process run of `design_space`: its design.json and its last metrics row."""
-    from learn.ppo import train
+    from learn.training.ppo import train
 
     train(tiny_config(design=design_space, steps=80), tmp_path / "run", processes=False)
     return load_design(tmp_path / "run"), read_metrics(tmp_path / "run")[-1]
@@ -265,7 +265,7 @@ def test_a_finished_run_kept_without_checkpoints_is_not_trained_over(tmp_path):
 def test_an_up_cmaes_run_killed_before_its_first_checkpoint_is_not_taken_as_finished(tmp_path):
     """Up-cmaes counts its steps on from its Control UP run's, so its first rows already pass its own
     budget: the run has finished only at the UP run's steps plus that budget."""
-    from learn.train_config import CmaesConfig
+    from learn.runs.config import CmaesConfig
 
     up = tmp_path / "up"
     up.mkdir()

@@ -6,7 +6,7 @@ import csv
 
 from click.testing import CliRunner
 
-from learn.steps_advice import fewest_steps_needed, steps_warning
+from learn.runs.steps_advice import fewest_steps_needed, steps_warning
 
 COLUMNS = ["run", "task", "hand", "design", "method", "steps_to_80", "steps_to_80_sustained", "eval_success"]
 
@@ -38,7 +38,7 @@ def test_the_fewest_steps_of_the_cells_successful_runs(tmp_path):
 
 
 def test_learn_train_warns_of_too_few_steps_and_still_trains(tmp_path):
-    from learn.cli import main
+    from learn.cli.main import main
 
     run = tmp_path / "run"
     result = CliRunner().invoke(main, ["train", "--task", "drawer", "--steps", "64", "--num-envs", "1",

@@ -14,19 +14,19 @@ from pathlib import Path
 import pytest
 from _ppo_support import TINY_SWEEP_SPEC, deterministic_metrics
 
-from learn import runs
-from learn.metrics import read_metrics
-from learn.print_cost import PRACTICAL
-from learn.run_names import SweepError
-from learn.sweep_progress import grid_progress
-from learn.sweep_spec import load_spec
+from learn.design.print_cost import PRACTICAL
+from learn.experiments.sweep_progress import grid_progress
+from learn.experiments.sweep_spec import load_spec
+from learn.runs import folder as runs
+from learn.runs.metrics import read_metrics
+from learn.runs.names import SweepError
 
 SPEC = TINY_SWEEP_SPEC
 PAPER_SPEC = 'objective = "paper"\n'  # the specs below test the paper's free design step
 
 
 def sweep(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "learn.cli", "sweep", *map(str, args)], cwd=cwd,
+    return subprocess.run([sys.executable, "-m", "learn.cli.main", "sweep", *map(str, args)], cwd=cwd,
                           capture_output=True, text=True, timeout=900)
 
 
@@ -77,7 +77,7 @@ def test_sweep_completes_skips_and_resumes(tmp_path):
 
 
 def test_grid_order_per_task_designs_and_waves(tmp_path):
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "grid.toml").write_text(
         PAPER_SPEC + 'name = "g"\ntasks = ["box", "drawer"]\nmethods = ["ours", "control-up", "up-cmaes"]\n'
@@ -105,7 +105,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
     """A subset spec shares its parent's run folders; a cell it named apart would be trained twice."""
     import re
 
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     spec = load_spec(spec_path)
     assert spec.cells()
@@ -117,7 +117,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
 
 
 def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "cost.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
     spec = load_spec(tmp_path / "cost.toml")
@@ -185,7 +185,7 @@ def test_ray_backend_gives_the_local_results(tmp_path):
 
 
 def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
-    from learn.sweep_summary import SUMMARY_COLUMNS, kept_rows, write_summary
+    from learn.experiments.sweep_summary import SUMMARY_COLUMNS, kept_rows, write_summary
 
     rows = [dict.fromkeys(SUMMARY_COLUMNS, "1") | {"run": name} for name in ("a-run", "b-run")]
     write_summary(tmp_path / "summary.csv", rows)
@@ -197,8 +197,8 @@ def test_specs_sharing_a_results_folder_keep_each_others_rows(tmp_path):
 def test_a_restarted_sweep_keeps_the_rows_of_the_done_runs_it_has_not_reached(tmp_path):
     """Four campaign sweeps restarted together: each rewrites summary.csv after its first run and must
     not drop the rows of its finished runs further down the grid, nor keep one whose run is gone."""
-    from learn.sweep import run_sweep
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep import run_sweep
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "tiny.toml").write_text(SPEC)
     assert sweep("tiny.toml", cwd=tmp_path).returncode == 0
@@ -250,7 +250,7 @@ def _alive(pid: int) -> bool:
 def test_stopping_a_sweep_stops_its_runs(tmp_path):
     """`kill` on a sweep with --jobs 2 leaves no training process behind (they resume next time)."""
     (tmp_path / "long.toml").write_text(SPEC.replace("steps = 160", "steps = 1000000"))
-    sweep_proc = subprocess.Popen([sys.executable, "-m", "learn.cli", "sweep", "long.toml", "--jobs", "2"],
+    sweep_proc = subprocess.Popen([sys.executable, "-m", "learn.cli.main", "sweep", "long.toml", "--jobs", "2"],
                                   cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     runs_dir = tmp_path / "results" / "tiny" / "runs"
     deadline = time.time() + 300
@@ -269,7 +269,7 @@ def test_stopping_a_sweep_stops_its_runs(tmp_path):
 
 
 def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "g.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
                                      'gripper_deadband = 0.5\n'
@@ -282,7 +282,7 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
 
 
 def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "d.toml").write_text(PAPER_SPEC + 'name = "d"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
                                      'demo = { episodes = 48, noise = 0.2, hold_design_steps = 40000 }\n'
@@ -298,7 +298,7 @@ def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
 
 def test_a_ppo_spec_names_its_runs_apart(tmp_path):
     """Two specs that differ only in their [ppo] table can share one results folder."""
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     base = PAPER_SPEC + 'name = "p"\ntasks = ["bucket"]\nhands = ["barrett"]\n'
     (tmp_path / "lr.toml").write_text(base + "[ppo]\npolicy_lr = 1e-4\n")
@@ -318,7 +318,7 @@ def test_a_ppo_spec_names_its_runs_apart(tmp_path):
                                             ("update_epochs = 2.5", "update_epochs"),
                                             ("norm_adv = 1", "norm_adv")])
 def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, message):
-    from learn.sweep_spec import load_spec
+    from learn.experiments.sweep_spec import load_spec
 
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + f'name = "p"\ntasks = ["box"]\n[ppo]\n{table}\n')
     with pytest.raises(SweepError, match=message):
@@ -326,8 +326,8 @@ def test_a_bad_ppo_table_is_refused_when_the_spec_is_read(tmp_path, table, messa
 
 
 def test_grid_progress_counts_the_steps_left_and_prices_them_at_the_done_runs_pace():
-    from learn.run_names import Cell
-    from learn.sweep_progress import CellState, GridProgress
+    from learn.experiments.sweep_progress import CellState, GridProgress
+    from learn.runs.names import Cell
 
     def cell(seed):
         return Cell("box", "panda", "handle", "ours", seed, 1.0, 1000)

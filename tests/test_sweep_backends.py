@@ -6,9 +6,9 @@ import dataclasses
 
 import pytest
 
-from learn import sweep_backends
-from learn.sweep_cells import cell_config
-from learn.sweep_spec import SweepSpec
+from learn.experiments import sweep_backends
+from learn.experiments.sweep_cells import cell_config
+from learn.experiments.sweep_spec import SweepSpec
 
 ray = pytest.importorskip("ray")
 

@@ -24,7 +24,7 @@ TRAIN = ("train", "--task", "box", "--design", "handle", "--no-print-budget", "-
 
 def learn(*args, cwd) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(REPO)}
-    return subprocess.run([sys.executable, "-m", "learn.cli", *args], cwd=cwd, env=env, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "learn.cli.main", *args], cwd=cwd, env=env, capture_output=True,
                           text=True, timeout=600)
 
 
@@ -35,7 +35,7 @@ def rows(run_dir: Path) -> int:
 
 def test_ctrl_c_checkpoints_names_the_resume_command_and_the_resumed_run_is_the_whole_run(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(REPO)}
-    proc = subprocess.Popen([sys.executable, "-m", "learn.cli", *TRAIN, "--out", "stopped"], cwd=tmp_path, env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "learn.cli.main", *TRAIN, "--out", "stopped"], cwd=tmp_path, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 300
     while rows(tmp_path / "stopped") < 1 and proc.poll() is None and time.time() < deadline:

@@ -18,8 +18,8 @@ from pathlib import Path
 import pytest
 import torch
 
-from learn import runs
-from learn.torch_files import load_torch
+from learn.common.torch_files import load_torch
+from learn.runs import folder as runs
 
 REPO = Path(__file__).resolve().parent.parent
 RUN = REPO / "tests" / "data" / "runs" / "drawer_primitive"
@@ -78,7 +78,7 @@ def test_load_torch_refuses_code_without_running_it(tmp_path):
 
 def test_learn_eval_refuses_a_policy_that_would_run_code(evil_run, tmp_path):
     run, marker = evil_run
-    _refused(cli("learn.cli", "eval", "--run", run, "--episodes", 1, cwd=tmp_path), marker, "could run code")
+    _refused(cli("learn.cli.main", "eval", "--run", run, "--episodes", 1, cwd=tmp_path), marker, "could run code")
     assert not (run / "eval.json").exists()
 
 
@@ -105,16 +105,16 @@ def test_learn_train_resume_refuses_a_checkpoint_that_would_run_code(evil_run, t
     shutil.copy(RUN / runs.POLICY_FILE, run / runs.POLICY_FILE)
     (run / "eval.json").unlink(missing_ok=True)
     _write_malicious(run / "ckpt_000000512.pt", marker, ("agent", "optimizer", "state", "rng"))
-    _refused(cli("learn.cli", "train", "--resume", run, cwd=tmp_path), marker, "could run code")
+    _refused(cli("learn.cli.main", "train", "--resume", run, cwd=tmp_path), marker, "could run code")
 
 
 def test_a_cmaes_checkpoint_from_another_machine_is_not_resumed(tmp_path, monkeypatch):
     """The CMA-ES optimiser is a pickle: resumed only under this machine's seal, never from a shared folder."""
     import pickle
 
-    from learn.cmaes import _resume
-    from learn.machine_seal import seal
-    from learn.torch_files import numpy_rng_state, save_torch
+    from learn.common.machine_seal import seal
+    from learn.common.torch_files import numpy_rng_state, save_torch
+    from learn.training.cmaes import _resume
 
     monkeypatch.setenv("ROBOT_ADAPTATIONS_STATE", str(tmp_path / "here"))
     marker = tmp_path / "pwned"
@@ -150,7 +150,7 @@ def test_a_config_with_wrong_types_huge_numbers_nan_or_unknown_keys_is_refused(t
     (run / "config.json").write_text(json.dumps(config))  # json writes NaN as the token NaN
     with pytest.raises(runs.RunError, match=words):
         runs.load_config(run)
-    done = cli("learn.cli", "eval", "--run", run, "--episodes", 1, cwd=tmp_path)
+    done = cli("learn.cli.main", "eval", "--run", run, "--episodes", 1, cwd=tmp_path)
     assert done.returncode == 1 and "Traceback" not in done.stderr and words.split()[0] in done.stderr
 
 
@@ -167,7 +167,7 @@ def test_run_files_that_are_symlinks_out_of_the_folder_are_not_read(tmp_path):
     shutil.copy(RUN / "config.json", run / "config.json")
     (run / "design.json").unlink()
     (run / "design.json").symlink_to(RUN / "design.json")
-    done = cli("learn.cli", "eval", "--run", run, "--episodes", 1, cwd=tmp_path)
+    done = cli("learn.cli.main", "eval", "--run", run, "--episodes", 1, cwd=tmp_path)
     assert done.returncode == 1 and "leads outside the folder" in done.stderr and "Traceback" not in done.stderr
 
 

@@ -1,4 +1,4 @@
-"""learn.wandb_board: a run with `wandb` logs metrics.csv's numeric columns to an offline W&B run in
+"""learn.runs.wandb_board: a run with `wandb` logs metrics.csv's numeric columns to an offline W&B run in
 <run>/wandb/, continues it when resumed without logging a row twice, and changes nothing in training;
 `learn train --wandb` without the wandb package is refused before any folder is written."""
 
@@ -13,10 +13,11 @@ from pathlib import Path
 import pytest
 from _ppo_support import deterministic_metrics, tiny_config
 
-from learn import ppo, runs
-from learn.metrics import read_metrics
-from learn.metrics_board import TB_DIR
-from learn.wandb_board import STATE_FILE, WANDB_DIR
+from learn.runs import folder as runs
+from learn.runs.metrics import read_metrics
+from learn.runs.metrics_board import TB_DIR
+from learn.runs.wandb_board import STATE_FILE, WANDB_DIR
+from learn.training import ppo
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -91,7 +92,7 @@ def test_a_resumed_run_logs_every_metrics_row_once_to_one_offline_wandb_run(tmp_
 def test_wandb_without_the_package_is_one_line_and_no_run_folder(tmp_path):
     out = tmp_path / "run"
     # sys.modules[name] = None makes `import wandb` fail as if it were not installed.
-    launcher = "import sys; sys.modules['wandb'] = None; from learn.cli import main; main()"
+    launcher = "import sys; sys.modules['wandb'] = None; from learn.cli.main import main; main()"
     done = subprocess.run([sys.executable, "-c", launcher, "train", "--steps", "640", "--num-envs", "1",
                            "--out", str(out), "--wandb"], cwd=REPO, capture_output=True, text=True, timeout=300)
     assert done.returncode == 1, done.stderr

@@ -1,4 +1,4 @@
-"""learn.wrappers: one Box action over the dual MDP, for Gymnasium's and Stable-Baselines3's tools."""
+"""learn.gym.wrappers: one Box action over the dual MDP, for Gymnasium's and Stable-Baselines3's tools."""
 
 from __future__ import annotations
 
@@ -13,10 +13,10 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import learn  # noqa: F401  registers the ids
-from learn.mountability import MountabilityError
-from learn.print_cost import PAPER, PrintCostConfig
-from learn.train_config import PPOConfig
-from learn.wrappers import FixedDesignEnv, FlatActionEnv
+from learn.design.mountability import MountabilityError
+from learn.design.print_cost import PAPER, PrintCostConfig
+from learn.gym.wrappers import FixedDesignEnv, FlatActionEnv
+from learn.runs.config import PPOConfig
 
 REPO = Path(__file__).resolve().parent.parent
 BOX = "RobotAdaptations/Box-Panda-v0"
@@ -143,7 +143,7 @@ def test_make_vec_runs_wrapped_envs():
 def test_import_learn_registers_the_ids_without_the_simulator():
     script = ("import sys, gymnasium as gym, learn; "
               "assert 'RobotAdaptations/Box-Panda-v0' in gym.registry; "
-              "assert 'pybullet' not in sys.modules and 'learn.envs' not in sys.modules")
+              "assert 'pybullet' not in sys.modules and 'learn.sim.envs' not in sys.modules")
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
 

@@ -12,7 +12,7 @@ its back, +z up; the front faces -x, toward the robot. The door's link frame is 
 the door's back face, mid-height, on the body's -y edge: the door spans +y from it, and opening it
 (the hinge turns about +z, 0 to 1.6 rad) swings the free edge toward the robot. The adaptation site
 is on the door's outer face, nearer the free edge (where a handle goes), with the face convention of
-`learn.objects` (+z the outward normal, +y up).
+`learn.objects.catalogue` (+z the outward normal, +y up).
 
 Regenerate with `python tests/data/objects/build_mesh_cabinet.py` (tests/test_mesh_objects.py checks
 the committed folder is current).
@@ -28,9 +28,9 @@ import numpy as np
 import trimesh
 import yourdfpy
 
-from learn.adapted_urdf import obj_text, write_robot_urdf
-from learn.envs import DOWN_FINGERS_Y
-from learn.objects import pose_matrix
+from learn.objects.catalogue import pose_matrix
+from learn.sim.adapted_urdf import obj_text, write_robot_urdf
+from learn.sim.envs import DOWN_FINGERS_Y
 from objects.build_objects import frame_rpy
 
 NAME = "mesh_cabinet"

@@ -1,0 +1,1 @@
+"""Training and evaluation of a run folder: the agent, PPO, CMA-ES, rollouts, demonstration starts."""

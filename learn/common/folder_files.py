@@ -10,6 +10,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+PROJECT_DIR = Path(__file__).resolve().parents[2]
+"""the checkout (or installed tree) that holds learn/, objects/ and sweeps/"""
+
 
 def path_inside(folder: Path, name: str | Path, error: type[Exception], what: str = "") -> Path:
     """`folder / name`, or `error` when `name` (or a symlink on its way) leads out of `folder`."""

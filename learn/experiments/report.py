@@ -29,6 +29,7 @@ import math
 from pathlib import Path
 
 from learn.common.atomic_files import write_text_atomic
+from learn.common.folder_files import PROJECT_DIR
 from learn.experiments.claims import (
     GAP,
     LOW_FRICTION,
@@ -52,7 +53,7 @@ from learn.runs.names import SweepError
 from learn.runs.records import ENVS, ResultsFolder, RunRecord, load_all
 
 REPORT_FILE = "RESULTS.md"
-SPECS_DIR = Path(__file__).resolve().parent.parent / "sweeps"
+SPECS_DIR = PROJECT_DIR / "sweeps"
 _CURVES = ("each curve the mean over seeds of a centred moving average of training success over "
            f"{SMOOTH_ITERATIONS} iterations (16 episodes a PPO iteration; for CMA-ES a generation's episodes), "
            "the band +- one standard error over seeds; one colour per curve in every figure")

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-OBJECTS_DIR = Path(__file__).resolve().parent.parent / "objects"
+from learn.common.folder_files import PROJECT_DIR
+
+OBJECTS_DIR = PROJECT_DIR / "objects"
 OBJECT_FILE = "object.json"
 
 

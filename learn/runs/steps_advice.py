@@ -17,10 +17,12 @@ import csv
 from dataclasses import dataclass
 from pathlib import Path
 
+from learn.common.folder_files import PROJECT_DIR
+
 SUCCESS = 0.8
 """the least evaluation success of a run that counts as having solved the task"""
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = PROJECT_DIR
 SUMMARIES = (REPO / "results" / "campaign" / "summary.csv", REPO / "results" / "practical" / "summary.csv")
 
 

@@ -100,7 +100,11 @@ def _finite(ctx, param, value):
                    "same, bit for bit")
 @click.option("--preset", type=click.Choice(["default", "paper"]),
               help="PPO hyper-parameters  [default: default]")
-@click.option("--num-envs", type=click.IntRange(min=1), help="environment worker processes  [default: 2]")
+@click.option("--workers", "--num-envs", "num_envs", type=click.IntRange(min=1),
+              help="environment worker processes (config.json's num_envs)  [default: 2]")
+@click.option("--config", "config_file", type=click.Path(path_type=Path, dir_okay=False),
+              help="a TOML file of settings (learn/runs/settings.py: a sweep cell's keys, [ppo], [cost] and demo "
+                   "tables included); the options given here override it")
 @click.option("--friction", callback=_finite, type=click.FloatRange(0.0, 5.0),
               help="adaptation friction  [default: 1.0]")
 @click.option("--gripper-deadband", type=click.FloatRange(0.0, 1.0, max_open=True),
@@ -125,13 +129,11 @@ def _finite(ctx, param, value):
 def train_command(task, object_dir, hand, design, method, seed, steps, out, resume, like, preset, num_envs, friction,
                   up_run, no_print_budget, material_weight, max_print_min, max_grams, min_safety_factor,
                   refusal_at_budget, budget_anneal_steps, gripper_deadband, demo_episodes, demo_noise, demo_control_std,
-                  demo_design_std, checkpoint_every, wandb):
+                  demo_design_std, checkpoint_every, wandb, config_file):
     """Train the design and control policies jointly (PPO) and write a run folder."""
     from learn.common.interrupt import StopRequest, TrainingStopped
-    from learn.design.print_cost import PAPER, PRACTICAL
     from learn.methods.registry import train_run
     from learn.runs import folder as runs
-    from learn.runs.config import CmaesConfig, DemoStartConfig, make_config
     from learn.training.ppo import budget_start, starts_in_budget
 
     errors = library_errors()
@@ -140,11 +142,12 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
     run_dir = resume if resume is not None else out  # what a Ctrl-C before training names
     try:
         if resume is not None:
-            if out is not None or given or like is not None:
+            if out is not None or given or like is not None or config_file is not None:
                 raise click.UsageError("--resume takes the run from its config.json; pass no other options")
             cfg, run_dir = runs.load_config(resume), resume
         elif like is not None:
-            if out is None or set(given) - {"wandb"}:  # W&B changes nothing in training: the curve stays comparable
+            # W&B changes nothing in training: the curve stays comparable
+            if out is None or set(given) - {"wandb"} or config_file is not None:
                 raise click.UsageError("--like takes the run from its config.json; give --out and no other options "
                                        "but --wandb")
             cfg, run_dir = runs.load_config(like), out
@@ -152,19 +155,7 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
         else:
             if out is None:
                 raise click.UsageError("give --out (a new run folder) or --resume (an existing one)")
-            demo_given = {field: value for field, value in (("noise", demo_noise), ("control_std", demo_control_std),
-                                                            ("design_std", demo_design_std)) if value is not None}
-            cfg = make_config(task or "box", hand or "panda", design or "primitive", method=method or "ours",
-                              seed=0 if seed is None else seed, steps=steps or 200_000,
-                              preset=preset or "default", num_envs=num_envs or 2,
-                              friction=1.0 if friction is None else friction,
-                              gripper_deadband=gripper_deadband or 0.0,
-                              wandb=wandb,
-                              demo=dataclasses.replace(DemoStartConfig(episodes=demo_episodes or 0), **demo_given),
-                              cmaes=CmaesConfig(up_run=str(up_run) if up_run else ""),
-                              cost=dataclasses.replace(PAPER if no_print_budget or preset == "paper" else PRACTICAL,
-                                                       **{COST_OPTIONS[k]: v for k, v in given.items()
-                                                          if k in COST_OPTIONS}))
+            cfg = _settings(config_file, given, task, no_print_budget).to_config()
             run_dir = out
             # a budget below what any committed run of this cell needed rarely solves anything: say so
             from learn.runs.steps_advice import steps_warning
@@ -172,8 +163,6 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
             advice = steps_warning(cfg.env.task, cfg.env.hand, cfg.env.design_space, cfg.total_steps)
             if advice is not None:
                 click.echo(advice, err=True)
-            if checkpoint_every is not None:
-                cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, checkpoint_every=checkpoint_every))
             # a budget no design meets: say so before any folder
             if starts_in_budget(cfg) and METHODS[cfg.method].learns_design:
                 budget_start(cfg, get_design_space(cfg.env.design_space).initial_action())
@@ -191,6 +180,32 @@ def train_command(task, object_dir, hand, design, method, seed, steps, out, resu
                f"{float(final.get('charts/success_rate', 0.0)):.2f}, design {_design_text(design)}")
     if like is not None:
         click.echo(_curve_match_text(run_dir, like))
+
+
+# learn train's options as RunSettings fields (the rest are named alike); grouped ones go into a table
+_SETTING_OF = {"object_dir": None, "num_envs": "workers", "no_print_budget": None}
+_TABLE_OF = {**{option: ("cost", name) for option, name in COST_OPTIONS.items()},
+             "demo_episodes": ("demo", "episodes"), "demo_noise": ("demo", "noise"),
+             "demo_control_std": ("demo", "control_std"), "demo_design_std": ("demo", "design_std"),
+             "checkpoint_every": ("ppo", "checkpoint_every")}
+
+
+def _settings(config_file: Path | None, given: dict, task: str | None, no_print_budget: bool):
+    """The new run's RunSettings: the defaults, under `config_file`'s, under the options given."""
+    from learn.runs.settings import load_settings, settings_from
+
+    chosen: dict = {}
+    for option, value in given.items():
+        if option in _TABLE_OF:
+            table, name = _TABLE_OF[option]
+            chosen.setdefault(table, {})[name] = value
+        elif _SETTING_OF.get(option, option):
+            chosen[_SETTING_OF.get(option, option)] = str(value) if option == "up_run" else value
+    if task is not None:
+        chosen["task"] = task  # a built-in task, or the object folder --object named
+    if no_print_budget:
+        chosen["objective"] = "paper"
+    return settings_from(load_settings(config_file) if config_file is not None else {}, chosen)
 
 
 def _design_text(design: dict) -> str:

@@ -71,7 +71,7 @@ def main() -> None:
 
 def default_specs(results: Path) -> list[Path]:
     # the other specs in sweeps/ write elsewhere: counted against this folder, all their runs look undone
-    return sorted(Path("sweeps").glob(f"{results.name}*.toml")) or sorted(Path("sweeps").glob("*.toml"))
+    return sorted(Path("sweeps").rglob(f"{results.name}*.toml")) or sorted(Path("sweeps").rglob("*.toml"))
 
 
 def training_steps(runs_dir: Path, also: set[str] = frozenset()) -> dict[str, int]:

@@ -6,8 +6,8 @@ Reads the finished runs of the paper's setting (no print price, no demonstration
 prints, per Panda task and design space where both methods have runs, the steps to 80 % training
 success over seeds (mean +- s.e.; a seed that never reached 80 % counts as its whole budget, marked
 ">=") and the ratio ours / CMA-ES (target: <= 1/3, the paper's "ours is more sample-efficient").
-It trains nothing: the runs come from `learn sweep sweeps/campaign_core.toml` (ours) and
-`sweeps/campaign_baselines.toml` (cmaes), both with `--out results/campaign`.
+It trains nothing: the runs come from `learn sweep sweeps/campaign/campaign_core.toml` (ours) and
+`sweeps/campaign/campaign_baselines.toml` (cmaes), both with `--out results/campaign`.
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@
                                     [--out printouts/print_cost_benchmark]
 
 For every run of the results folder whose name ends in `-<tag>` (a sweep with a `[cost]` table, e.g.
-sweeps/print_aware.toml) and its free counterpart (the same name without the tag), this exports the
+sweeps/studies/print_aware.toml) and its free counterpart (the same name without the tag), this exports the
 learned part (Ender-3 defaults, which runs `fab verify` with --episodes), slices it with PrusaSlicer
 and prints one row per run: the design, PrusaSlicer's grams and print time, the design step's estimate
 (learn.design.print_cost), evaluation success (the run's eval.json, 50 deterministic episodes in a sweep),

@@ -34,9 +34,14 @@ CASES = [("bucket", "panda", "primitive"), ("bucket", "barrett", "primitive"), (
 def rollouts(task: str, hand: str, design: str, episodes: int) -> list[tuple[float, bool]]:
     """(return, success) of `episodes` episodes: seed i, design and 40 actions drawn from seed 1000 + i;
     a design the design step refuses (e.g. unmountable) gives (-inf, False) on both sides."""
-    from learn.design.params import DesignError
-    from learn.design.print_cost import PrintCostConfig
-    from learn.sim.envs import AdaptationEnv, EnvConfig
+    try:
+        from learn.design.params import DesignError
+        from learn.design.print_cost import PrintCostConfig
+        from learn.sim.envs import AdaptationEnv, EnvConfig
+    except ImportError:  # a tree from before learn/ was in layers
+        from learn.design_params import DesignError
+        from learn.envs import AdaptationEnv, EnvConfig
+        from learn.print_cost import PrintCostConfig
 
     results = []
     for i in range(episodes):

@@ -144,14 +144,14 @@ def test_design_space_claims_are_read_as_evaluation_and_as_sample_efficiency(res
 def test_the_committed_results_md_is_what_learn_report_makes_of_results(monkeypatch):
     """docs/RESULTS.md is generated: regenerate it (`learn report results/campaign --out docs`) whenever a run,
     a spec or the report changes. The figures are not redrawn here; the document only names them."""
-    from learn.experiments.report import FIGURES, SPECS_DIR, render_report
+    from learn.experiments.report import FIGURES, render_report, shipped_specs
     from learn.runs.records import load_all
 
     repo = Path(__file__).resolve().parent.parent
     monkeypatch.chdir(repo)  # the document names the results folder as given
     folder = load_all([Path("results/campaign")])
     drawn = {name: (repo / "docs" / name).is_file() for name in FIGURES}
-    text = render_report(folder, "learn report results/campaign --out docs", sorted(SPECS_DIR.glob("*.toml")), drawn)
+    text = render_report(folder, "learn report results/campaign --out docs", shipped_specs(), drawn)
     assert text == (repo / "docs" / "RESULTS.md").read_text()
 
 

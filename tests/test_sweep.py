@@ -100,7 +100,7 @@ def test_grid_order_per_task_designs_and_waves(tmp_path):
 REPO = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize("spec_path", sorted((REPO / "sweeps").glob("*.toml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("spec_path", sorted((REPO / "sweeps").rglob("*.toml")), ids=lambda p: p.stem)
 def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folders(spec_path):
     """A subset spec shares its parent's run folders; a cell it named apart would be trained twice."""
     import re
@@ -111,7 +111,7 @@ def test_each_shipped_spec_loads_and_a_local_subset_trains_its_parents_run_folde
     assert spec.cells()
     parent = re.search(r"Local subset of (\S+\.toml)", spec_path.read_text())
     if parent:
-        parent_spec = load_spec(REPO / "sweeps" / parent[1])
+        parent_spec = load_spec(spec_path.parent / parent[1])
         assert set(spec.cells()) <= set(parent_spec.cells())
         assert spec.eval_episodes == parent_spec.eval_episodes
 

@@ -54,6 +54,11 @@ from learn.runs.records import ENVS, ResultsFolder, RunRecord, load_all
 
 REPORT_FILE = "RESULTS.md"
 SPECS_DIR = PROJECT_DIR / "sweeps"
+
+
+def shipped_specs() -> list[Path]:
+    """The sweep specs of sweeps/ (campaign/, practical/, examples/, studies/), in the order of their names."""
+    return sorted(SPECS_DIR.rglob("*.toml"), key=lambda p: p.name)
 _CURVES = ("each curve the mean over seeds of a centred moving average of training success over "
            f"{SMOOTH_ITERATIONS} iterations (16 episodes a PPO iteration; for CMA-ES a generation's episodes), "
            "the band +- one standard error over seeds; one colour per curve in every figure")
@@ -82,13 +87,13 @@ def write_report(results: list[Path], out: Path, specs: list[Path] | None = None
     """Figures and `RESULTS.md` of the runs of every folder of `results` into `out`; values are None for
     figures without runs.
 
-    `specs`: the sweep specs the grid's completeness is measured against (default `sweeps/*.toml`).
+    `specs`: the sweep specs the grid's completeness is measured against (default: `shipped_specs`).
     The document names `results` and `out` as given (pass them relative to the repository)."""
     results = [Path(r) for r in results]
     folder = load_all(results)
     out = Path(out)
     written = write_figures(list(folder.runs), out) if figures else {}
-    specs = sorted(SPECS_DIR.glob("*.toml")) if specs is None else [Path(s) for s in specs]
+    specs = shipped_specs() if specs is None else [Path(s) for s in specs]
     command = f"learn report {' '.join(map(str, results))} --out {out}"
     text = render_report(folder, command, specs, {k: v is not None for k, v in written.items()})
     written[REPORT_FILE] = write_text_atomic(out / REPORT_FILE, text)

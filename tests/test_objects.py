@@ -4,12 +4,12 @@ from pathlib import Path
 
 import pytest
 
+from learn.object_kit.build_barrett import write_barrett
+from learn.object_kit.build_builtin import BUILDERS, write_object
+from learn.object_kit.build_examples import EXAMPLES, write_example
 from learn.objects.catalogue import TASKS, load_object
 from learn.sim import bullet_records as bullet
 from learn.sim.simulator import Sim
-from objects.build_barrett import write_barrett
-from objects.build_examples import EXAMPLES, write_example
-from objects.build_objects import BUILDERS, write_object
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -30,18 +30,18 @@ def test_committed_assets_match_their_generators(tmp_path):
     for name in BUILDERS:
         fresh = write_object(name, tmp_path)
         committed = REPO / "objects" / name / f"{name}.urdf"
-        hint = f"run python -m objects.build_objects ({name})"
+        hint = f"run python -m learn.object_kit.build_builtin ({name})"
         assert_same_up_to_rounding(fresh.read_text(), committed.read_text(), hint)
         assert_same_up_to_rounding((tmp_path / name / "object.json").read_text(),
                                    (REPO / "objects" / name / "object.json").read_text(), hint)
     for name in EXAMPLES:
         fresh = write_example(name, tmp_path)
-        hint = f"run python -m objects.build_examples ({name})"
+        hint = f"run python -m learn.object_kit.build_examples ({name})"
         assert_same_up_to_rounding(fresh.read_text(), (REPO / "objects" / name / f"{name}.urdf").read_text(), hint)
         assert_same_up_to_rounding((tmp_path / name / "object.json").read_text(),
                                    (REPO / "objects" / name / "object.json").read_text(), hint)
     barrett = (REPO / "objects/barrett/barrett_hand.urdf").read_text()
-    assert_same_up_to_rounding(write_barrett(tmp_path).read_text(), barrett, "run python -m objects.build_barrett")
+    assert_same_up_to_rounding(write_barrett(tmp_path).read_text(), barrett, "run python -m learn.object_kit.build_barrett")
 
 
 @pytest.mark.parametrize("task", TASKS + tuple(EXAMPLES))
@@ -65,7 +65,7 @@ def test_bucket_bail_is_nine_straight_pieces_outside_its_arc_with_the_apex_on_it
     import numpy as np
     from scipy.spatial.transform import Rotation
 
-    from objects.build_objects import BucketDims, build_bucket
+    from learn.object_kit.build_builtin import BucketDims, build_bucket
 
     dims = BucketDims()
     (body, bail), _, _ = build_bucket(dims)
@@ -100,8 +100,8 @@ def test_link_inertia_is_trimesh_mass_properties_of_the_parts():
     import numpy as np
     import trimesh
 
-    from objects.build_barrett import build_barrett
-    from objects.build_objects import link_inertial
+    from learn.object_kit.build_barrett import build_barrett
+    from learn.object_kit.build_builtin import link_inertial
 
     compose = trimesh.transformations.compose_matrix
     links = [link for build, dims in BUILDERS.values() for link in build(dims())[0]] + build_barrett()[0]

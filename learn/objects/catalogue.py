@@ -1,7 +1,7 @@
 """Articulated objects as the environments see them: URDF, adaptation site, task state and layout.
 
 An object is a folder holding `object.json` and the URDF it names (docs/reference.md has the format):
-the built-in objects are the folders under `objects/` (written by `objects.build_objects`), a user's
+the built-in objects are the folders under `objects/` (written by `learn.object_kit.build_builtin`), a user's
 own object is any such folder (`learn object init` makes one). `load_object(task)` takes a built-in
 name or a folder's path and checks the description, so a hand-edited folder gets a one-line error
 naming the field, from every command that reads it.

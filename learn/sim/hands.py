@@ -13,10 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from learn.common.names import HANDS
+from learn.objects.folders import OBJECTS_DIR
 from learn.sim import bullet_records as bullet
+from learn.sim.barrett_model import FINGERS, PALM_HEIGHT_M
 from learn.sim.simulator import Sim
-from objects.build_barrett import FINGERS, PALM_HEIGHT_M
-from objects.build_objects import OBJECTS_DIR
 
 FINGER_FRICTION = 1.0  # PyBullet multiplies the two bodies' coefficients; the adaptation sets the product
 

@@ -28,10 +28,10 @@ import numpy as np
 import trimesh
 import yourdfpy
 
+from learn.object_kit.build_builtin import frame_rpy
 from learn.objects.catalogue import pose_matrix
 from learn.sim.adapted_urdf import obj_text, write_robot_urdf
 from learn.sim.envs import DOWN_FINGERS_Y
-from objects.build_objects import frame_rpy
 
 NAME = "mesh_cabinet"
 HERE = Path(__file__).resolve().parent

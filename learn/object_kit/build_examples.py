@@ -8,7 +8,7 @@ without any code of its own (neither has a scripted demonstration).
 - `lever`: a quarter-turn lever (as on a ball valve or a gate latch) on a 0.25 m post, 0.18 m from
   its pivot to the grip, turned 90 deg toward the robot to its stop.
 
-Regenerate with `python -m objects.build_examples` (a test checks the committed folders are current).
+Regenerate with `python -m learn.object_kit.build_examples` (a test checks the committed folders are current).
 """
 
 from __future__ import annotations
@@ -17,8 +17,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from learn.objects.catalogue import DOWN_FINGERS_X, DOWN_FINGERS_Y
-from objects.build_objects import (
+from learn.object_kit.build_builtin import (
     OBJECTS_DIR,
     BoxDims,
     DrawerDims,
@@ -30,6 +29,7 @@ from objects.build_objects import (
     frame_rpy,
     write_object_folder,
 )
+from learn.objects.catalogue import DOWN_FINGERS_X, DOWN_FINGERS_Y
 
 WIDE_DRAWER = DrawerDims(width_m=0.60, depth_m=0.30, height_m=0.28, opening_bottom_m=0.15, opening_top_m=0.255,
                          tray_depth_m=0.25, travel_m=0.24, drawer_mass_kg=1.2, open_m=0.15)

@@ -16,7 +16,7 @@ breakaway). Dimensions (metres, kilograms), close to the BH8-282 data sheet:
 
 The hand is driven as a floating hand (a fixed constraint to the world moved each control step),
 not mounted on the Panda arm; palm frame: origin at the palm's base centre, +z the approach
-direction, fingers closing along the palm's y axis. Regenerate with `python -m objects.build_barrett`.
+direction, fingers closing along the palm's y axis. Regenerate with `python -m learn.object_kit.build_barrett`.
 """
 
 from __future__ import annotations
@@ -24,14 +24,9 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from learn.object_kit.build_builtin import OBJECTS_DIR, Joint, Link, Part, urdf_robot
 from learn.sim.adapted_urdf import write_robot_urdf
-from objects.build_objects import OBJECTS_DIR, Joint, Link, Part, urdf_robot
-
-PALM_RADIUS_M = 0.045
-PALM_HEIGHT_M = 0.08
-PROXIMAL_M = 0.07
-DISTAL_M = 0.056
-FINGERS = {"f1": (0.025, -0.04, math.pi), "f2": (-0.025, -0.04, math.pi), "f3": (0.0, 0.04, 0.0)}
+from learn.sim.barrett_model import DISTAL_M, FINGERS, PALM_HEIGHT_M, PALM_RADIUS_M, PROXIMAL_M
 
 
 def build_barrett() -> tuple[list[Link], list[Joint]]:

@@ -7,7 +7,7 @@ so moving links are unions of convex pieces, as PyBullet needs; the URDF is writ
 names the link the adaptation attaches to, the attachment frame on it, the site geometry and the
 task's target state; `learn.objects.catalogue` reads it.
 
-Regenerate with `python -m objects.build_objects` (a test checks the committed files are current).
+Regenerate with `python -m learn.object_kit.build_builtin` (a test checks the committed files are current).
 """
 
 from __future__ import annotations
@@ -23,9 +23,8 @@ import yourdfpy
 from scipy.spatial.transform import Rotation
 
 from learn.objects.catalogue import DOWN_FINGERS_X, DOWN_FINGERS_Y, PITCHED_45
+from learn.objects.folders import OBJECTS_DIR
 from learn.sim.adapted_urdf import write_robot_urdf
-
-OBJECTS_DIR = Path(__file__).resolve().parent
 
 
 @dataclass

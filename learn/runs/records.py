@@ -17,15 +17,16 @@ from pathlib import Path
 
 import numpy as np
 
+from learn.common.names import HANDS
 from learn.design.print_cost import PrintCostConfig
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import TASKS
 from learn.runs.config import DemoStartConfig
 from learn.runs.curve_measures import final_mean, steps_to_mark, steps_to_sustained_mark
-from learn.runs.folder import CONFIG_FILE, POLICY_FILE, last_logged_steps
+from learn.runs.folder import CONFIG_FILE, POLICY_FILE, RunError, format_version, last_logged_steps
 from learn.runs.metrics import read_metrics
+from learn.runs.migrations import migrate
 from learn.runs.names import Cell, demo_tag, ppo_tag, price_tag
-from learn.sim.hands import HANDS
 
 EVAL_FILE = "eval.json"
 RUNS_DIR = "runs"
@@ -151,26 +152,36 @@ def load_all(folders: list[Path]) -> ResultsFolder:
 def read_run(run_dir: Path) -> RunRecord:
     run_dir = Path(run_dir)
     try:
-        config = json.loads((run_dir / CONFIG_FILE).read_text())
+        config = _current_config(run_dir)
         result = json.loads((run_dir / EVAL_FILE).read_text())
         rows = read_metrics(run_dir)
         env = config["env"]
         cell = Cell(env["task"], env["hand"], env["design_space"], config["method"], int(config["seed"]),
-                    float(env["friction"]), int(config["total_steps"]),
-                    price_tag(PrintCostConfig(**env.get("cost", {}))), float(env.get("gripper_deadband", 0.0)),
-                    demo_tag(DemoStartConfig(**config.get("demo", {}))),
-                    ppo_tag(config.get("preset", "default"), dict(config.get("ppo", {}))))
+                    float(env["friction"]), int(config["total_steps"]), price_tag(PrintCostConfig(**env["cost"])),
+                    float(env["gripper_deadband"]), demo_tag(DemoStartConfig(**config["demo"])),
+                    ppo_tag(config["preset"], dict(config["ppo"])))
         steps = np.array([float(r["env_steps"]) for r in rows])
         success = np.array([float(r["charts/success_rate"]) for r in rows])
         eval_success, episodes = float(result["success_rate"]), int(result["episodes"])
         wall_s = float(rows[-1].get("time/wall_s") or "nan") if rows else math.nan
         method = METHODS.get(config["method"])
         start = _up_run_steps(run_dir, config["cmaes"]["up_run"]) if method and method.starts_from else 0
+    except RunError as exc:
+        raise ResultsError(f"{run_dir.name}: {exc}") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         raise ResultsError(f"{run_dir.name}: unreadable run folder ({type(exc).__name__}: {exc})") from None
     if steps.size == 0:
         raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
     return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s, start)
+
+
+def _current_config(run_dir: Path) -> dict:
+    """config.json as today's format has it (`learn.runs.migrations`), as JSON: not loaded into a
+    TrainConfig, which would look for a user's object folder that another machine's run names."""
+    data = json.loads((run_dir / CONFIG_FILE).read_text())
+    if not isinstance(data, dict):
+        raise RunError(f"{CONFIG_FILE} is not a run config")
+    return migrate(data, format_version(data.pop("format", None), run_dir / CONFIG_FILE))
 
 
 def _up_run_steps(run_dir: Path, up_run: str) -> int | None:

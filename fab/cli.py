@@ -23,7 +23,27 @@ from learn.objects.folders import ObjectError
 
 from .errors import FabError, MeshFileError, PrintabilityError
 from .printer_profiles import builtin_names
-from .verdicts import TRAJECTORY_FRACTION
+from .verdicts import TRAJECTORY_FRACTION, VerifyOptions
+
+
+def _verification_options(command):
+    """`fab verify`'s episodes, parity threshold, open-loop fraction and workers, which `fab printouts`
+    verifies its candidates with too; the defaults are `VerifyOptions`'."""
+    defaults = VerifyOptions()
+    for option in reversed((
+        click.option("--episodes", type=click.IntRange(min=1), default=defaults.episodes, show_default=True,
+                     help="Verification episodes."),
+        click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=defaults.threshold,
+                     show_default=True, help="Least parity ratio (exported / ideal success) that passes."),
+        click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True),
+                     default=TRAJECTORY_FRACTION, show_default=True,
+                     help="Least open-loop success of a Panda part's timed trajectories, as a fraction of its "
+                          "closed-loop success (no effect for the Barrett hand)."),
+        click.option("--workers", type=click.IntRange(min=0), default=defaults.workers, show_default=True,
+                     help="Verification worker processes (0: this process)."),
+    )):
+        command = option(command)
+    return command
 
 
 def _printer_names() -> list[str]:
@@ -199,14 +219,7 @@ def export(
 @click.option("--run", "run_dir", type=click.Path(path_type=Path), default=None,
               help="The trained run [default: the run folder recorded in report.json (relative to FOLDER), "
                    "else the folder's own copy of it, as `fab printouts` writes].")
-@click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True)
-@click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
-              help="Least parity ratio (exported / ideal success) that passes.")
-@click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True), default=TRAJECTORY_FRACTION,
-              show_default=True, help="Least open-loop success of the Panda's timed trajectories, as a fraction of "
-                                      "the exported part's closed-loop success (no effect for the Barrett hand).")
-@click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
-              help="Worker processes (0: this process).")
+@_verification_options
 @click.option("--overwrite", is_flag=True,
               help="Replace FOLDER's verification even when it is from more episodes than --episodes.")
 @click.option("--out", "out_dir", type=click.Path(path_type=Path, file_okay=False), default=None,
@@ -504,14 +517,7 @@ def slice_cmd(folder: Path, printer: str | None, profile_file: Path | None) -> N
 @click.option("--min-success", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.8, show_default=True,
               help="Least evaluation success of a run whose part is printed.")
 @click.option("--printer", type=click.Choice(_printer_names()), default="ender3", show_default=True)
-@click.option("--episodes", type=click.IntRange(min=1), default=20, show_default=True, help="Verification episodes.")
-@click.option("--threshold", type=click.FloatRange(0.0, 1.0, min_open=True), default=0.9, show_default=True,
-              help="Least parity ratio that passes.")
-@click.option("--trajectory-fraction", type=click.FloatRange(0.0, 1.0, min_open=True), default=TRAJECTORY_FRACTION,
-              show_default=True, help="Least open-loop success of a Panda part's timed trajectories, as a fraction "
-                                      "of its closed-loop success.")
-@click.option("--workers", type=click.IntRange(min=0), default=2, show_default=True,
-              help="Verification worker processes (0: this process).")
+@_verification_options
 @click.option("--min-strength", type=click.FloatRange(min=0.0), default=3.0, show_default=True,
               help="Least safety factor of a part's weakest strength check under the design load (capped at the "
                    "hand's documented limit); a weaker part is not printed.")

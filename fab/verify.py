@@ -49,46 +49,14 @@ from learn.sim.hands import HandCommand
 from learn.training.agent import ControlPolicy, NetSpec
 
 from .cad import build_part
-from .errors import CadError, FabError
+from .errors import CadError
 from .export import SIM_MESH_FILE, URDF_FILE, export_report_path, read_stl, write_simulation
 from .options import FabOptions, get_printer
 from .units import m_to_mm, site_to_mm
-from .verdicts import TRAJECTORY_FRACTION
+from .verdicts import VerifyError, VerifyOptions
 
 PARITY_PICTURE_FILE = "parity.png"
 
-
-
-class VerifyError(FabError):
-    """The export folder or the run cannot be verified (missing, mismatched, unloadable)."""
-
-
-@dataclass(frozen=True)
-class VerifyOptions:
-    episodes: int = 20
-    threshold: float = 0.9
-    """the least parity ratio that passes"""
-    workers: int = 2
-    """worker processes (0: run in this process)"""
-    offset_mm: float = 0.2
-    """FDM dimensional error of the body, per surface"""
-    friction_factors: tuple[float, ...] = (0.7, 1.3)
-    shift_mm: float = 2.0
-    """mount placement error along each axis of the face (along the rod)"""
-    turn_deg: float = 3.0
-    """mount rotation error about the face normal (about the rod)"""
-    robust_fraction: float = 0.8
-    """a condition below this fraction of the ideal success names the design fragile"""
-    trajectory_fraction: float = TRAJECTORY_FRACTION
-    """the least open-loop success of the timed trajectories, as a fraction of closed-loop, that passes"""
-
-    def validate(self) -> None:
-        if not isinstance(self.episodes, int) or self.episodes < 1:
-            raise VerifyError(f"episodes must be a positive integer, got {self.episodes!r}")
-        if not all(0.0 < v <= 1.0 for v in (self.threshold, self.robust_fraction, self.trajectory_fraction)):
-            raise VerifyError("threshold, robust_fraction and trajectory_fraction must be in (0, 1]")
-        if self.workers < 0:
-            raise VerifyError("workers must be >= 0")
 
 
 @dataclass(frozen=True)

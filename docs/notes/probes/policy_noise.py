@@ -1,6 +1,6 @@
 """How much a trained run's deterministic evaluation undersells it: mean actions against sampled ones.
 
-    python benchmarks/policy_noise.py RUN [--episodes 20]
+    python docs/notes/probes/policy_noise.py RUN [--episodes 20]
 
 On the run's evaluation episodes (learn.training.evaluate.evaluation_jobs) it plays the final policy four
 ways: the learned design with mean actions (what `learn eval` reports), the learned design with

@@ -1,6 +1,6 @@
 """Why a learned design does or does not work: its design over training and where episodes fail.
 
-    python benchmarks/mesh_diagnosis.py RUN [RUN ...] [--out DIR] [--episodes 20]
+    python docs/notes/probes/mesh_diagnosis.py RUN [RUN ...] [--out DIR] [--episodes 20]
 
 For each run folder (any design space; old folders too, read-only):
 - `<out>/<run>_design.png`: training success and holding rate, the design Gaussian's mean std, the

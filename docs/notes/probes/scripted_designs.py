@@ -1,7 +1,7 @@
 """Design or control? The scripted demonstration run with each failed run's learned design (a benchmark
 of the campaign's results, not a test).
 
-    python benchmarks/scripted_designs.py [results/campaign] [--below 0.5] [--episodes 8] [--all]
+    python docs/notes/probes/scripted_designs.py [results/campaign] [--below 0.5] [--episodes 8] [--all]
 
 A run whose policy failed (evaluation success below `--below`) failed either because its part cannot
 do the task or because its policy never learned to use it. The scripted motion of `learn demo` (pre-grasp,

@@ -1,6 +1,6 @@
 """Side views of chain designs: the start, the space's centre, random samples, learned ones.
 
-    python benchmarks/chain_gallery.py [--runs RUN ...] [--random 8] [--seed 0]
+    python docs/notes/probes/chain_gallery.py [--runs RUN ...] [--random 8] [--seed 0]
                                        [--out docs/notes/figures/chain-designs.png]
 
 A chain lies in its attachment frame's plane y = 0, so its cut by that plane shows the whole shape:

@@ -28,7 +28,6 @@ import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +37,7 @@ import trimesh
 from learn.common.folder_files import check_urdf_meshes, path_inside
 from learn.common.json_files import read_json
 from learn.common.seeds import STREAM_VERIFY, derive_seed
+from learn.common.worker_processes import interruptible, worker_context
 from learn.design.design_file import Design, DesignFileError, load_design
 from learn.design.params import DesignError
 from learn.objects.catalogue import pose_matrix
@@ -250,7 +250,9 @@ def run_jobs(jobs: list[ConditionJob], workers: int, on_done=None) -> list[Condi
             if on_done is not None:
                 on_done(results[-1])
         return results
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+    # Forks of a server that imported this module once; Ctrl-C stops them, as it stops the command.
+    context = worker_context(["fab.verify"])
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=interruptible) as pool:
         futures = [pool.submit(run_condition, job) for job in jobs]
         for future in as_completed(futures):
             if on_done is not None:

@@ -11,10 +11,6 @@ training calls it at each checkpoint so that a resumed run replays the same hist
 
 from __future__ import annotations
 
-import contextlib
-import multiprocessing as mp
-import signal
-import threading
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -24,6 +20,7 @@ from typing import NamedTuple, Protocol
 import numpy as np
 import torch
 
+from learn.common.worker_processes import worker_context
 from learn.design.params import DesignError
 from learn.design.print_cost import DesignRefusal
 from learn.sim.envs import AdaptationEnv, EnvConfig
@@ -164,24 +161,6 @@ def _worker_main(conn, factory: EnvFactory, spec: NetSpec) -> None:
             env.close()
 
 
-@contextlib.contextmanager
-def _sigint_ignored():
-    """SIGINT ignored while a worker starts, so that the worker ignores it for good: an ignored signal
-    stays ignored across exec, and Python then installs no KeyboardInterrupt handler. A terminal's
-    Ctrl-C reaches every process of the group; the parent decides what it means (learn.common.interrupt), and a
-    worker that died of it would take the iteration the parent wants to finish and checkpoint. A worker
-    still ends when the parent closes the pool or is gone (EOF on its pipe). Outside the main thread
-    signal handlers cannot be set, and the workers start as before."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
 class EpisodePool:
     """`n` environments, in worker processes (`processes=True`) or in this process (same results)."""
 
@@ -191,12 +170,11 @@ class EpisodePool:
         self.factory, self.spec, self.n, self.processes = factory, spec, n, processes
         self._conns, self._procs, self._envs = [], [], []
         if processes:
-            context = mp.get_context("spawn")
+            context = worker_context(["learn.training.rollouts"])  # workers that ignore Ctrl-C
             for _ in range(n):
                 parent, child = context.Pipe()
                 proc = context.Process(target=_worker_main, args=(child, factory, spec), daemon=True)
-                with _sigint_ignored():
-                    proc.start()
+                proc.start()
                 child.close()
                 self._conns.append(parent)
                 self._procs.append(proc)

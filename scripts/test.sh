@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install.sh
-python -m pytest tests -p no:cacheprovider
+python -m pytest tests -p no:cacheprovider -n auto  # one test process per core (pytest-xdist)

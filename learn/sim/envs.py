@@ -70,6 +70,26 @@ MAX_DROT_RAD = 0.15
 HOLDING_REWARD = 10.0
 PROGRESS_WEIGHT = 100.0
 SUCCESS_REWARD = 100.0
+
+# What each control entry and reward term means, beside the constants they name: docs/reference.md's
+# tables are made from these (learn.sim.spec_tables), so the reference cannot drift from the code.
+CONTROL_ENTRIES = (
+    ("0-2 `dx, dy, dz`", f"end-effector translation, x {MAX_DP_M:g} m per step (world frame), clipped to the "
+                         "workspace"),
+    ("3-5 `drx, dry, drz`", f"end-effector rotation vector, x {MAX_DROT_RAD:g} rad per step (world frame)"),
+    ("6 `grip`", "> 0 closes the gripper (with `gripper_deadband` B: closes above +B, opens below -B, keeps "
+                 "its state between)"),
+)
+REWARD_TERMS = (
+    ("r_obj", "-min over points p of the link and its adaptation of the distance from the end effector to p, "
+              "every control step"),
+    ("r_holding", f"{HOLDING_REWARD:g}, the first time every finger touches the link or its adaptation; the "
+                  "episode then switches from the approaching to the manipulation phase"),
+    ("r_target", f"{PROGRESS_WEIGHT:g} x (d_prev - d) in the manipulation phase, d = how far the task state is "
+                 "short of its target"),
+    ("r_success", f"{SUCCESS_REWARD:g} when d <= the object's tolerance (and the bail upright, for the bucket); "
+                  "the episode terminates"),
+)
 WORKSPACE_M = np.array([[0.10, -0.45, 0.03], [0.90, 0.45, 0.85]])
 LINK_POINTS = 250
 ADAPTATION_POINTS = 150

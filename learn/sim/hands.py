@@ -241,9 +241,11 @@ class BarrettHand(Hand):
         return HandState(np.asarray(pos) + rot[:, 2] * self.EE_OFFSET_M, np.asarray(orn), self.closed)
 
 
+HAND_CLASSES: dict[str, type[Hand]] = {"panda": PandaHand, "barrett": BarrettHand}
+"""every hand of `learn.common.names.HANDS`, by name"""
+
+
 def make_hand(name: str, sim: Sim) -> Hand:
-    if name == "panda":
-        return PandaHand(sim)
-    if name == "barrett":
-        return BarrettHand(sim)
-    raise HandError(f"unknown hand {name!r}; choose one of {list(HANDS)}")
+    if name not in HAND_CLASSES:
+        raise HandError(f"unknown hand {name!r}; choose one of {list(HANDS)}")
+    return HAND_CLASSES[name](sim)

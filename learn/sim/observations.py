@@ -16,6 +16,22 @@ PHASE_INDEX = 0  # 1.0 in the design step's observation, 0.0 afterwards
 TIME_INDEX = 1  # control step / horizon: the open-loop policies read their step from it
 
 
+# What each field holds and in which unit (docs/reference.md's table is made from it: learn.sim.spec_tables).
+FIELD_MEANINGS = {
+    "phase": "1 in the design step's observation, 0 afterwards",
+    "time": "control step / 40",
+    "ee_position_m": "m, world",
+    "ee_orientation_xyzw": "quaternion",
+    "gripper_closed": "1 closed",
+    "finger_contacts": "1 where a finger touches the link or its adaptation",
+    "object_position_m": "m",
+    "object_orientation_xyzw": "quaternion",
+    "joint_positions": "the object's moving joints (rad or m)",
+    "joint_velocities": "the object's moving joints (rad/s or m/s)",
+    "design": "the design action used, normalised",
+}
+
+
 @dataclass(frozen=True)
 class ObservationLayout:
     n_fingers: int

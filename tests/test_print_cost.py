@@ -30,28 +30,85 @@ SAMPLES = json.loads((Path(__file__).parent / "data" / "print_cost_samples.json"
 SITES = {"box": "face", "drawer": "face", "bucket": "rod"}
 
 
-def _relative_errors(key: str, target: str) -> np.ndarray:
-    errors = []
+def _relative_errors(version: int) -> dict[str, np.ndarray]:
+    """|estimate - slicer| / slicer of every stored sample by estimator `version`."""
+    errors = {"grams": [], "minutes": []}
     for s in SAMPLES:
         params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
-        got = getattr(print_cost.estimate(params, SITES[s["task"]]), key)
-        errors.append(abs(got - s[target]) / s[target])
-    return np.asarray(errors)
+        cost = print_cost.estimate(params, SITES[s["task"]], version=version)
+        errors["grams"].append(abs(cost.grams - s["slicer_g"]) / s["slicer_g"])
+        errors["minutes"].append(abs(cost.minutes - s["slicer_min"]) / s["slicer_min"])
+    return {k: np.asarray(v) for k, v in errors.items()}
 
 
-def test_estimator_meets_its_error_targets_on_the_slicer_samples():
-    assert len(SAMPLES) >= 100 and {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh", "chain"}
-    assert sum(s["slicer_min"] < 90.0 for s in SAMPLES) >= 10  # parts a 90 min budget allows
-    assert np.median(_relative_errors("grams", "slicer_g")) <= 0.05
-    assert np.median(_relative_errors("minutes", "slicer_min")) <= 0.15
+TARGETS = {"grams": 0.05, "minutes": 0.15}
+"""the estimate's targets against PrusaSlicer: grams within 5 %, minutes within 15 %"""
+LATEST_MAX = {"grams": 0.06, "minutes": 0.15}
+"""the largest error the latest estimator may make on a stored design: the minutes' target; for grams 6 %,
+as 4 of the 342 designs (big uniform draws of 15 to 91 g and a flat chain) miss 5 % by up to 0.8 points
+(benchmarks/print_cost_fit.py)"""
 
 
-def test_coefficients_are_the_fit_of_the_samples():
-    fitted = print_cost.fit(SAMPLES)
-    assert set(fitted) == set(print_cost.COEFFICIENTS)
+def test_the_stored_samples_cover_every_space_and_model_and_the_small_parts():
+    assert {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh", "mesh_axes", "chain"}
+    for space in {s["space"] for s in SAMPLES}:
+        assert sum(s["space"] == space for s in SAMPLES) >= 30, space
+    models = {print_cost.model_key(s["space"], s["site"]) for s in SAMPLES}
+    for model in models:
+        assert sum(print_cost.model_key(s["space"], s["site"]) == model for s in SAMPLES) >= 30, model
+    assert sum(s["slicer_min"] < 90.0 and s["slicer_g"] < 20.0 for s in SAMPLES) >= 60  # parts the budgets allow
+
+
+def test_the_latest_estimator_meets_its_error_targets_on_the_slicer_samples():
+    """90 % of the stored designs within the targets, the median well inside, none beyond LATEST_MAX; every
+    part the practical print time allows (sliced under 90 min) within the targets."""
+    errors = _relative_errors(print_cost.LATEST_ESTIMATOR)
+    small = np.array([s["slicer_min"] < 90.0 for s in SAMPLES])
+    for key, target in TARGETS.items():
+        assert np.percentile(errors[key], 90) <= target, key
+        assert np.median(errors[key]) <= target / 2, key
+        assert errors[key].max() <= LATEST_MAX[key], key
+        assert errors[key][small].max() <= target, key
+
+
+def test_the_first_estimator_prices_as_it_did():
+    """Version 1 is kept bit for bit, so that run folders priced with it train and evaluate as written:
+    its features of every stored design are those recorded when the design was sliced, its coefficients
+    the fit of the first set of samples, and the default box knob costs what it did."""
+    for s in SAMPLES:
+        params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
+        assert print_cost.features(params, s["site"], version=1) == s["features"]
+    first = [s for s in SAMPLES if s["seed"] == 0]
+    assert len(first) == 143 and print_cost.fit(first, 1) == print_cost.ESTIMATORS[1].coefficients
+    knob = get_design_space("primitive").decode(np.zeros(3)).params
+    assert print_cost.estimate(knob, "face", version=1) == print_cost.PrintCost(60.21481411999998, 416.5469556399999)
+
+
+def test_the_latest_coefficients_are_the_fit_of_the_samples():
+    fitted = print_cost.fit(SAMPLES, print_cost.LATEST_ESTIMATOR)
+    shipped = print_cost.ESTIMATORS[print_cost.LATEST_ESTIMATOR].coefficients
+    assert set(fitted) == set(shipped)
     for key, coefficients in fitted.items():
         for target in ("grams", "minutes"):
-            assert coefficients[target] == pytest.approx(print_cost.COEFFICIENTS[key][target], rel=1e-4), key
+            assert coefficients[target] == pytest.approx(shipped[key][target], rel=1e-4, abs=1e-5), key
+
+
+def test_an_estimator_that_does_not_exist_is_refused_by_name():
+    params = get_design_space("primitive").decode(np.zeros(3)).params
+    with pytest.raises(ValueError, match=r"no print-cost estimator 3: the versions are \[1, 2\]"):
+        print_cost.estimate(params, "face", version=3)
+    for bad in (0, 3, True, 2.0, "2"):
+        with pytest.raises(ValueError, match="estimator must be a print-cost estimator's version"):
+            PrintCostConfig(estimator=bad).validate()
+    assert PrintCostConfig().estimator == print_cost.PRACTICAL.estimator == print_cost.LATEST_ESTIMATOR
+
+
+def test_the_support_rule_is_fabs():
+    """The estimate's overhang and bridge limits are those fab's printability check asks support by."""
+    from fab import printability
+
+    assert print_cost.OVERHANG_DEG == printability.MAX_OVERHANG_DEG
+    assert print_cost.BRIDGE_MM == printability.MAX_BRIDGE_MM
 
 
 def test_the_design_step_charges_and_refuses():

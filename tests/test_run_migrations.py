@@ -72,3 +72,27 @@ def test_every_migration_says_what_it_fills():
 
 def test_the_reference_names_the_newest_version():
     assert f"robot-adaptations/run@{RUN_VERSION}" in (REPO / "docs" / "reference.md").read_text()
+
+
+def test_folders_from_before_the_print_estimator_price_with_the_first_one_and_new_runs_with_the_latest(tmp_path):
+    """Every committed run folder was written before `env.cost.estimator`: each loads with estimator 1, so it
+    trains and evaluates as it was written; a config that names none (run@19) likewise; new configs
+    get the latest; a value that names no estimator is refused with the reason."""
+    from learn.design.print_cost import ESTIMATORS, LATEST_ESTIMATOR
+    from learn.runs.config import TrainConfig
+    from learn.runs.records import print_estimator
+
+    assert {runs.load_config(folder).env.cost.estimator for folder in COMMITTED} == {1}
+    assert print_estimator(OLD) == 1 and print_estimator(tmp_path) == LATEST_ESTIMATOR  # no config: the latest
+    assert TrainConfig().env.cost.estimator == LATEST_ESTIMATOR == max(ESTIMATORS) == 2
+    runs.save_config(tmp_path, runs.load_config(OLD))
+    data = json.loads((tmp_path / runs.CONFIG_FILE).read_text())
+    assert data["env"]["cost"]["estimator"] == 1
+    del data["env"]["cost"]["estimator"]
+    (tmp_path / runs.CONFIG_FILE).write_text(json.dumps({**data, "format": "robot-adaptations/run@19"}))
+    assert runs.load_config(tmp_path).env.cost.estimator == 1
+    for bad in (3, 0, True, "2"):
+        data["env"]["cost"]["estimator"] = bad
+        (tmp_path / runs.CONFIG_FILE).write_text(json.dumps({**data, "format": runs.RUN_FORMAT}))
+        with pytest.raises(runs.RunError, match="estimator"):
+            runs.load_config(tmp_path)

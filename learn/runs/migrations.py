@@ -148,11 +148,17 @@ def _add_wandb(data: dict) -> dict:
     return _filled(data, (), wandb=False)
 
 
+def _add_print_estimator(data: dict) -> dict:
+    """env.cost.estimator: 1, the first fitted print-cost estimate (`learn.design.print_cost.ESTIMATORS`),
+    which every folder from before the setting priced its designs with."""
+    return _filled(data, ("env", "cost"), estimator=1)
+
+
 MIGRATIONS: tuple[Migration, ...] = (
     _add_cmaes_section, _add_printed_mass, _add_gripper_deadband, _add_mount_check, _add_design_init_centre,
     _add_print_cost, _add_grams_and_strength_floor, _add_refusal_at_budget, _add_budget_anneal,
     _add_start_in_budget, _add_random_draw, _add_demo_section, _add_demo_control_std, _add_demo_design_std,
-    _add_demo_cloning_term, _add_demo_critic_warmup, _add_demo_design_hold, _add_wandb,
+    _add_demo_cloning_term, _add_demo_critic_warmup, _add_demo_design_hold, _add_wandb, _add_print_estimator,
 )
 """`MIGRATIONS[i]` turns a version i + 1 config into a version i + 2 one"""
 RUN_VERSION = 1 + len(MIGRATIONS)

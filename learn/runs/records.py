@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from learn.common.names import HANDS
-from learn.design.print_cost import PrintCostConfig
+from learn.design.print_cost import LATEST_ESTIMATOR, PrintCostConfig
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import TASKS
 from learn.runs.config import DemoStartConfig
@@ -173,6 +173,22 @@ def read_run(run_dir: Path) -> RunRecord:
     if steps.size == 0:
         raise ResultsError(f"{run_dir.name}: metrics.csv has no iterations")
     return RunRecord(cell, run_dir, steps, success, eval_success, episodes, wall_s, start)
+
+
+def print_estimator(run_dir: Path) -> int:
+    """The print-cost estimator (`learn.design.print_cost.ESTIMATORS`) that the run in `run_dir` priced its
+    designs with: its config's (1 in folders from before the setting), or the latest for a folder without
+    a config.json (a design.json written on its own). RunError when the config cannot be read."""
+    run_dir = Path(run_dir)
+    if not (run_dir / CONFIG_FILE).is_file():
+        return LATEST_ESTIMATOR
+    try:
+        return int(_current_config(run_dir)["env"]["cost"]["estimator"])
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
+        if isinstance(exc, RunError):
+            raise
+        raise RunError(f"{run_dir / CONFIG_FILE}: no print-cost estimator to read ({type(exc).__name__}: {exc})") \
+            from None
 
 
 def _current_config(run_dir: Path) -> dict:

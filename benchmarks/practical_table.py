@@ -29,7 +29,7 @@ import numpy as np
 from learn.design.design_file import load_design
 from learn.design.print_cost import estimate
 from learn.experiments.seed_stats import welch_test
-from learn.runs.records import load_results
+from learn.runs.records import load_results, print_estimator
 
 METHODS = ("ours", "random", "cmaes")
 TARGET_GAIN = 0.2
@@ -37,7 +37,7 @@ TARGET_GAIN = 0.2
 
 def part_cost(run_dir: Path) -> tuple[float, float]:
     design = load_design(run_dir)
-    cost = estimate(design.params, design.spec.site.kind)
+    cost = estimate(design.params, design.spec.site.kind, version=print_estimator(run_dir))  # as the run priced it
     return cost.minutes, cost.grams
 
 

@@ -32,6 +32,7 @@ from learn.design.design_file import load_design
 from learn.design.params import params_to_json
 from learn.design.print_cost import estimate
 from learn.runs import folder as runs
+from learn.runs.records import print_estimator
 
 MAX_MINUTES, MAX_GRAMS, MIN_SUCCESS = 90.0, 20.0, 0.95
 
@@ -44,7 +45,7 @@ def measure(run_dir: Path, out: Path, episodes: int) -> dict:
         verified = verify_export(folder, run_dir, VerifyOptions(episodes=episodes), gif=False)
         parity, strength = verified.parity, verified.report["strength"]
     sliced = slice_export(folder, "ender3")
-    predicted = estimate(design.params, design.spec.site.kind)
+    predicted = estimate(design.params, design.spec.site.kind, version=print_estimator(run_dir))  # the run's own
     eval_path = run_dir / "eval.json"
     return {
         "run": run_dir.name,

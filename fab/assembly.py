@@ -33,15 +33,17 @@ PART_MAX_HEIGHT_MM = 110.0
 
 
 def design_estimate(report: dict) -> PrintFigures | None:
-    """The design step's print time and grams of the report's parameters (`learn.design.print_cost`), or None
-    when they cannot be read back (the page then says the time is not known)."""
+    """The design step's print time and grams of the report's parameters (`learn.design.print_cost`, by the
+    run's estimator: `print_estimator`, 1 in reports from before it), or None when they cannot be read
+    back (the page then says the time is not known)."""
     from learn.design.params import DesignError
     from learn.design.print_cost import estimate
     from learn.design.spaces import params_from_json
 
     site_kind = "face" if (report.get("mount") or {}).get("kind") == "flange" else "rod"
     try:
-        cost = estimate(params_from_json(report.get("params")), site_kind)
+        cost = estimate(params_from_json(report.get("params")), site_kind,
+                        version=report.get("print_estimator", 1))  # ValueError: none of that version
     except (DesignError, KeyError, TypeError, ValueError):
         return None
     return PrintFigures(60.0 * cost.minutes, cost.grams,

@@ -162,6 +162,7 @@ def export_run(
     options = FabOptions() if options is None else options
     run_dir, out_root = Path(run_dir), Path(out_root)
     design = load_design(run_dir)
+    estimator = _print_estimator(run_dir)
     if not get_design_space(design.design_space).has_body:
         raise CadError(f"{run_dir} was trained without an adaptation (design space {design.design_space!r}): "
                        "nothing to print")
@@ -193,6 +194,7 @@ def export_run(
         )
         mount = _mount_section(tmp, name, design, checked, options)
         report = _report(tmp, name, run_dir, design, checked, sim, options)
+        report["print_estimator"] = estimator  # the design step's: the page's estimate before a slice
         report["mount"] = mount
         timings["total_s"] = time.perf_counter() - t_start
         report["timings_s"] = {k: round(v, 4) for k, v in timings.items()}
@@ -208,6 +210,18 @@ def export_run(
             out_root.rmdir()  # a failed export leaves no trace, not even the --out folder it made
         raise
     return ExportResult(out_dir=final, report=report, timings_s=timings)
+
+
+def _print_estimator(run_dir: Path) -> int:
+    """The print-cost estimator the run priced its designs with (`learn.runs.records.print_estimator`),
+    or ExportError when its config cannot be read."""
+    from learn.runs.folder import RunError  # the run-folder stack: only for an export, not for `import fab`
+    from learn.runs.records import print_estimator
+
+    try:
+        return print_estimator(run_dir)
+    except RunError as exc:
+        raise ExportError(f"the run's config: {exc}") from None
 
 
 def _mount_section(folder: Path, name: str, design: Design, checked: CheckedPart, options: FabOptions) -> dict:

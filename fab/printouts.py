@@ -56,7 +56,8 @@ from learn.design.params import DesignError
 from learn.design.print_cost import estimate as estimate_print_cost
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import ObjectError
-from learn.runs.records import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, read_run
+from learn.runs.folder import RunError
+from learn.runs.records import ENVS, EVAL_FILE, ResultsError, RunRecord, load_results, print_estimator, read_run
 
 from .durations import format_duration
 from .errors import FabError
@@ -129,18 +130,19 @@ def rank_key(run: RunRecord, max_print_min: float = MAX_PRINT_MIN) -> tuple:
 
 
 def estimated_print_min(run: RunRecord) -> float:
-    """The print time of the run's design as the design step estimates it (no CAD, no slicer); inf
-    for a design.json that cannot be read (its export turns the run down with the reason)."""
+    """The print time of the run's design as its design step estimates it (the run's estimator; no CAD,
+    no slicer); inf for a design.json or config that cannot be read (its export turns the run down with
+    the reason)."""
     return _print_min_of(run.run_dir)
 
 
 @functools.lru_cache(maxsize=None)  # ranking, candidates and --list each ask; the design builds a mesh
 def _print_min_of(run_dir: Path) -> float:
     try:
-        design = load_design(run_dir)
-    except (DesignError, ObjectError):
+        design, version = load_design(run_dir), print_estimator(run_dir)
+    except (DesignError, ObjectError, RunError):
         return math.inf
-    return estimate_print_cost(design.params, design.spec.site.kind).minutes
+    return estimate_print_cost(design.params, design.spec.site.kind, version=version).minutes
 
 
 def with_design(runs: list[RunRecord], task: str, hand: str, max_print_min: float = MAX_PRINT_MIN) -> list[RunRecord]:

@@ -133,6 +133,26 @@ def test_an_unsliced_export_shows_the_design_steps_estimate(tmp_path):
     assert "fab/profiles/ender3.ini, as `fab slice` uses it" in text
 
 
+def test_an_unsliced_exports_estimate_is_the_runs_estimators():
+    """The page prices an unsliced export as its run's design step did: by the report's print_estimator,
+    version 1 in a report from before it; a version that does not exist gives no estimate."""
+    from fab.assembly import design_estimate
+    from learn.design.print_cost import estimate
+    from learn.design.spaces import params_from_json
+
+    report = json.loads((PRINTOUTS / "drawer-panda" / "report.json").read_text())
+    del report["slicing"]
+    assert "print_estimator" not in report
+    design = params_from_json(report["params"])
+    for version in (None, 1, 2):
+        if version is not None:
+            report["print_estimator"] = version
+        expected = estimate(design, "face", version=version or 1)
+        assert design_estimate(report).filament_g == expected.grams, version
+    report["print_estimator"] = 7
+    assert design_estimate(report) is None
+
+
 def test_fab_assembly_writes_the_page_and_fab_verify_still_accepts_the_folder(tmp_path):
     folder = _copy(tmp_path, "drawer-panda", sim=True)
     check_unchanged(folder, _report(folder))

@@ -20,6 +20,7 @@ from fab.options import FabOptions, MountDims, Printer
 from fab.slice import slice_export
 from learn.design.design_file import DesignFileError, load_design, write_design
 from learn.design.params import params_to_json
+from learn.design.print_cost import LATEST_ESTIMATOR
 from learn.design.spaces import get_design_space
 
 REPO = Path(__file__).resolve().parent.parent
@@ -74,6 +75,21 @@ def test_export_writes_the_folder(exports, task, space):
         assert load_stl_bytes((out / name).read_bytes()).extents.max() > 5.0  # mm, not metres
     assert (out / "part.png").stat().st_size > 10_000
     assert not list(out.parent.glob(".*tmp*"))  # no temporary folder left behind
+    assert report["print_estimator"] == LATEST_ESTIMATOR  # a design.json without a run config
+
+
+def test_the_report_names_the_print_estimator_the_run_priced_with(tmp_path):
+    """A run folder from before the setting priced with estimator 1; the report says so, and a config
+    that cannot be read is a clear error that writes nothing."""
+    run = tmp_path / "runs" / "drawer_primitive"
+    run.mkdir(parents=True)
+    for name in ("config.json", "design.json"):
+        shutil.copy(REPO / "tests" / "data" / "runs" / "drawer_primitive" / name, run / name)
+    assert export_run(run, tmp_path / "printouts").report["print_estimator"] == 1
+    (run / "config.json").write_text("{not json")
+    with pytest.raises(FabError, match="the run's config"):
+        export_run(run, tmp_path / "other")
+    assert not (tmp_path / "other").exists()
 
 
 @pytest.mark.skipif(not HAS_ADMESH, reason="admesh is not installed (apt-get install admesh)")

@@ -264,7 +264,7 @@ def anneal_start_min(cfg: TrainConfig, agent: Agent) -> float:
     if not agent.learns_design:
         raise ConfigError("an annealed print budget needs a learned design (method ours, a design space)")
     _, params = design_summary(agent, cfg)
-    return estimate(params, load_object(cfg.env.task).site.kind).minutes
+    return estimate(params, load_object(cfg.env.task).site.kind, version=cfg.env.cost.estimator).minutes
 
 
 def cloning_term(cfg: TrainConfig, demos, env_steps: int) -> CloningTerm | None:

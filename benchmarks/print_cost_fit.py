@@ -1,10 +1,14 @@
-"""Fit `learn.design.print_cost` to the stored slicer samples and print its errors, in sample and leave-one-out.
+"""Every print-cost estimator's errors against the stored slicer samples, and the latest one refitted.
 
     python benchmarks/print_cost_fit.py [--samples tests/data/print_cost_samples.json]
 
-Prints the coefficients per site kind and design space (what `learn.design.print_cost.COEFFICIENTS` holds)
-and the median and 90th-percentile absolute relative error of grams and minutes (targets: median
-<= 5 % and <= 15 %), over all samples and per model.
+For each version of `learn.design.print_cost.ESTIMATORS` it prints the median, 90th-percentile and
+largest absolute relative error of grams and minutes over all samples, per fitted model (site kind x
+design space) and per design space, of the coefficients it ships with. Version 1 was fitted on the first
+set of samples (seed 0) only, so on the second set its figures are out of sample. For the latest version
+it also prints the coefficients `fit` finds on all samples (what `ESTIMATORS` holds) and the same
+errors leave-one-out (each sample priced by the fit of all the others). Targets: grams within 5 %,
+minutes within 15 %, the smallest parts included (a row gives those sliced under 90 min).
 """
 
 from __future__ import annotations
@@ -16,21 +20,46 @@ from pathlib import Path
 import numpy as np
 
 from learn.design import print_cost
-from learn.design.spaces import get_design_space
+
+TARGETS = {"grams": 0.05, "minutes": 0.15}
+SMALL_MIN = 90.0  # the practical objective's print-time budget: the parts the design step trains with
 
 
-def errors(samples: list[dict], coefficients: dict) -> dict[str, list[float]]:
+def relative_errors(samples: list[dict], found: list[dict], version: int, fitted=None) -> dict[str, np.ndarray]:
+    """|estimate - slicer| / slicer of every sample, grams and minutes (`fitted`: coefficients; by default
+    those of the version, or, if callable, `fitted(i)` the coefficients to price sample i with)."""
     out = {"grams": [], "minutes": []}
-    for s in samples:
-        params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
-        cost = print_cost.estimate(params, s["site"], coefficients)
+    for i, (s, row) in enumerate(zip(samples, found, strict=True)):
+        coefficients = fitted(i) if callable(fitted) else fitted
+        cost = print_cost.priced(row, print_cost.model_key(s["space"], s["site"]), version, coefficients)
         out["grams"].append(abs(cost.grams - s["slicer_g"]) / s["slicer_g"])
         out["minutes"].append(abs(cost.minutes - s["slicer_min"]) / s["slicer_min"])
-    return out
+    return {k: np.asarray(v) for k, v in out.items()}
 
 
-def summary(result: dict[str, list[float]]) -> str:
-    return ", ".join(f"{k} median {np.median(v):.1%}, p90 {np.percentile(v, 90):.1%}" for k, v in result.items())
+def leave_one_out(samples: list[dict], found: list[dict], version: int) -> dict[str, np.ndarray]:
+    def refit(i: int) -> dict:
+        return print_cost.fit(samples[:i] + samples[i + 1:], version, found[:i] + found[i + 1:])
+
+    return relative_errors(samples, found, version, refit)
+
+
+def summary(errors: dict[str, np.ndarray]) -> str:
+    return "  ".join(f"{k} {np.median(v):5.1%} {np.percentile(v, 90):5.1%} {v.max():6.1%}" for k, v in errors.items())
+
+
+def table(title: str, samples: list[dict], errors: dict[str, np.ndarray]) -> None:
+    """Rows overall, per model, per space and for the parts within the practical print time: n, then
+    median, p90 and max of grams and of minutes."""
+    print(f"\n{title}\n{'':24} {'n':>4}  {'grams: median p90 max':26}  minutes: median p90 max")
+    groups = {"all": np.ones(len(samples), bool)}
+    for key in sorted({print_cost.model_key(s["space"], s["site"]) for s in samples}):
+        groups[key] = np.array([print_cost.model_key(s["space"], s["site"]) == key for s in samples])
+    for space in sorted({s["space"] for s in samples}):
+        groups[f"space {space}"] = np.array([s["space"] == space for s in samples])
+    groups[f"sliced < {SMALL_MIN:g} min"] = np.array([s["slicer_min"] < SMALL_MIN for s in samples])
+    for name, mask in groups.items():
+        print(f"{name:24} {mask.sum():4d}  " + summary({k: v[mask] for k, v in errors.items()}))
 
 
 def main() -> None:
@@ -38,19 +67,18 @@ def main() -> None:
     parser.add_argument("--samples", type=Path, default=Path("tests/data/print_cost_samples.json"))
     args = parser.parse_args()
     samples = json.loads(args.samples.read_text())["samples"]
-    fitted = print_cost.fit(samples)
-    print(json.dumps(fitted, indent=1))
-    left_out = {"grams": [], "minutes": []}
-    for i, sample in enumerate(samples):
-        rest = [s for j, s in enumerate(samples) if j != i]
-        for key, values in errors([sample], print_cost.fit(rest)).items():
-            left_out[key] += values
-    print(f"{len(samples)} designs")
-    print("in sample: " + summary(errors(samples, fitted)))
-    print("leave-one-out: " + summary(left_out))
-    for key in fitted:
-        group = [s for s in samples if print_cost.model_key(s["space"], s["site"]) == key]
-        print(f"  {key} ({len(group)} designs), in sample: " + summary(errors(group, fitted)))
+    print(f"{len(samples)} designs; targets: grams within {TARGETS['grams']:.0%}, "
+          f"minutes within {TARGETS['minutes']:.0%}")
+    for version in sorted(print_cost.ESTIMATORS):
+        found = [print_cost.sample_features(s, version) for s in samples]
+        table(f"version {version}, as shipped", samples, relative_errors(samples, found, version))
+        if version == print_cost.LATEST_ESTIMATOR:
+            fitted = print_cost.fit(samples, version, found)
+            print(f"\nits fit on all samples, coefficients of {', '.join(print_cost.get_estimator(version).names)}:")
+            for key, coefficients in fitted.items():
+                for target, values in coefficients.items():
+                    print(f"  {key:15} {target:7} {values}")
+            table(f"version {version}, leave-one-out", samples, leave_one_out(samples, found, version))
 
 
 if __name__ == "__main__":

@@ -45,7 +45,7 @@ TARGETS = {"grams": 0.05, "minutes": 0.15}
 """the estimate's targets against PrusaSlicer: grams within 5 %, minutes within 15 %"""
 LATEST_MAX = {"grams": 0.06, "minutes": 0.15}
 """the largest error the latest estimator may make on a stored design: the minutes' target; for grams 6 %,
-as 4 of the 342 designs (big uniform draws of 15 to 91 g and a flat chain) miss 5 % by up to 0.8 points
+as 2 of the 342 designs (a flat 18 g chain, a 43 g handle) miss 5 %, by up to 0.7 points
 (benchmarks/print_cost_fit.py)"""
 
 

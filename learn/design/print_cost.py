@@ -16,11 +16,12 @@ evaluates with:
   up to 23 % and 24 % (arches and chains that need support, mesh_axes hulls).
 - version 2 (`LATEST_ESTIMATOR`): features shaped like the print, each a part of what the slicer
   lays down (`print_features`): the body's skin and its infilled interior, the flange fab stands a
-  face part on (its pad, sized from the footprint as `learn.design.mountability` lays it out), the
-  support under overhangs too wide to bridge, the layers, and on a rod the channel and the split
-  faces of the two halves. On the 342 stored designs its error is within 2.5 % (grams) and 3.3 %
-  (minutes) for 90 % of them and at most 5.8 % and 7.9 %, within 3.4 % and 3.7 % for every part
-  sliced under 90 min; leave-one-out 3.2 % and 3.8 % for 90 % (`benchmarks/print_cost_fit.py`).
+  face part on (its pad, sized from the footprint as `learn.design.mountability` lays it out) and a
+  hull's neck, the support under overhangs too wide to bridge, the layers, and on a rod the channel
+  and the split faces of the two halves. On the 342 stored designs its error is within 2.5 % (grams)
+  and 3.1 % (minutes) for 90 % of them and at most 5.7 % and 7.9 %, within 3.1 % and 3.5 % for every
+  part sliced under 90 min; leave-one-out 3.0 % and 3.8 % for 90 %, at most 7.9 % and 10.0 %
+  (`benchmarks/print_cost_fit.py`).
 
 Both are deterministic and cheap beside building the body's mesh: version 2 takes well under a
 millisecond for a primitive, a few for a chain or a handle (rays under its overhangs), 10 to 50 for the
@@ -33,10 +34,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import ConvexHull
 from trimesh.ray.ray_triangle import RayMeshIntersector
 
 from learn.design.geometry import build_mesh
-from learn.design.mountability import FACE_MOUNT, face_footprint, layout_flange
+from learn.design.mountability import FACE_MOUNT, face_footprint, layout_flange, neck_points_m
 from learn.design.params import DesignError, Params
 from learn.design.spaces import get_design_space
 from learn.design.strength import estimate_safety_factor
@@ -107,35 +109,37 @@ def body_features(params: Params, site_kind: str, mesh=None) -> dict[str, float]
             "footprint_cm2": float(footprint), "height_cm": float(height), "one": 1.0}
 
 
-V2_FEATURES = ("shell_cm3", "interior_cm3", "flange_cm2", "foot_cm2", "support_cm2", "support_cm3", "layers",
-               "rod_cm", "split_cm2", "one")
+V2_FEATURES = ("shell_cm3", "interior_cm3", "flange_cm2", "foot_cm2", "neck_cm3", "support_cm2", "support_cm3",
+               "layers", "rod_cm", "split_cm2", "one")
 # Fitted by `fit(samples, 2)` on every design of tests/data/print_cost_samples.json (both sets), one model per
 # site kind and design space; a feature a model's designs never have (a face part's rod) weighs 0 there.
 V2_COEFFICIENTS: dict[str, dict[str, tuple[float, ...]]] = {
     "face/chain": {
-        "grams": (2.035907, 0.326584, 0.320105, -0.255744, 0.075708, 0.421351, 0.001758, 0.0, 0.0, -0.893025),
-        "minutes": (18.13793, 2.01678, 1.635825, -1.7638, 1.645684, 1.785235, 0.028946, 0.0, 0.0, -4.882887)},
+        "grams": (2.035907, 0.326584, 0.320105, -0.255744, 0.0, 0.075708, 0.421351, 0.001758, 0.0, 0.0, -0.893025),
+        "minutes": (18.13793, 2.01678, 1.635825, -1.7638, 0.0, 1.645684, 1.785235, 0.028946, 0.0, 0.0, -4.882887)},
     "face/handle": {
-        "grams": (1.693762, 0.710351, -1.415398, 1.299629, 0.89977, 0.331011, 0.099302, 0.0, 0.0, 1.735521),
-        "minutes": (-92.761584, 6.185125, 32.268905, -16.783922, 4.394243, 1.494172, -0.134751, 0.0, 0.0, -85.657162)},
+        "grams": (1.693762, 0.710351, -1.415398, 1.299629, 0.0, 0.89977, 0.331011, 0.099302, 0.0, 0.0, 1.735521),
+        "minutes": (-92.761584, 6.185125, 32.268905, -16.783922, 0.0, 4.394243, 1.494172, -0.134751, 0.0, 0.0,
+                    -85.657162)},
     "face/mesh": {
-        "grams": (1.383935, 0.472666, 0.300815, -0.229677, 0.078839, 0.457568, -0.001089, 0.0, 0.0, 0.515193),
-        "minutes": (10.869628, 3.304017, 1.547709, -1.420413, 0.875383, 2.8283, 0.026006, 0.0, 0.0, 6.802253)},
+        "grams": (1.444511, 0.47967, 0.283979, -0.114531, -0.36362, 0.104465, 0.401287, -0.001092, 0.0, 0.0, 0.431196),
+        "minutes": (11.317193, 3.347764, 1.435557, -0.65999, -2.409139, 1.038502, 2.459702, 0.02544, 0.0, 0.0,
+                    6.256944)},
     "face/primitive": {
-        "grams": (0.553378, 0.521453, 0.767631, -0.80762, 0.0, 0.0, 0.006221, 0.0, 0.0, -1.893679),
-        "minutes": (-0.085025, 3.936912, 6.920001, -7.883854, 0.0, 0.0, 0.099357, 0.0, 0.0, -19.070058)},
+        "grams": (0.553378, 0.521453, 0.767631, -0.80762, 0.0, 0.0, 0.0, 0.006221, 0.0, 0.0, -1.893679),
+        "minutes": (-0.085025, 3.936912, 6.920001, -7.883854, 0.0, 0.0, 0.0, 0.099357, 0.0, 0.0, -19.070058)},
     "rod/chain": {
-        "grams": (1.654003, 0.524936, 0.0, 0.0, 0.0, 0.0, -0.018911, 0.016498, 0.038721, 1.456517),
-        "minutes": (11.856415, 3.382174, 0.0, 0.0, 0.0, 0.0, 0.079303, 0.168433, 0.958365, 6.728834)},
+        "grams": (1.654003, 0.524936, 0.0, 0.0, 0.0, 0.0, 0.0, -0.018911, 0.016498, 0.038721, 1.456517),
+        "minutes": (11.856415, 3.382174, 0.0, 0.0, 0.0, 0.0, 0.0, 0.079303, 0.168433, 0.958365, 6.728834)},
     "rod/handle": {
-        "grams": (-5.546808, 0.89334, 0.0, 0.0, 0.0, 0.0, 0.156768, 0.668106, 1.818547, 2.90757),
-        "minutes": (-0.961455, 5.873383, 0.0, 0.0, 0.0, 0.0, 0.551692, 3.892184, -0.089525, 38.29658)},
+        "grams": (-5.546808, 0.89334, 0.0, 0.0, 0.0, 0.0, 0.0, 0.156768, 0.668106, 1.818547, 2.90757),
+        "minutes": (-0.961455, 5.873383, 0.0, 0.0, 0.0, 0.0, 0.0, 0.551692, 3.892184, -0.089525, 38.29658)},
     "rod/mesh": {
-        "grams": (1.188681, 0.478363, 0.0, 0.0, 0.0, 0.0, 0.003561, 0.11478, 0.345736, -0.148224),
-        "minutes": (11.961238, 3.369863, 0.0, 0.0, 0.0, 0.0, 0.033556, 1.938854, 0.28342, 3.882275)},
+        "grams": (1.188681, 0.478363, 0.0, 0.0, 0.0, 0.0, 0.0, 0.003561, 0.11478, 0.345736, -0.148224),
+        "minutes": (11.961238, 3.369863, 0.0, 0.0, 0.0, 0.0, 0.0, 0.033556, 1.938854, 0.28342, 3.882275)},
     "rod/primitive": {
-        "grams": (0.052344, 0.529865, 0.0, 0.0, 0.0, 0.0, 0.04852, 0.434976, 0.279167, -1.291863),
-        "minutes": (-8.119518, 4.092223, 0.0, 0.0, 0.0, 0.0, 0.737004, 6.254024, 1.695515, -14.715447)},
+        "grams": (0.052344, 0.529865, 0.0, 0.0, 0.0, 0.0, 0.0, 0.04852, 0.434976, 0.279167, -1.291863),
+        "minutes": (-8.119518, 4.092223, 0.0, 0.0, 0.0, 0.0, 0.0, 0.737004, 6.254024, 1.695515, -14.715447)},
 }
 
 
@@ -144,10 +148,11 @@ def print_features(params: Params, site_kind: str, mesh=None) -> dict[str, float
     area times SHELL_MM, at most its volume) and its infilled rest (`interior_cm3`); on a face the flange
     fab stands the part on (`flange_cm2`: the pad's area, as `learn.design.mountability.layout_flange`
     sizes it from the footprint; solid, and a slow first layer) less the body's footprint buried in it
-    (`foot_cm2`); the support under overhangs (`support`); the layers (`layers`: the print's height
-    over LAYER_MM: a layer change each); on a rod the length of the channel cut through the sleeve
-    (`rod_cm`) and the mean section of the split face each half prints on (`split_cm2`). `mesh`: the
-    body when the caller has built it."""
+    (`foot_cm2`), and under a hull the neck that fuses it to the flange (`neck_cm3`: the hull of
+    `learn.design.mountability.neck_points_m`); the support under overhangs (`support`); the layers
+    (`layers`: the print's height over LAYER_MM: a layer change each); on a rod the length of the channel
+    cut through the sleeve (`rod_cm`) and the mean section of the split face each half prints on
+    (`split_cm2`). `mesh`: the body when the caller has built it."""
     mesh = build_mesh(params, site_kind) if mesh is None else mesh
     if mesh is None:
         return dict.fromkeys(V2_FEATURES, 0.0)
@@ -155,13 +160,15 @@ def print_features(params: Params, site_kind: str, mesh=None) -> dict[str, float
     shell_cm3 = min(area_cm2 * SHELL_MM / 10.0, volume_cm3)
     lo_mm, hi_mm = np.asarray(mesh.bounds) * 1e3
     found = {"shell_cm3": shell_cm3, "interior_cm3": volume_cm3 - shell_cm3, "flange_cm2": 0.0, "foot_cm2": 0.0,
-             **support(mesh, site_kind), "layers": 0.0, "rod_cm": 0.0, "split_cm2": 0.0, "one": 1.0}
+             "neck_cm3": 0.0, **support(mesh, site_kind), "layers": 0.0, "rod_cm": 0.0, "split_cm2": 0.0, "one": 1.0}
     if site_kind == "face":
         footprint = face_footprint(params)
         layout = layout_flange(footprint, OPEN_FACE_M)
         found["flange_cm2"] = float(np.prod(layout.pad_hi_m - layout.pad_lo_m)) * 1e4
         found["foot_cm2"] = float(sum(np.prod(hi - lo) for lo, hi in footprint.islands_m)) * 1e4
         found["layers"] = float(hi_mm[2]) / LAYER_MM
+        if get_design_space(params.space).mount.neck:  # a hull: fab fuses it to the flange on its neck
+            found["neck_cm3"] = float(ConvexHull(neck_points_m(np.asarray(mesh.vertices))).volume) * 1e6
     else:  # two halves split on y = 0 around the rod (x), each printed on its split face
         half_mm = max(float(hi_mm[1]), float(-lo_mm[1]))
         found["layers"] = half_mm / LAYER_MM

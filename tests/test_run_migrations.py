@@ -84,6 +84,11 @@ def test_folders_from_before_the_print_estimator_price_with_the_first_one_and_ne
 
     assert {runs.load_config(folder).env.cost.estimator for folder in COMMITTED} == {1}
     assert print_estimator(OLD) == 1 and print_estimator(tmp_path) == LATEST_ESTIMATOR  # no config: the latest
+    for bad in ("{not json", json.dumps({"format": runs.RUN_FORMAT, "env": {"cost": {"estimator": 2.0}}})):
+        (tmp_path / "broken").mkdir(exist_ok=True)
+        (tmp_path / "broken" / runs.CONFIG_FILE).write_text(bad)
+        with pytest.raises(runs.RunError, match="no print-cost estimator to read"):
+            print_estimator(tmp_path / "broken")
     assert TrainConfig().env.cost.estimator == LATEST_ESTIMATOR == max(ESTIMATORS) == 2
     runs.save_config(tmp_path, runs.load_config(OLD))
     data = json.loads((tmp_path / runs.CONFIG_FILE).read_text())

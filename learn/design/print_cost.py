@@ -252,7 +252,7 @@ LATEST_ESTIMATOR = 2
 
 def get_estimator(version: int) -> Estimator:
     """Estimator `version` of ESTIMATORS, or ValueError naming the versions there are."""
-    if isinstance(version, bool) or version not in ESTIMATORS:
+    if isinstance(version, bool) or not isinstance(version, int) or version not in ESTIMATORS:
         raise ValueError(f"no print-cost estimator {version!r}: the versions are {sorted(ESTIMATORS)}")
     return ESTIMATORS[version]
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from learn.common.names import HANDS
-from learn.design.print_cost import LATEST_ESTIMATOR, PrintCostConfig
+from learn.design.print_cost import LATEST_ESTIMATOR, PrintCostConfig, get_estimator
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import TASKS
 from learn.runs.config import DemoStartConfig
@@ -183,12 +183,14 @@ def print_estimator(run_dir: Path) -> int:
     if not (run_dir / CONFIG_FILE).is_file():
         return LATEST_ESTIMATOR
     try:
-        return int(_current_config(run_dir)["env"]["cost"]["estimator"])
+        version = _current_config(run_dir)["env"]["cost"]["estimator"]
+        get_estimator(version)  # ValueError unless one of ESTIMATORS
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
         if isinstance(exc, RunError):
             raise
         raise RunError(f"{run_dir / CONFIG_FILE}: no print-cost estimator to read ({type(exc).__name__}: {exc})") \
             from None
+    return version
 
 
 def _current_config(run_dir: Path) -> dict:

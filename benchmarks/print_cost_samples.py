@@ -1,7 +1,7 @@
 """Slicer figures for a sample of designs: what `learn.design.print_cost` is calibrated and tested against.
 
-    python benchmarks/print_cost_samples.py [--per-space 6] [--small-per-space 6] [--keep]
-                                            [--out tests/data/print_cost_samples.json]
+    python benchmarks/print_cost_samples.py [--per-space 6] [--small-per-space 6] [--budget-per-space 8]
+                                            [--extra-uniform 2] [--keep] [--out tests/data/print_cost_samples.json]
 
 Two sets of designs, each seeded. The first (seed 0): for every task x design space the default
 design, `--per-space` - 1 uniformly drawn ones and `--small-per-space` small ones (the smallest bodies

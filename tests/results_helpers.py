@@ -11,7 +11,7 @@ from learn.design.print_cost import PAPER, PrintCostConfig
 from learn.design.spaces import get_design_space
 from learn.runs import folder as runs
 from learn.runs.config import make_config
-from learn.runs.names import Cell
+from learn.runs.names import Cell, price_tag
 
 RISING, FLAT = [0.1, 0.5, 0.9, 1.0, 1.0], [0.0, 0.1, 0.2, 0.2, 0.3]  # training success per 200-step iteration
 
@@ -21,7 +21,7 @@ def write_run(root, task, hand, design, method, seed, eval_success, success_curv
     """A run folder as a sweep leaves it: config, design (every entry of its action `action`), metrics,
     evaluation (unless not `finished`). The paper's free design step unless `price` (reward per gram)."""
     cost = PrintCostConfig(material_weight_per_g=price) if price else PAPER
-    cell = Cell(task, hand, design, method, seed, friction, 1000, f"w{price:g}-b0" if price else "")
+    cell = Cell(task, hand, design, method, seed, friction, 1000, price_tag(cost))
     run = root / "runs" / cell.name
     run.mkdir(parents=True)
     runs.save_config(run, make_config(task, hand, design, method=method, seed=seed, steps=1000, friction=friction,

@@ -48,7 +48,7 @@ def test_results_table_groups_seeds_and_keeps_priced_runs_apart(tmp_path):
     assert len(ours) == 2 and len(table) == 2 + 3
     free = next(line for line in ours if "| - |" in line)
     assert "| 0, 1 |" in free and "| 0.10 +- 0.10 |" in free  # eval success 0.0 and 0.2 over two seeds
-    assert any("| w1-b0 |" in line and "| 0 |" in line for line in ours)
+    assert any("| w1-b0-e2 |" in line and "| 0 |" in line for line in ours)
 
 
 def test_an_environment_without_runs_gets_an_empty_panel_on_the_figure_s_step_axis(tmp_path):

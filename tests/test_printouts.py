@@ -44,7 +44,7 @@ def test_the_best_run_with_a_design_of_its_own_is_chosen(tmp_path):
     write_run(tmp_path, "drawer", "panda", "primitive", "ours", 2, 1.0, RISING)  # no policy.pt
     _with_policy(write_run(tmp_path, "drawer", "panda", "primitive", "cmaes", 0, 0.5, RISING))  # below 0.8
     ranked = candidates(load_runs([tmp_path]), "drawer", "panda", min_success=0.8)
-    assert [r.name for r in ranked] == ["drawer-panda-primitive-ours-s1-f1-w1-b0",  # a budget's run counts too
+    assert [r.name for r in ranked] == ["drawer-panda-primitive-ours-s1-f1-w1-b0-e2",  # a budget's run counts too
                                         "drawer-panda-primitive-random-s0-f1", "drawer-panda-primitive-ours-s0-f1"]
     assert [setting_text(r) for r in ranked[:2]] == ["print budget", "paper's free design step"]
 

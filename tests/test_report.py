@@ -65,7 +65,7 @@ def test_report_verdicts_follow_the_numbers(results):
     assert f"| `tiny.toml` | 8 | 6 | 1 | 1 | {2 * steps / 1e6:.2f}M |" in text
     assert f"{2 * steps / 1e6:.2f}M environment steps left in all, 2 runs" in text
     priced = text.split("## Variants of the paper's setting")[1]
-    assert "| drawer-panda | primitive | ours | w1-b0 | 0 | 0.40 | 0.40 [0.28, 0.54] |" in priced
+    assert "| drawer-panda | primitive | ours | w1-b0-e2 | 0 | 0.40 | 0.40 [0.28, 0.54] |" in priced
     assert priced.rstrip().endswith("| 0.95 +- 0.03 |")  # its counterpart in the paper's setting
     # ours' RISING curve touches 0.9 at 600 steps but its 5 iterations average 0.7: first yes, sustained never
     drawer = text.split("### drawer-panda")[1].splitlines()

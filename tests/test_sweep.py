@@ -121,19 +121,22 @@ def test_a_priced_spec_names_its_runs_apart_and_passes_the_cost_on(tmp_path):
 
     (tmp_path / "cost.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n')
     spec = load_spec(tmp_path / "cost.toml")
-    assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
+    assert [c.name for c in spec.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-e2"]
     assert spec.cost_config.max_print_min == 90
     (tmp_path / "soft.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
                                         'refusal_at_budget = 0\n')
-    assert [c.name for c in load_spec(tmp_path / "soft.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0"]
+    assert [c.name for c in load_spec(tmp_path / "soft.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0-e2"]
     (tmp_path / "anneal.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
                                           'refusal_at_budget = 0\nbudget_anneal_steps = 80000\n')
     assert [c.name for c in load_spec(tmp_path / "anneal.toml").cells()] == [
-        "box-panda-primitive-ours-s0-f1-w0-b90-r0-a80000"]
+        "box-panda-primitive-ours-s0-f1-w0-b90-r0-a80000-e2"]
+    (tmp_path / "first.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = 90\n'
+                                         'estimator = 1\n')  # runs the first estimator priced keep their names
+    assert [c.name for c in load_spec(tmp_path / "first.toml").cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90"]
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "c"\ntasks = ["box"]\n[cost]\nmax_print_min = -1\n')
     (tmp_path / "default.toml").write_text('name = "c"\ntasks = ["box"]\n')  # no objective: practical
     practical = load_spec(tmp_path / "default.toml")
-    assert [c.name for c in practical.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0-m20-sf3"]
+    assert [c.name for c in practical.cells()] == ["box-panda-primitive-ours-s0-f1-w0-b90-r0-m20-sf3-e2"]
     assert practical.cost_config == PRACTICAL
     with pytest.raises(SweepError, match="cost"):
         load_spec(tmp_path / "bad.toml")
@@ -275,7 +278,7 @@ def test_a_gripper_deadband_spec_names_its_runs_apart(tmp_path):
                                      'gripper_deadband = 0.5\n'
                                      '[cost]\nmax_print_min = 90\n')
     (cell,) = load_spec(tmp_path / "g.toml").cells()
-    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-w0-b90" and cell.variant == "g0.5-w0-b90"
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-w0-b90-e2" and cell.variant == "g0.5-w0-b90-e2"
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "g"\ntasks = ["bucket"]\ngripper_deadband = 1.5\n')
     with pytest.raises(SweepError, match="gripper_deadband"):
         load_spec(tmp_path / "bad.toml")
@@ -289,8 +292,8 @@ def test_a_demonstration_spec_names_its_runs_apart(tmp_path):
                                      'gripper_deadband = 0.5\n'
                                      '[cost]\nmax_print_min = 90\n')
     (cell,) = load_spec(tmp_path / "d.toml").cells()
-    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2h40000-w0-b90"
-    assert cell.variant == "g0.5-d48n0.2h40000-w0-b90"
+    assert cell.name == "bucket-barrett-primitive-ours-s0-f1-g0.5-d48n0.2h40000-w0-b90-e2"
+    assert cell.variant == "g0.5-d48n0.2h40000-w0-b90-e2"
     (tmp_path / "bad.toml").write_text(PAPER_SPEC + 'name = "d"\ntasks = ["bucket"]\ndemo = { episodes = -1 }\n')
     with pytest.raises(SweepError, match="demo table"):
         load_spec(tmp_path / "bad.toml")

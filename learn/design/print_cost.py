@@ -346,7 +346,8 @@ class PrintCostConfig:
     estimator: int = LATEST_ESTIMATOR
     """which fitted estimate prices the design (a key of `ESTIMATORS`): 1, the first fit (what folders
     written before the setting priced with, `learn.runs.migrations`), 2 the refit on the print's parts
-    (skin, infill, flange, layers). Not part of run names (`learn.runs.names.price_tag`)"""
+    (skin, infill, flange, layers). Run names of priced runs end in -e2 from version 2 on
+    (`learn.runs.names.price_tag`)"""
 
     @property
     def active(self) -> bool:

@@ -348,7 +348,8 @@ def _variants_section(groups: dict[GroupKey, list[RunRecord]]) -> str:
     variants = {k: m for k, m in groups.items() if k.variant}
     lines = ["## Variants of the paper's setting (print-aware design, gripper hysteresis, demonstrations, PPO)\n",
              "The design step paid for the print (`[cost]` of the spec: w<reward per gram>-b<print-minute budget>, "
-             "-r<refusal at the budget>, -a<steps the budget anneals over>, -m<gram budget>, -sf<strength floor>), "
+             "-r<refusal at the budget>, -a<steps the budget anneals over>, -m<gram budget>, -sf<strength floor>, "
+             "-e<print-cost estimator, from 2 on>), "
              "or the gripper action had hysteresis (g<deadband>), or the control actor started as a clone of n "
              "scripted demonstrations (d<n>, `learn.training.demo_start`), or PPO ran with settings other than its preset's "
              "(ppo.<key>=<value>, a spec's [ppo] table). Not part of the paper's comparison above; columns as in "

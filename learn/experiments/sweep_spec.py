@@ -29,7 +29,7 @@ Spec (TOML; every key but `name` and `tasks` or `objects` has a default):
                                    # a safety factor of 3) or "paper" (the paper's free design step)
     [cost]                         # optional: PrintCostConfig fields over the objective's, e.g.
                                    # material_weight_per_g = 0.5, max_print_min = 120; a priced run's name
-                                   # ends in -w<weight>-b<budget>[-m<grams>][-sf<floor>] beside the free ones
+                                   # ends in -w<weight>-b<budget>[-m<grams>][-sf<floor>][-e<estimator>]
 
 Order: seed-major, then friction, then method (every environment's "ours" before its baselines), then
 task, hand, design; a sweep stopped early holds every environment's first seed. Control UP + CMA-ES

@@ -26,15 +26,17 @@ class SweepError(ValueError):
 def price_tag(cost: PrintCostConfig) -> str:
     """The run-name suffix of a priced design step, e.g. "w1-b0" (weight per gram, print-minute budget,
     then "-r0" if a refusal just over the budget is not a full invalid design, "-a80000" if the budget
-    anneals over 80000 steps, "-m20" for a 20 g filament budget, "-sf3" for a strength floor of 3);
-    "" when the print is free."""
+    anneals over 80000 steps, "-m20" for a 20 g filament budget, "-sf3" for a strength floor of 3, "-e2"
+    when print-cost estimator 2 or later prices it: runs priced by the first one keep the names they were
+    written with, and a refit's runs sit beside them); "" when the print is free."""
     if not cost.active:
         return ""
     refusal = f"-r{cost.refusal_at_budget:g}" if cost.refusal_at_budget != 1.0 else ""
     anneal = f"-a{cost.budget_anneal_steps}" if cost.budget_anneal_steps else ""
     grams = f"-m{cost.max_grams:g}" if cost.max_grams else ""
     floor = f"-sf{cost.min_safety_factor:g}" if cost.min_safety_factor else ""
-    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}{grams}{floor}"
+    estimator = f"-e{cost.estimator}" if cost.estimator != 1 else ""
+    return f"w{cost.material_weight_per_g:g}-b{cost.max_print_min:g}{refusal}{anneal}{grams}{floor}{estimator}"
 
 
 def demo_tag(demo: DemoStartConfig) -> str:

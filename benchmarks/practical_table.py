@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from learn.design.design_file import load_design
-from learn.design.print_cost import estimate
+from learn.design.print_estimate import estimate
 from learn.experiments.seed_stats import welch_test
 from learn.runs.records import load_results, print_estimator
 

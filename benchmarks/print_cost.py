@@ -30,7 +30,7 @@ from fab.slice import slice_export
 from fab.verify import VerifyOptions
 from learn.design.design_file import load_design
 from learn.design.params import params_to_json
-from learn.design.print_cost import estimate
+from learn.design.print_estimate import estimate
 from learn.runs import folder as runs
 from learn.runs.records import print_estimator
 

@@ -14,7 +14,7 @@ twice as many, so that every design space and every site kind x design space mod
 (a few designs fab cannot export are skipped).
 
 Every piece is sliced with PrusaSlicer on the Ender-3 profile; each sample records the design, the
-body's geometry features (`learn.design.print_cost.features`, the version-1 features), the slicer's
+body's geometry features (`learn.design.print_estimate.features`, the version-1 features), the slicer's
 grams and minutes (all pieces; "part_g": the grams without support and skirt), how it was drawn
 ("draw", and its set's "seed") and what fab exported ("export": the pieces' volume, area and size in
 mm; "needs_support"). The first set's samples were written before "draw", "seed" and what follows the
@@ -40,7 +40,8 @@ from fab.slice import slice_export
 from learn.common.atomic_files import write_json_atomic
 from learn.design.design_file import write_design
 from learn.design.mountability import is_mountable
-from learn.design.print_cost import PRACTICAL, estimate, features
+from learn.design.print_cost import PRACTICAL
+from learn.design.print_estimate import estimate, features
 from learn.design.spaces import get_design_space
 from learn.objects.catalogue import load_object
 

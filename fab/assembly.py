@@ -37,7 +37,7 @@ def design_estimate(report: dict) -> PrintFigures | None:
     run's estimator: `print_estimator`, 1 in reports from before it), or None when they cannot be read
     back (the page then says the time is not known)."""
     from learn.design.params import DesignError
-    from learn.design.print_cost import estimate
+    from learn.design.print_estimate import estimate
     from learn.design.spaces import params_from_json
 
     site_kind = "face" if (report.get("mount") or {}).get("kind") == "flange" else "rod"

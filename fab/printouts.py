@@ -53,7 +53,7 @@ from pathlib import Path
 from learn.common.atomic_files import write_text_atomic
 from learn.design.design_file import load_design
 from learn.design.params import DesignError
-from learn.design.print_cost import estimate as estimate_print_cost
+from learn.design.print_estimate import estimate as estimate_print_cost
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import ObjectError
 from learn.runs.folder import RunError

@@ -17,7 +17,8 @@ from fab.units import site_to_mm
 from learn.design.geometry import ConvexPart, build_mesh, collision_parts
 from learn.design.mountability import FACE_MOUNT, Footprint, mount_problem
 from learn.design.params import Bounds, DesignError, params_to_json
-from learn.design.print_cost import PrintCostConfig, estimate
+from learn.design.print_cost import PrintCostConfig
+from learn.design.print_estimate import estimate
 from learn.design.spaces import DESIGN_SPACES, DesignSpace, get_design_space, params_from_json, space_of
 from learn.objects.catalogue import load_object
 from learn.sim.demos import grasp_offset_m

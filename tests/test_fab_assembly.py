@@ -137,7 +137,7 @@ def test_an_unsliced_exports_estimate_is_the_runs_estimators():
     """The page prices an unsliced export as its run's design step did: by the report's print_estimator,
     version 1 in a report from before it; a version that does not exist gives no estimate."""
     from fab.assembly import design_estimate
-    from learn.design.print_cost import estimate
+    from learn.design.print_estimate import estimate
     from learn.design.spaces import params_from_json
 
     report = json.loads((PRINTOUTS / "drawer-panda" / "report.json").read_text())

@@ -20,7 +20,7 @@ from fab.options import FabOptions, MountDims, Printer
 from fab.slice import slice_export
 from learn.design.design_file import DesignFileError, load_design, write_design
 from learn.design.params import params_to_json
-from learn.design.print_cost import LATEST_ESTIMATOR
+from learn.design.print_estimate import LATEST_ESTIMATOR
 from learn.design.spaces import get_design_space
 
 REPO = Path(__file__).resolve().parent.parent

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from _ppo_support import tiny_config
 
-from learn.design import print_cost
+from learn.design import print_cost, print_estimate
 from learn.design.design_file import load_design
 from learn.design.geometry import build_mesh
 from learn.design.params import DesignError
@@ -35,7 +35,7 @@ def _relative_errors(version: int) -> dict[str, np.ndarray]:
     errors = {"grams": [], "minutes": []}
     for s in SAMPLES:
         params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
-        cost = print_cost.estimate(params, SITES[s["task"]], version=version)
+        cost = print_estimate.estimate(params, SITES[s["task"]], version=version)
         errors["grams"].append(abs(cost.grams - s["slicer_g"]) / s["slicer_g"])
         errors["minutes"].append(abs(cost.minutes - s["slicer_min"]) / s["slicer_min"])
     return {k: np.asarray(v) for k, v in errors.items()}
@@ -53,16 +53,16 @@ def test_the_stored_samples_cover_every_space_and_model_and_the_small_parts():
     assert {s["space"] for s in SAMPLES} == {"primitive", "handle", "mesh", "mesh_axes", "chain"}
     for space in {s["space"] for s in SAMPLES}:
         assert sum(s["space"] == space for s in SAMPLES) >= 30, space
-    models = {print_cost.model_key(s["space"], s["site"]) for s in SAMPLES}
+    models = {print_estimate.model_key(s["space"], s["site"]) for s in SAMPLES}
     for model in models:
-        assert sum(print_cost.model_key(s["space"], s["site"]) == model for s in SAMPLES) >= 30, model
+        assert sum(print_estimate.model_key(s["space"], s["site"]) == model for s in SAMPLES) >= 30, model
     assert sum(s["slicer_min"] < 90.0 and s["slicer_g"] < 20.0 for s in SAMPLES) >= 60  # parts the budgets allow
 
 
 def test_the_latest_estimator_meets_its_error_targets_on_the_slicer_samples():
     """90 % of the stored designs within the targets, the median well inside, none beyond LATEST_MAX; every
     part the practical print time allows (sliced under 90 min) within the targets."""
-    errors = _relative_errors(print_cost.LATEST_ESTIMATOR)
+    errors = _relative_errors(print_estimate.LATEST_ESTIMATOR)
     small = np.array([s["slicer_min"] < 90.0 for s in SAMPLES])
     for key, target in TARGETS.items():
         assert np.percentile(errors[key], 90) <= target, key
@@ -77,16 +77,16 @@ def test_the_first_estimator_prices_as_it_did():
     the fit of the first set of samples, and the default box knob costs what it did."""
     for s in SAMPLES:
         params = get_design_space(s["space"]).decode(np.asarray(s["action"])).params
-        assert print_cost.features(params, s["site"], version=1) == s["features"]
+        assert print_estimate.features(params, s["site"], version=1) == s["features"]
     first = [s for s in SAMPLES if s["seed"] == 0]
-    assert len(first) == 143 and print_cost.fit(first, 1) == print_cost.ESTIMATORS[1].coefficients
+    assert len(first) == 143 and print_estimate.fit(first, 1) == print_estimate.ESTIMATORS[1].coefficients
     knob = get_design_space("primitive").decode(np.zeros(3)).params
-    assert print_cost.estimate(knob, "face", version=1) == print_cost.PrintCost(60.21481411999998, 416.5469556399999)
+    assert print_estimate.estimate(knob, "face", version=1) == print_estimate.PrintCost(60.21481411999998, 416.5469556399999)
 
 
 def test_the_latest_coefficients_are_the_fit_of_the_samples():
-    fitted = print_cost.fit(SAMPLES, print_cost.LATEST_ESTIMATOR)
-    shipped = print_cost.ESTIMATORS[print_cost.LATEST_ESTIMATOR].coefficients
+    fitted = print_estimate.fit(SAMPLES, print_estimate.LATEST_ESTIMATOR)
+    shipped = print_estimate.ESTIMATORS[print_estimate.LATEST_ESTIMATOR].coefficients
     assert set(fitted) == set(shipped)
     for key, coefficients in fitted.items():
         for target in ("grams", "minutes"):
@@ -96,19 +96,19 @@ def test_the_latest_coefficients_are_the_fit_of_the_samples():
 def test_an_estimator_that_does_not_exist_is_refused_by_name():
     params = get_design_space("primitive").decode(np.zeros(3)).params
     with pytest.raises(ValueError, match=r"no print-cost estimator 3: the versions are \[1, 2\]"):
-        print_cost.estimate(params, "face", version=3)
+        print_estimate.estimate(params, "face", version=3)
     for bad in (0, 3, True, 2.0, "2"):
         with pytest.raises(ValueError, match="estimator must be a print-cost estimator's version"):
             PrintCostConfig(estimator=bad).validate()
-    assert PrintCostConfig().estimator == print_cost.PRACTICAL.estimator == print_cost.LATEST_ESTIMATOR
+    assert PrintCostConfig().estimator == print_cost.PRACTICAL.estimator == print_estimate.LATEST_ESTIMATOR
 
 
 def test_the_support_rule_is_fabs():
     """The estimate's overhang and bridge limits are those fab's printability check asks support by."""
     from fab import printability
 
-    assert print_cost.OVERHANG_DEG == printability.MAX_OVERHANG_DEG
-    assert print_cost.BRIDGE_MM == printability.MAX_BRIDGE_MM
+    assert print_estimate.OVERHANG_DEG == printability.MAX_OVERHANG_DEG
+    assert print_estimate.BRIDGE_MM == printability.MAX_BRIDGE_MM
 
 
 def test_the_design_step_charges_and_refuses():
@@ -148,7 +148,7 @@ def test_the_material_weight_lowers_the_learned_design_mass(tmp_path):
                           cost=PrintCostConfig(material_weight_per_g=weight))
         train(cfg, tmp_path / f"w{weight}", processes=False)
         design = load_design(tmp_path / f"w{weight}")
-        grams[weight] = print_cost.estimate(design.params, "face").grams
+        grams[weight] = print_estimate.estimate(design.params, "face").grams
     assert grams[2.0] < grams[0.0]
 
 
@@ -161,9 +161,9 @@ def _start(space, budget_min, cost=None):
 def test_a_budgeted_design_starts_inside_its_budget():
     space = get_design_space("primitive")
     start = _start(space, 90.0)
-    assert print_cost.estimate(space.decode(start).params, "face").minutes <= 0.75 * 90.0
+    assert print_estimate.estimate(space.decode(start).params, "face").minutes <= 0.75 * 90.0
     # the usual start is over this budget, so the start moved; a budget the usual start fits keeps it
-    assert print_cost.estimate(space.decode(space.initial_action()).params, "face").minutes > 90.0
+    assert print_estimate.estimate(space.decode(space.initial_action()).params, "face").minutes > 90.0
     kept = _start(space, 10_000.0)
     assert np.array_equal(kept, space.initial_action())
 
@@ -172,7 +172,7 @@ def test_the_practical_start_meets_every_budget_with_room():
     space, site = get_design_space("primitive"), load_object("drawer").site
     start = _start(space, 90.0, print_cost.PRACTICAL)
     params = space.decode(start).params
-    cost = print_cost.estimate(params, "face")
+    cost = print_estimate.estimate(params, "face")
     assert cost.minutes <= 0.75 * 90.0 and cost.grams <= 0.75 * 20.0
     mesh = build_mesh(params, "face")
     strength = estimate_safety_factor(params, site, "panda", PrintedMass().solid_fraction(mesh))
@@ -255,7 +255,7 @@ def test_training_under_a_budget_starts_inside_it_and_a_budget_no_design_meets_i
     train(cfg, tmp_path / "budget", processes=False)
     with open(tmp_path / "budget" / "metrics.csv", newline="") as f:
         start = np.asarray(json.loads(next(csv.DictReader(f))["design/action"]))
-    assert print_cost.estimate(get_design_space("primitive").decode(start).params, "face").minutes < 90.0
+    assert print_estimate.estimate(get_design_space("primitive").decode(start).params, "face").minutes < 90.0
     tiny = tiny_config(task="drawer", design="primitive", steps=200, cost=PrintCostConfig(max_print_min=1.0))
     with pytest.raises(ConfigError, match="no primitive design"):
         train(tiny, tmp_path / "tiny", processes=False)
@@ -314,12 +314,12 @@ def test_training_with_an_annealed_budget_logs_it_shrinking(tmp_path):
         rows = list(csv.DictReader(f))
     budgets = [float(r["cost/budget_min"]) for r in rows]
     space = get_design_space("primitive")
-    start_min = print_cost.estimate(space.decode(space.initial_action()).params, "face").minutes
+    start_min = print_estimate.estimate(space.decode(space.initial_action()).params, "face").minutes
     assert budgets[0] == pytest.approx(1.5 * start_min, rel=1e-3)  # loose around the usual start
     # refused episodes take no steps, so an iteration that refuses everything leaves the budget as it is
     assert np.all(np.diff(budgets) <= 0) and budgets[0] > budgets[-1] == 90.0
     start = np.asarray(json.loads(rows[0]["design/action"]))
-    assert print_cost.estimate(space.decode(start).params, "face").minutes > 90.0  # not moved inside
+    assert print_estimate.estimate(space.decode(start).params, "face").minutes > 90.0  # not moved inside
     with pytest.raises(ConfigError, match="learned design"):
         train(tiny_config(task="drawer", design="primitive", method="random", steps=200, cost=cost),
               tmp_path / "random", processes=False)

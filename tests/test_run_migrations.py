@@ -78,7 +78,7 @@ def test_folders_from_before_the_print_estimator_price_with_the_first_one_and_ne
     """Every committed run folder was written before `env.cost.estimator`: each loads with estimator 1, so it
     trains and evaluates as it was written; a config that names none (run@19) likewise; new configs
     get the latest; a value that names no estimator is refused with the reason."""
-    from learn.design.print_cost import ESTIMATORS, LATEST_ESTIMATOR
+    from learn.design.print_estimate import ESTIMATORS, LATEST_ESTIMATOR
     from learn.runs.config import TrainConfig
     from learn.runs.records import print_estimator
 

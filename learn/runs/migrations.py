@@ -149,7 +149,7 @@ def _add_wandb(data: dict) -> dict:
 
 
 def _add_print_estimator(data: dict) -> dict:
-    """env.cost.estimator: 1, the first fitted print-cost estimate (`learn.design.print_cost.ESTIMATORS`),
+    """env.cost.estimator: 1, the first fitted print-cost estimate (`learn.design.print_estimate.ESTIMATORS`),
     which every folder from before the setting priced its designs with."""
     return _filled(data, ("env", "cost"), estimator=1)
 

@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from learn.common.names import HANDS
-from learn.design.print_cost import LATEST_ESTIMATOR, PrintCostConfig, get_estimator
+from learn.design.print_cost import PrintCostConfig
+from learn.design.print_estimate import LATEST_ESTIMATOR, get_estimator
 from learn.methods.registry import METHODS
 from learn.objects.catalogue import TASKS
 from learn.runs.config import DemoStartConfig
@@ -176,7 +177,7 @@ def read_run(run_dir: Path) -> RunRecord:
 
 
 def print_estimator(run_dir: Path) -> int:
-    """The print-cost estimator (`learn.design.print_cost.ESTIMATORS`) that the run in `run_dir` priced its
+    """The print-cost estimator (`learn.design.print_estimate.ESTIMATORS`) that the run in `run_dir` priced its
     designs with: its config's (1 in folders from before the setting), or the latest for a folder without
     a config.json (a design.json written on its own). RunError when the config cannot be read."""
     run_dir = Path(run_dir)

@@ -48,7 +48,8 @@ from learn.common.progress import progress_bar
 from learn.common.seeds import STREAM_DESIGN, STREAM_ENV, STREAM_INIT, STREAM_MINIBATCH, STREAM_NOISE, derive_seed
 from learn.design.design_file import write_design
 from learn.design.params import Params
-from learn.design.print_cost import annealed_budget_min, estimate, start_within_objective
+from learn.design.print_cost import annealed_budget_min, start_within_objective
+from learn.design.print_estimate import estimate
 from learn.design.spaces import get_design_space
 from learn.objects.catalogue import load_object
 from learn.runs import folder as runs

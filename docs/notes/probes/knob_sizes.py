@@ -22,7 +22,7 @@ import learn.design.strength as part_strength
 from learn.design.design_file import load_design
 from learn.design.geometry import build_mesh
 from learn.design.params import PrimitiveParams
-from learn.design.print_cost import estimate
+from learn.design.print_estimate import estimate
 from learn.design.spaces import get_design_space
 from learn.objects.catalogue import load_object
 from learn.sim.adapted_urdf import PrintedMass

@@ -3,7 +3,8 @@
     python benchmarks/practical_table.py [--results results/practical] [--check-export]
 
 For every (task, hand, design space) of the results folder's runs under the default objective's
-budgets (run names ending in the price tag, e.g. -w0-b90-r0-m20-sf3) started without demonstrations,
+budgets (run names ending in its price tag, -w0-b90-r0-m20-sf3-e2 today; `--tag` another, e.g. the first
+estimator's -w0-b90-r0-m20-sf3) started without demonstrations,
 one row per method: the seeds, evaluation success (50 deterministic episodes per seed in the sweep;
 mean +- standard error over seeds), the learned part's print minutes and grams as the design step
 estimates them (`learn.design.print_cost`), and steps to a sustained 80 % (5 consecutive iterations averaging
@@ -27,8 +28,10 @@ from pathlib import Path
 import numpy as np
 
 from learn.design.design_file import load_design
+from learn.design.print_cost import PRACTICAL
 from learn.design.print_estimate import estimate
 from learn.experiments.seed_stats import welch_test
+from learn.runs.names import price_tag
 from learn.runs.records import load_results, print_estimator
 
 METHODS = ("ours", "random", "cmaes")
@@ -64,12 +67,14 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=Path("results/practical"))
     parser.add_argument("--check-export", action="store_true")
+    parser.add_argument("--tag", default=price_tag(PRACTICAL),
+                        help="the runs' price tag (default: the default objective's, %(default)s)")
     args = parser.parse_args()
     folder = load_results(args.results)
     groups: dict[tuple, dict[str, list]] = defaultdict(lambda: defaultdict(list))
     for run in folder.runs:
         cell = run.cell
-        if not cell.cost_tag or cell.demo_tag or cell.method not in METHODS:
+        if cell.cost_tag != args.tag or cell.demo_tag or cell.method not in METHODS:
             continue
         success = run.eval_success
         if args.check_export and not export_passes(run.run_dir):
@@ -79,7 +84,7 @@ def main() -> int:
         groups[(cell.label, cell.hand, cell.design)][cell.method].append(
             (success, minutes, grams, sustained if sustained is not None else run.trained_steps, sustained is None))
     if not groups:
-        print(f"{args.results}: no finished run under a print budget without demonstrations", file=sys.stderr)
+        print(f"{args.results}: no finished run priced {args.tag} without demonstrations", file=sys.stderr)
         return 1
     print(f"{args.results}: {sum(len(m) for g in groups.values() for m in g.values())} runs"
           + (" (a failed export counts 0)" if args.check_export else ""))

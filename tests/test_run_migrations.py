@@ -75,14 +75,18 @@ def test_the_reference_names_the_newest_version():
 
 
 def test_folders_from_before_the_print_estimator_price_with_the_first_one_and_new_runs_with_the_latest(tmp_path):
-    """Every committed run folder was written before `env.cost.estimator`: each loads with estimator 1, so it
-    trains and evaluates as it was written; a config that names none (run@19) likewise; new configs
-    get the latest; a value that names no estimator is refused with the reason."""
+    """Every committed run folder but the second estimator's own (named -e2) was written before
+    `env.cost.estimator`: each loads with estimator 1, so it trains and evaluates as it was written; a
+    config that names none (run@19) likewise; new configs get the latest; a value that names no
+    estimator is refused with the reason."""
     from learn.design.print_estimate import ESTIMATORS, LATEST_ESTIMATOR
     from learn.runs.config import TrainConfig
     from learn.runs.records import print_estimator
 
-    assert {runs.load_config(folder).env.cost.estimator for folder in COMMITTED} == {1}
+    found = {folder.name: runs.load_config(folder).env.cost.estimator for folder in COMMITTED}
+    assert {name: e for name, e in found.items() if "-e2" not in name} == dict.fromkeys(
+        [name for name in found if "-e2" not in name], 1)
+    assert all(e == 2 for name, e in found.items() if name.endswith("-e2"))
     assert print_estimator(OLD) == 1 and print_estimator(tmp_path) == LATEST_ESTIMATOR  # no config: the latest
     for bad in ("{not json", json.dumps({"format": runs.RUN_FORMAT, "env": {"cost": {"estimator": 2.0}}})):
         (tmp_path / "broken").mkdir(exist_ok=True)
@@ -101,3 +105,26 @@ def test_folders_from_before_the_print_estimator_price_with_the_first_one_and_ne
         (tmp_path / runs.CONFIG_FILE).write_text(json.dumps({**data, "format": runs.RUN_FORMAT}))
         with pytest.raises(runs.RunError, match="estimator"):
             runs.load_config(tmp_path)
+
+
+def test_a_free_design_run_from_before_the_second_estimator_is_the_run_its_spec_asks_for():
+    """The campaign's committed runs (the paper's free design step, written when estimator 1 was the only
+    one) are the runs their specs ask for today: an unpriced design step prices nothing. A priced run of
+    estimator 1 is not estimator 2's run."""
+    import dataclasses
+
+    from learn.experiments.sweep_cells import cell_config
+    from learn.experiments.sweep_spec import load_spec
+    from learn.runs import folder as runs
+    from learn.runs.config import same_environment, same_run
+
+    spec = load_spec(REPO / "sweeps" / "campaign" / "campaign_core.toml")
+    cell = next(c for c in spec.cells() if c.method == "ours")
+    run_dir = REPO / "results" / "campaign" / "runs" / cell.name
+    written, asked = runs.load_config(run_dir), cell_config(cell, run_dir, spec)
+    assert written.env.cost.estimator == 1 and asked.env.cost.estimator == 2
+    assert written != asked and same_run(written, asked) and same_environment(written.env, asked.env)
+    priced = dataclasses.replace(asked.env.cost, max_print_min=90.0)
+    first = dataclasses.replace(asked, env=dataclasses.replace(asked.env, cost=dataclasses.replace(priced, estimator=1)))
+    second = dataclasses.replace(asked, env=dataclasses.replace(asked.env, cost=priced))
+    assert not same_run(first, second) and not same_environment(first.env, second.env)

@@ -15,7 +15,7 @@ from learn.experiments.sweep_summary import summary_row
 from learn.experiments.up_policy_rebuild import restore_up_policy
 from learn.methods.registry import METHODS
 from learn.runs import folder as runs
-from learn.runs.config import CmaesConfig, ConfigError, TrainConfig, make_config
+from learn.runs.config import CmaesConfig, ConfigError, TrainConfig, make_config, same_run
 from learn.runs.lock import RunBusyError, hold_run
 from learn.runs.names import Cell, SweepError, up_cell
 
@@ -58,7 +58,7 @@ def _run_cell(cell: Cell, run_dir: Path, spec: SweepSpec) -> dict:
             with hold_run(Path(up_run)):  # not while another sweep trains it
                 restore_up_policy(Path(up_run))
         train_run(cfg, run_dir, resume=run_dir.is_dir() and bool(runs.list_checkpoints(run_dir)))
-    elif runs.load_config(run_dir) != cfg:
+    elif not same_run(runs.load_config(run_dir), cfg):
         raise SweepError(f"{run_dir} holds another run than the spec's {cell.name}: move it away")
     result = json.loads(eval_path.read_text()) if eval_path.is_file() else None
     if result is None or result.get("episodes") != spec.eval_episodes:

@@ -285,6 +285,28 @@ def _as_kind(value, kind: str):
     return _WRONG_KIND
 
 
+def same_run(a: TrainConfig, b: TrainConfig) -> bool:
+    """Do `a` and `b` train the same run? Equality, except that the print-cost estimator of a design step
+    that prices nothing (no weight, budget or floor: the paper's free step) is not compared: it never
+    prices a design, so a folder written before a newer estimator is still the run a spec asks for."""
+    return _as_run(a) == _as_run(b)
+
+
+def same_environment(a: EnvConfig, b: EnvConfig) -> bool:
+    """`same_run` for two environments (a Control UP run and the CMA-ES run that starts from it)."""
+    return _unpriced_estimator_dropped(a) == _unpriced_estimator_dropped(b)
+
+
+def _as_run(cfg: TrainConfig) -> TrainConfig:
+    return dataclasses.replace(cfg, env=_unpriced_estimator_dropped(cfg.env))
+
+
+def _unpriced_estimator_dropped(env: EnvConfig) -> EnvConfig:
+    if env.cost.active:
+        return env
+    return dataclasses.replace(env, cost=dataclasses.replace(env.cost, estimator=PrintCostConfig.estimator))
+
+
 def make_config(task: str, hand: str, design: str, method: str = "ours", seed: int = 0,
                 steps: int = 200_000, preset: str = "default", num_envs: int = 2,
                 friction: float = 1.0, cmaes: CmaesConfig | None = None, cost: PrintCostConfig | None = None,

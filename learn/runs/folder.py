@@ -33,7 +33,7 @@ from learn.common.folder_files import path_inside
 from learn.common.json_files import read_json
 from learn.common.torch_files import load_torch, numpy_rng_state, save_torch, set_numpy_rng_state
 from learn.methods.registry import METHODS
-from learn.runs.config import TrainConfig
+from learn.runs.config import TrainConfig, same_run
 from learn.runs.metrics import read_metrics
 from learn.runs.migrations import RUN_VERSION, migrate
 
@@ -149,7 +149,7 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
     run_dir = Path(run_dir)
     if resume:
         saved = load_config(run_dir)
-        if saved != cfg:
+        if not same_run(saved, cfg):
             raise RunError(f"{run_dir} holds a different run than the one asked for")
         latest_checkpoint(run_dir)
         return
@@ -158,7 +158,7 @@ def prepare_run_dir(run_dir: Path, cfg, resume: bool) -> None:
     if run_dir.is_dir() and any(run_dir.iterdir()):
         if (run_dir / CONFIG_FILE).is_file():
             try:
-                same = load_config(run_dir) == cfg
+                same = same_run(load_config(run_dir), cfg)
             except RunError:
                 same = False
             if same and not list_checkpoints(run_dir) and not reached_its_steps(run_dir, cfg):

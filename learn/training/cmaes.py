@@ -38,7 +38,7 @@ from learn.design.design_file import write_design
 from learn.design.spaces import get_design_space
 from learn.methods.registry import METHODS
 from learn.runs import folder as runs
-from learn.runs.config import TrainConfig
+from learn.runs.config import TrainConfig, same_environment
 from learn.runs.metrics import design_columns, plot_curve
 from learn.runs.metrics_board import check_boards, metrics_board
 from learn.sim.envs import AdaptationEnv
@@ -86,7 +86,7 @@ def load_up_policy(cfg: TrainConfig, agent: Agent) -> int:
     up_dir = Path(cfg.cmaes.up_run)
     up_cfg = runs.load_config(up_dir)
     base = METHODS[METHODS[cfg.method].starts_from]
-    if up_cfg.method != base.name or up_cfg.env != cfg.env:
+    if up_cfg.method != base.name or not same_environment(up_cfg.env, cfg.env):
         raise runs.RunError(f"{up_dir} is not a {base.label} run of this environment ({up_cfg.method}, "
                             f"{up_cfg.env.task}/{up_cfg.env.hand}/{up_cfg.env.design_space})")
     up_agent = Agent(up_cfg, agent.spec.obs_dim)
